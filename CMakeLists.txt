@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(Kinetograph VERSION 0.1.0 LANGUAGES CXX)
+
+option(KG_WITH_QT "Build the Qt widgets and the GUI (off: core, its tests and the CLI only)" ON)
+option(KG_BUILD_TESTS "Build the tests" ON)
+option(KG_BUILD_BENCH "Build the benchmarks" ON)
+option(KG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+set(KG_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+    "Folder with the shared real files (bvh/, labanotationsuite/) used by the tests")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Warnings are errors on every compiler we build with (gcc and clang).
+add_library(kg_warnings INTERFACE)
+target_compile_options(kg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion -Werror)
+
+if(KG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(core)
+if(KG_WITH_QT)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport Test)
+  qt_standard_project_setup()
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+add_subdirectory(tools)
+if(KG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KG_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

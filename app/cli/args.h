@@ -1,0 +1,36 @@
+#pragma once
+// A small argument parser for the subcommands: positionals, "--name value" and "--flag".
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace kg::cli {
+
+enum Exit { kDone = 0, kUsage = 1, kBadInput = 2 };
+
+struct Args {
+    std::vector<std::string> positionals;
+    std::multimap<std::string, std::string> values; // in the order given (multimap keeps it)
+    std::vector<std::pair<std::string, std::string>> ordered; // every option with its value
+    std::set<std::string> flags;
+    bool help = false;
+
+    std::optional<std::string> value(const std::string& name) const;
+    bool has(const std::string& flag) const { return flags.count(flag) > 0; }
+};
+
+struct OptionSpec {
+    std::set<std::string> withValue; // e.g. "-o", "--every"
+    std::set<std::string> flags;     // e.g. "--json"
+};
+
+// Parses argv after the subcommand. On a wrong option, prints why to stderr and returns nullopt.
+std::optional<Args> parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec, const char* command);
+
+// Parses a whole number >= minimum; nullopt (with a message on stderr) otherwise.
+std::optional<long long> parseCount(const std::string& text, const char* option, long long minimum);
+
+} // namespace kg::cli

@@ -1,0 +1,31 @@
+#include "loading.h"
+
+#include <iostream>
+
+namespace kg::cli {
+
+std::optional<core::BvhReadOptions> readOptions(const Args& args) {
+    core::BvhReadOptions options;
+    if (auto rule = args.value("--position-rule")) {
+        if (*rule == "replace")
+            options.positionRule = core::PositionRule::Replace;
+        else if (*rule == "add")
+            options.positionRule = core::PositionRule::Add;
+        else {
+            std::cerr << "kinetograph-cli: --position-rule takes replace or add, not '" << *rule << "'\n";
+            return std::nullopt;
+        }
+    }
+    return options;
+}
+
+std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options) {
+    core::Result<core::Clip> clip = core::readBvhFile(path, options);
+    if (!clip) {
+        std::cerr << clip.error().format("error") << "\n";
+        return std::nullopt;
+    }
+    return std::move(clip).value();
+}
+
+} // namespace kg::cli

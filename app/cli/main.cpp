@@ -1,0 +1,63 @@
+// kinetograph-cli: the batch tool. Parses the subcommand and hands over; logic lives in core/.
+
+#include "args.h"
+#include "commands.h"
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <new>
+
+namespace {
+
+constexpr const char* kUsageText = R"(usage: kinetograph-cli COMMAND [ARGS...]
+
+Commands:
+  info FILE.bvh [--json]            joints, channels, frames, frame time, warnings
+  positions FILE.bvh [--every N] [--position-rule replace|add]
+                                    world positions of every node as CSV
+  convert IN.bvh -o OUT.bvh         read, then write
+
+Every command answers --help. Exit codes: 0 done, 1 wrong usage, 2 bad input.
+)";
+
+struct Command {
+    const char* name;
+    int (*run)(const kg::cli::Arguments&);
+};
+
+constexpr Command kCommands[] = {
+    {"info", kg::cli::runInfo},
+    {"positions", kg::cli::runPositions},
+    {"convert", kg::cli::runConvert},
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::ios::sync_with_stdio(false);
+    if (argc < 2) {
+        std::cerr << kUsageText;
+        return kg::cli::kUsage;
+    }
+    if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "help") == 0) {
+        std::cout << kUsageText;
+        return kg::cli::kDone;
+    }
+    kg::cli::Arguments rest(argv + 2, argv + argc);
+    for (const Command& command : kCommands) {
+        if (std::strcmp(argv[1], command.name) != 0)
+            continue;
+        try {
+            return command.run(rest);
+        } catch (const std::bad_alloc&) {
+            std::cerr << "kinetograph-cli: error: out of memory\n";
+            return kg::cli::kBadInput;
+        } catch (const std::exception& e) {
+            std::cerr << "kinetograph-cli: error: " << e.what() << "\n";
+            return kg::cli::kBadInput;
+        }
+    }
+    std::cerr << "kinetograph-cli: unknown command '" << argv[1] << "'\n" << kUsageText;
+    return kg::cli::kUsage;
+}

@@ -1,0 +1,16 @@
+# The core library: std, GLM, Eigen and nlohmann_json only. No Qt, ever (CI checks).
+add_library(kgcore STATIC
+  util/result.cpp
+  util/atomicfile.cpp
+  bvh/clip.cpp
+  bvh/linereader.cpp
+  bvh/bvhhierarchy.cpp
+  bvh/bvhmotion.cpp
+  bvh/bvhreader.cpp
+  bvh/bvhwriter.cpp
+  bvh/skeleton.cpp
+  kinematics/forwardkinematics.cpp
+)
+target_include_directories(kgcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kgcore PUBLIC glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE kg_warnings)
+target_compile_definitions(kgcore PUBLIC GLM_FORCE_XYZW_ONLY)

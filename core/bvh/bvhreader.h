@@ -1,0 +1,30 @@
+#pragma once
+// Reading BVH text into a Clip, as ../shared/spec/bvh.md lists what to accept and refuse.
+
+#include "bvh/clip.h"
+#include "util/result.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace kg::core {
+
+struct BvhReadOptions {
+    // nullopt: detect the rule (conventions.md section 1); otherwise apply the one given.
+    std::optional<PositionRule> positionRule;
+};
+
+// Reads a BVH file, streaming it (memory stays near the size of the frames as doubles).
+// Refusals carry ErrorCode, message, file, line and column; nothing half-read is returned.
+Result<Clip> readBvhFile(const std::string& path, const BvhReadOptions& options = {});
+
+// Reads BVH text held in memory; `fileName` is used in messages only.
+Result<Clip> readBvhText(std::string_view text, const std::string& fileName,
+                         const BvhReadOptions& options = {});
+
+// Applies the detection of conventions.md section 1 to a clip: Add when the position channels
+// of non-root joints hold values near zero where their OFFSET is not, Replace otherwise.
+PositionRule detectPositionRule(const Clip& clip);
+
+} // namespace kg::core
