@@ -1,1 +1,28 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
 
+# The real files live outside the repository (never copied in). Without them the tests that
+# need them say they are skipped; under CI (CI=true) their absence is an error.
+get_filename_component(KG_SHARED_DIR_ABS "${KG_SHARED_DIR}" ABSOLUTE)
+if(NOT EXISTS "${KG_SHARED_DIR_ABS}/bvh/MANIFEST.md")
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "KG_SHARED_DIR=${KG_SHARED_DIR_ABS} has no bvh/MANIFEST.md; CI needs the shared files")
+  endif()
+  message(WARNING "KG_SHARED_DIR=${KG_SHARED_DIR_ABS} not found: tests on the real files will be skipped")
+endif()
+
+add_library(kg_test_support INTERFACE)
+target_include_directories(kg_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(kg_test_support INTERFACE
+  KG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  KG_SHARED_DIR="${KG_SHARED_DIR_ABS}"
+  KG_CLI_PATH="$<TARGET_FILE:kinetograph-cli>"
+  KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(core)
+if(KG_WITH_QT)
+  add_subdirectory(widgets)
+endif()
+if(KG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

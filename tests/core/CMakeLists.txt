@@ -1,0 +1,10 @@
+add_executable(kgcore_tests
+  test_bvh_real_files.cpp
+  test_bvh_refusals.cpp
+  test_bvh_accept.cpp
+  test_forward_kinematics.cpp
+  test_cli.cpp
+)
+target_link_libraries(kgcore_tests PRIVATE kgcore kg_test_support Catch2::Catch2WithMain kg_warnings)
+add_dependencies(kgcore_tests kinetograph-cli)
+catch_discover_tests(kgcore_tests PROPERTIES LABELS core)
