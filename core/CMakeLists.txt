@@ -2,6 +2,7 @@
 add_library(kgcore STATIC
   util/result.cpp
   util/atomicfile.cpp
+  util/memoryhint.cpp
   bvh/clip.cpp
   bvh/linereader.cpp
   bvh/bvhhierarchy.cpp

@@ -2,6 +2,8 @@
 
 #include "bvh/bvhparse.h"
 
+#include "util/memoryhint.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -164,6 +166,7 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
     std::size_t wanted = clip.frameCount * channels;
     if (channels == 0 || clip.frameCount <= bound / std::max<std::size_t>(channels, 1))
         clip.frames.reserve(std::min(wanted, bound));
+    adviseHugePages(clip.frames.data(), clip.frames.capacity() * sizeof(double));
     std::string_view line;
     std::size_t frame = 0;
     if (channels == 0) // a skeleton without channels has empty frame lines: nothing to read

@@ -17,6 +17,7 @@ Result<Skeleton> compileSkeleton(const Clip& clip) {
     skeleton.parents.reserve(n);
     skeleton.offsets.reserve(n);
     skeleton.positionChannel.assign(n, {-1, -1, -1});
+    skeleton.hasPosition.assign(n, 0);
     skeleton.rotationCount.assign(n, 0);
     skeleton.rotationAxis.assign(n, {0, 0, 0});
     skeleton.rotationChannel.assign(n, {-1, -1, -1});
@@ -38,6 +39,7 @@ Result<Skeleton> compileSkeleton(const Clip& clip) {
                 if (skeleton.positionChannel[i][static_cast<size_t>(axis)] >= 0)
                     return structureError(clip, i, "a position axis appears twice");
                 skeleton.positionChannel[i][static_cast<size_t>(axis)] = channel;
+                skeleton.hasPosition[i] = 1;
             } else {
                 std::uint8_t& count = skeleton.rotationCount[i];
                 for (std::uint8_t k = 0; k < count; ++k)

@@ -12,6 +12,8 @@ Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "forwar
 // The node's translation from its parent: OFFSET, with position channels replacing or added.
 glm::dvec3 localTranslation(const Skeleton& s, std::size_t node, const double* row) {
     glm::dvec3 t = s.offsets[node];
+    if (!s.hasPosition[node])
+        return t;
     const std::array<int, 3>& pc = s.positionChannel[node];
     const bool add = s.positionRule == PositionRule::Add;
     for (int axis = 0; axis < 3; ++axis) {
@@ -22,11 +24,31 @@ glm::dvec3 localTranslation(const Skeleton& s, std::size_t node, const double* r
     return t;
 }
 
-glm::dmat3 localRotation(const Skeleton& s, std::size_t node, const double* row) {
-    glm::dmat3 r(1.0);
-    for (std::uint8_t k = 0; k < s.rotationCount[node]; ++k)
-        rotateLocal(r, s.rotationAxis[node][k], row[s.rotationChannel[node][k]]);
-    return r;
+// One pass over the nodes in declaration order. Built twice (baseline x86-64 and x86-64-v3
+// with FMA and AVX2) and picked at load time: the polynomials of sinCosDegrees run much faster
+// with fused multiply-add, and the program still runs on any x86-64.
+#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(KG_NO_TARGET_CLONES)
+__attribute__((target_clones("default", "arch=x86-64-v3")))
+#endif
+void solvePass(const Skeleton& s, const double* row, glm::dvec3* positions, glm::dmat3* rotations) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const glm::dvec3 t = localTranslation(s, i, row);
+        const int p = s.parents[i];
+        // The local rotation does not depend on the parent, so it is built first (the CPU
+        // overlaps it with the parent's work), then joined to the parent in one product.
+        glm::dmat3 local(1.0);
+        for (std::uint8_t k = 0; k < s.rotationCount[i]; ++k)
+            rotateLocal(local, s.rotationAxis[i][k], row[s.rotationChannel[i][k]]);
+        if (p < 0) {
+            positions[i] = t;
+            rotations[i] = local;
+            continue;
+        }
+        const glm::dmat3& parent = rotations[static_cast<size_t>(p)];
+        positions[i] = positions[static_cast<size_t>(p)] + parent * t;
+        const glm::dmat3 world = s.rotationCount[i] == 0 ? parent : parent * local;
+        rotations[i] = world;
+    }
 }
 
 } // namespace
@@ -49,21 +71,7 @@ Status ForwardKinematicsJob::validate() const {
 Status ForwardKinematicsJob::run() const {
     if (Status s = validate(); !s)
         return s;
-    const Skeleton& s = *skeleton;
-    const double* row = channels.data();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const glm::dvec3 t = localTranslation(s, i, row);
-        const glm::dmat3 local = localRotation(s, i, row);
-        const int p = s.parents[i];
-        if (p < 0) {
-            positions[i] = t;
-            rotations[i] = local;
-        } else {
-            const glm::dmat3& parent = rotations[static_cast<size_t>(p)];
-            positions[i] = positions[static_cast<size_t>(p)] + parent * t;
-            rotations[i] = parent * local;
-        }
-    }
+    solvePass(*skeleton, channels.data(), positions.data(), rotations.data());
     return Done{};
 }
 

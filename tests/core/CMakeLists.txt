@@ -3,6 +3,7 @@ add_executable(kgcore_tests
   test_bvh_refusals.cpp
   test_bvh_accept.cpp
   test_forward_kinematics.cpp
+  test_rotation.cpp
   test_cli.cpp
 )
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_test_support Catch2::Catch2WithMain kg_warnings)
