@@ -10,7 +10,7 @@ namespace {
 Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "forward kinematics: " + why, {}, 0, 0}; }
 
 // The node's translation from its parent: OFFSET, with position channels replacing or added.
-glm::dvec3 localTranslation(const Skeleton& s, std::size_t node, const double* row) {
+[[gnu::always_inline]] inline glm::dvec3 localTranslation(const Skeleton& s, std::size_t node, const double* row) {
     glm::dvec3 t = s.offsets[node];
     if (!s.hasPosition[node])
         return t;
@@ -22,6 +22,30 @@ glm::dvec3 localTranslation(const Skeleton& s, std::size_t node, const double* r
             t[axis] = add ? t[axis] + row[channel] : row[channel];
     }
     return t;
+}
+
+// The three-rotation layouts, each with its axes fixed at compile time (nearly every joint of
+// every file has one of them); other layouts go one axis at a time.
+[[gnu::always_inline]] inline glm::dmat3 localRotation(const Skeleton& s, std::size_t node, const double* row) {
+    const std::uint8_t count = s.rotationCount[node];
+    const std::array<std::uint8_t, 3>& axis = s.rotationAxis[node];
+    if (count == 3) {
+        double sine[3], cosine[3];
+        for (int k = 0; k < 3; ++k)
+            sinCosDegrees(row[s.rotationChannel[node][static_cast<size_t>(k)]], sine[k], cosine[k]);
+        switch (axis[0] * 9 + axis[1] * 3 + axis[2]) {
+        case 0 * 9 + 1 * 3 + 2: return threeAxisRotation<0, 1, 2>(sine, cosine);
+        case 0 * 9 + 2 * 3 + 1: return threeAxisRotation<0, 2, 1>(sine, cosine);
+        case 1 * 9 + 0 * 3 + 2: return threeAxisRotation<1, 0, 2>(sine, cosine);
+        case 1 * 9 + 2 * 3 + 0: return threeAxisRotation<1, 2, 0>(sine, cosine);
+        case 2 * 9 + 0 * 3 + 1: return threeAxisRotation<2, 0, 1>(sine, cosine);
+        default: return threeAxisRotation<2, 1, 0>(sine, cosine);
+        }
+    }
+    glm::dmat3 local(1.0);
+    for (std::uint8_t k = 0; k < count; ++k)
+        rotateLocal(local, axis[k], row[s.rotationChannel[node][k]]);
+    return local;
 }
 
 // One pass over the nodes in declaration order. Built twice (baseline x86-64 and x86-64-v3
@@ -36,9 +60,7 @@ void solvePass(const Skeleton& s, const double* row, glm::dvec3* positions, glm:
         const int p = s.parents[i];
         // The local rotation does not depend on the parent, so it is built first (the CPU
         // overlaps it with the parent's work), then joined to the parent in one product.
-        glm::dmat3 local(1.0);
-        for (std::uint8_t k = 0; k < s.rotationCount[i]; ++k)
-            rotateLocal(local, s.rotationAxis[i][k], row[s.rotationChannel[i][k]]);
+        const glm::dmat3 local = localRotation(s, i, row);
         if (p < 0) {
             positions[i] = t;
             rotations[i] = local;

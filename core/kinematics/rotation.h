@@ -41,6 +41,10 @@ inline void sinCosDegrees(double degrees, double& sine, double& cosine) {
     cosine = ((q + 1) & 2) ? -cv : cv;
 }
 
+// The two columns a rotation about Axis mixes: X mixes Y and Z, Y mixes Z and X, Z mixes X and Y.
+template <int Axis> inline constexpr int kFirstMixed = (Axis + 1) % 3;
+template <int Axis> inline constexpr int kSecondMixed = (Axis + 2) % 3;
+
 // Columns i and j of m turned by the angle whose sine and cosine are given.
 template <int I, int J> inline void mixColumns(glm::dmat3& m, double s, double c) {
     const glm::dvec3 a = m[I];
@@ -56,10 +60,25 @@ inline void rotateLocal(glm::dmat3& m, std::uint8_t axis, double degrees) {
     double c = 1.0;
     sinCosDegrees(degrees, s, c);
     switch (axis) {
-    case 0: mixColumns<1, 2>(m, s, c); break;
-    case 1: mixColumns<2, 0>(m, s, c); break;
-    default: mixColumns<0, 1>(m, s, c); break;
+    case 0: mixColumns<kFirstMixed<0>, kSecondMixed<0>>(m, s, c); break;
+    case 1: mixColumns<kFirstMixed<1>, kSecondMixed<1>>(m, s, c); break;
+    default: mixColumns<kFirstMixed<2>, kSecondMixed<2>>(m, s, c); break;
     }
+}
+
+// Rx * Ry * Rz style product of three axis rotations with the axes known at compile time, from
+// each angle's sine and cosine: the first factor is written directly, the others mix columns.
+template <int A, int B, int C> inline glm::dmat3 threeAxisRotation(const double (&s)[3], const double (&c)[3]) {
+    glm::dmat3 m(1.0);
+    constexpr int i = kFirstMixed<A>;
+    constexpr int j = kSecondMixed<A>;
+    m[i][i] = c[0];
+    m[i][j] = s[0];
+    m[j][i] = -s[0];
+    m[j][j] = c[0];
+    mixColumns<kFirstMixed<B>, kSecondMixed<B>>(m, s[1], c[1]);
+    mixColumns<kFirstMixed<C>, kSecondMixed<C>>(m, s[2], c[2]);
+    return m;
 }
 
 } // namespace kg::core
