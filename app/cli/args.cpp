@@ -13,7 +13,8 @@ std::optional<std::string> Args::value(const std::string& name) const {
     return last;
 }
 
-std::optional<Args> parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec, const char* command) {
+std::optional<Args> parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec,
+                              const char* command) {
     Args args;
     for (std::size_t i = 0; i < argv.size(); ++i) {
         const std::string& a = argv[i];
@@ -30,7 +31,8 @@ std::optional<Args> parseArgs(const std::vector<std::string>& argv, const Option
         } else if (spec.flags.count(a)) {
             args.flags.insert(a);
         } else if (a.size() > 1 && a[0] == '-') {
-            std::cerr << "kinetograph-cli " << command << ": unknown option '" << a << "' (see --help)\n";
+            std::cerr << "kinetograph-cli " << command << ": unknown option '" << a
+                      << "' (see --help)\n";
             return std::nullopt;
         } else {
             args.positionals.push_back(a);
@@ -39,12 +41,13 @@ std::optional<Args> parseArgs(const std::vector<std::string>& argv, const Option
     return args;
 }
 
-std::optional<long long> parseCount(const std::string& text, const char* option, long long minimum) {
+std::optional<long long> parseCount(const std::string& text, const char* option,
+                                    long long minimum) {
     long long value = 0;
     auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size() || value < minimum) {
-        std::cerr << "kinetograph-cli: " << option << " needs a whole number of at least " << minimum << ", not '"
-                  << text << "'\n";
+        std::cerr << "kinetograph-cli: " << option << " needs a whole number of at least "
+                  << minimum << ", not '" << text << "'\n";
         return std::nullopt;
     }
     return value;

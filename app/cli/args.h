@@ -28,7 +28,8 @@ struct OptionSpec {
 };
 
 // Parses argv after the subcommand. On a wrong option, prints why to stderr and returns nullopt.
-std::optional<Args> parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec, const char* command);
+std::optional<Args> parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec,
+                              const char* command);
 
 // Parses a whole number >= minimum; nullopt (with a message on stderr) otherwise.
 std::optional<long long> parseCount(const std::string& text, const char* option, long long minimum);

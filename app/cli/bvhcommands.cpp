@@ -13,13 +13,15 @@
 namespace kg::cli {
 namespace {
 
-constexpr const char* kInfoHelp = R"(usage: kinetograph-cli info FILE.bvh [--json] [--position-rule replace|add]
+constexpr const char* kInfoHelp =
+    R"(usage: kinetograph-cli info FILE.bvh [--json] [--position-rule replace|add]
 
 Prints the joints, End Sites, channels, frames, frame time, the position-channel rule and the
 reader's warnings. --json prints one JSON object with the node list as well.
 )";
 
-constexpr const char* kPositionsHelp = R"(usage: kinetograph-cli positions FILE.bvh [--every N] [--position-rule replace|add]
+constexpr const char* kPositionsHelp =
+    R"(usage: kinetograph-cli positions FILE.bvh [--every N] [--position-rule replace|add]
 
 Prints world positions as CSV with the header frame,index,x,y,z: one row per node (declaration
 order, End Sites included) for frames 0, N, 2N, ... (N = 1 by default). Numbers are written in
@@ -75,7 +77,8 @@ void printInfoText(const std::string& path, const core::Clip& clip) {
               << "frame time: " << clip.frameTimeText << " s (" << 1.0 / clip.frameTime << " fps)\n"
               << "position rule: " << core::positionRuleName(clip.positionRule) << "\n";
     for (const core::Warning& w : clip.warnings)
-        std::cout << "warning: " << (w.line > 0 ? "line " + std::to_string(w.line) + ": " : "") << w.message << "\n";
+        std::cout << "warning: " << (w.line > 0 ? "line " + std::to_string(w.line) + ": " : "")
+                  << w.message << "\n";
 }
 
 } // namespace
@@ -140,7 +143,8 @@ int runPositions(const Arguments& argv) {
     std::string out = "frame,index,x,y,z\n";
     const std::size_t stride = clip->channelCount();
     for (std::size_t f = 0; f < clip->frameCount; f += static_cast<std::size_t>(every)) {
-        core::ForwardKinematicsJob job{&*skeleton, {clip->frames.data() + f * stride, stride}, positions, rotations};
+        core::ForwardKinematicsJob job{
+            &*skeleton, {clip->frames.data() + f * stride, stride}, positions, rotations};
         if (core::Status s = job.run(); !s) {
             std::cerr << s.error().format("error") << "\n";
             return kBadInput;

@@ -12,7 +12,8 @@ std::optional<core::BvhReadOptions> readOptions(const Args& args) {
         else if (*rule == "add")
             options.positionRule = core::PositionRule::Add;
         else {
-            std::cerr << "kinetograph-cli: --position-rule takes replace or add, not '" << *rule << "'\n";
+            std::cerr << "kinetograph-cli: --position-rule takes replace or add, not '" << *rule
+                      << "'\n";
             return std::nullopt;
         }
     }

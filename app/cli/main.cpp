@@ -40,7 +40,8 @@ int main(int argc, char** argv) {
         std::cerr << kUsageText;
         return kg::cli::kUsage;
     }
-    if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "help") == 0) {
+    if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+        std::strcmp(argv[1], "help") == 0) {
         std::cout << kUsageText;
         return kg::cli::kDone;
     }

@@ -32,14 +32,16 @@ public:
     }
     // The tokens left on the current line (consumed).
     std::vector<Token> restOfLine() {
-        std::vector<Token> rest(m_tokens.begin() + static_cast<std::ptrdiff_t>(m_index), m_tokens.end());
+        std::vector<Token> rest(m_tokens.begin() + static_cast<std::ptrdiff_t>(m_index),
+                                m_tokens.end());
         m_index = m_tokens.size();
         return rest;
     }
     // The tokens left on the current line before the first brace (consumed; the brace is not).
     std::vector<Token> restOfLineBeforeBrace() {
         std::vector<Token> rest;
-        while (m_index < m_tokens.size() && m_tokens[m_index].text != "{" && m_tokens[m_index].text != "}")
+        while (m_index < m_tokens.size() && m_tokens[m_index].text != "{" &&
+               m_tokens[m_index].text != "}")
             rest.push_back(m_tokens[m_index++]);
         return rest;
     }
@@ -49,7 +51,8 @@ public:
         m_index = m_tokens.size();
         std::string_view rest = std::string_view(m_line).substr(from);
         std::string_view trimmed = trim(rest);
-        column = static_cast<int>(from + static_cast<std::size_t>(trimmed.data() - rest.data())) + 1;
+        column =
+            static_cast<int>(from + static_cast<std::size_t>(trimmed.data() - rest.data())) + 1;
         return trimmed;
     }
     int line() const { return m_lines.lineNumber(); }
@@ -78,7 +81,8 @@ private:
             else
                 while (i < text.size() && !isBlank(text[i]) && text[i] != '{' && text[i] != '}')
                     ++i;
-            m_tokens.push_back({text.substr(start, i - start), m_lines.lineNumber(), static_cast<int>(start) + 1});
+            m_tokens.push_back(
+                {text.substr(start, i - start), m_lines.lineNumber(), static_cast<int>(start) + 1});
         }
         return true;
     }
@@ -105,7 +109,8 @@ public:
         if (!m_tokens.next(token))
             return error(1, 1, "empty file: expected HIERARCHY");
         if (!equalsIgnoringCase(token.text, "HIERARCHY"))
-            return error(token, "expected HIERARCHY at the start of the file, found '" + std::string(token.text) + "'");
+            return error(token, "expected HIERARCHY at the start of the file, found '" +
+                                    std::string(token.text) + "'");
         if (Status s = expectLineEnd("HIERARCHY"); !s)
             return s;
         while (m_tokens.next(token)) {
@@ -116,8 +121,9 @@ public:
                 return Done{};
         }
         if (!m_open.empty())
-            return error(m_tokens.line(), 1, "unexpected end of file inside " + describe(m_open.back().index) +
-                                                 ": a '}' is missing");
+            return error(m_tokens.line(), 1,
+                         "unexpected end of file inside " + describe(m_open.back().index) +
+                             ": a '}' is missing");
         return error(m_tokens.line(), 1, "unexpected end of file: MOTION is missing");
     }
 
@@ -151,7 +157,8 @@ private:
             return closeNode(token);
         if (equalsIgnoringCase(token.text, "MOTION"))
             return error(token, "MOTION inside " + describe(open.index) + ": a '}' is missing");
-        return error(token, "unexpected '" + std::string(token.text) + "' in " + describe(open.index));
+        return error(token,
+                     "unexpected '" + std::string(token.text) + "' in " + describe(open.index));
     }
 
     Status openJoint(const Token& keyword, int parent) {
@@ -187,9 +194,11 @@ private:
         if (!braceOnLine) {
             Token brace;
             if (!m_tokens.next(brace))
-                return error(m_tokens.line(), 1, "unexpected end of file: expected '{' after " + what);
+                return error(m_tokens.line(), 1,
+                             "unexpected end of file: expected '{' after " + what);
             if (brace.text != "{")
-                return error(brace, "expected '{' after " + what + ", found '" + std::string(brace.text) + "'");
+                return error(brace, "expected '{' after " + what + ", found '" +
+                                        std::string(brace.text) + "'");
         }
         m_clip.nodes.push_back(std::move(node));
         m_open.push_back({static_cast<int>(m_clip.nodes.size()) - 1});
@@ -209,7 +218,8 @@ private:
             return error(keyword, "a second OFFSET in " + describe(open.index));
         std::vector<Token> values = m_tokens.restOfLineBeforeBrace();
         if (values.size() != 3)
-            return error(keyword, "OFFSET needs exactly 3 numbers, found " + std::to_string(values.size()));
+            return error(keyword,
+                         "OFFSET needs exactly 3 numbers, found " + std::to_string(values.size()));
         double xyz[3];
         for (int i = 0; i < 3; ++i)
             if (Status s = parseNumber(values[static_cast<size_t>(i)], xyz[i]); !s)
@@ -227,12 +237,15 @@ private:
             return error(keyword, "CHANNELS without a count");
         int count = 0;
         const Token& countToken = rest.front();
-        auto [end, ec] = std::from_chars(countToken.text.data(), countToken.text.data() + countToken.text.size(), count);
-        if (ec != std::errc() || end != countToken.text.data() + countToken.text.size() || count < 0)
-            return error(countToken, "the CHANNELS count '" + std::string(countToken.text) + "' is not a whole number");
+        auto [end, ec] = std::from_chars(countToken.text.data(),
+                                         countToken.text.data() + countToken.text.size(), count);
+        if (ec != std::errc() || end != countToken.text.data() + countToken.text.size() ||
+            count < 0)
+            return error(countToken, "the CHANNELS count '" + std::string(countToken.text) +
+                                         "' is not a whole number");
         if (static_cast<std::size_t>(count) != rest.size() - 1)
-            return error(countToken, "CHANNELS declares " + std::to_string(count) + " channels but names " +
-                                         std::to_string(rest.size() - 1));
+            return error(countToken, "CHANNELS declares " + std::to_string(count) +
+                                         " channels but names " + std::to_string(rest.size() - 1));
         std::vector<Channel>& channels = m_clip.nodes[static_cast<size_t>(open.index)].channels;
         for (std::size_t i = 1; i < rest.size(); ++i) {
             std::optional<Channel> channel = channelFromName(rest[i].text);
@@ -240,8 +253,8 @@ private:
                 return error(rest[i], "unknown channel '" + std::string(rest[i].text) + "'");
             for (Channel seen : channels)
                 if (seen == *channel)
-                    return error(rest[i], "the channel " + std::string(channelName(*channel)) + " appears twice in " +
-                                              describe(open.index));
+                    return error(rest[i], "the channel " + std::string(channelName(*channel)) +
+                                              " appears twice in " + describe(open.index));
             channels.push_back(*channel);
         }
         open.hasChannels = true;
@@ -264,7 +277,8 @@ private:
     Status expectLineEnd(const char* keyword) {
         std::vector<Token> rest = m_tokens.restOfLine();
         if (!rest.empty())
-            return error(rest.front(), std::string("unexpected '") + std::string(rest.front().text) + "' after " + keyword);
+            return error(rest.front(), std::string("unexpected '") +
+                                           std::string(rest.front().text) + "' after " + keyword);
         return Done{};
     }
 

@@ -21,8 +21,8 @@ bool nextNonBlank(LineReader& lines, std::string_view& line) {
 
 // Splits "Keyword: value" (any case, any blanks, the colon optional glued to either side).
 // Returns false when the line does not start with the keyword words given.
-bool splitField(std::string_view line, std::initializer_list<std::string_view> words, std::string_view& value,
-                int& valueColumn) {
+bool splitField(std::string_view line, std::initializer_list<std::string_view> words,
+                std::string_view& value, int& valueColumn) {
     std::size_t pos = 0;
     for (std::string_view word : words) {
         while (pos < line.size() && isBlank(line[pos]))
@@ -46,7 +46,8 @@ bool splitField(std::string_view line, std::initializer_list<std::string_view> w
 Status readFrameCount(LineReader& lines, const std::string& file, Clip& clip) {
     std::string_view line;
     if (!nextNonBlank(lines, line))
-        return syntaxError(file, lines.lineNumber(), 1, "unexpected end of file: expected 'Frames:'");
+        return syntaxError(file, lines.lineNumber(), 1,
+                           "unexpected end of file: expected 'Frames:'");
     std::string_view value;
     int column = 1;
     if (!splitField(line, {"Frames"}, value, column))
@@ -56,12 +57,14 @@ Status readFrameCount(LineReader& lines, const std::string& file, Clip& clip) {
     long long count = 0;
     auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), count);
     if (ec == std::errc::result_out_of_range)
-        return syntaxError(file, lines.lineNumber(), column, "the frame count '" + std::string(value) + "' is too large");
+        return syntaxError(file, lines.lineNumber(), column,
+                           "the frame count '" + std::string(value) + "' is too large");
     if (ec != std::errc() || end != value.data() + value.size())
         return syntaxError(file, lines.lineNumber(), column,
                            "the frame count '" + std::string(value) + "' is not a whole number");
     if (count < 0)
-        return syntaxError(file, lines.lineNumber(), column, "the frame count " + std::string(value) + " is negative");
+        return syntaxError(file, lines.lineNumber(), column,
+                           "the frame count " + std::string(value) + " is negative");
     clip.frameCount = static_cast<std::size_t>(count);
     return Done{};
 }
@@ -69,7 +72,8 @@ Status readFrameCount(LineReader& lines, const std::string& file, Clip& clip) {
 Status readFrameTime(LineReader& lines, const std::string& file, Clip& clip) {
     std::string_view line;
     if (!nextNonBlank(lines, line))
-        return syntaxError(file, lines.lineNumber(), 1, "unexpected end of file: expected 'Frame Time:'");
+        return syntaxError(file, lines.lineNumber(), 1,
+                           "unexpected end of file: expected 'Frame Time:'");
     std::string_view value;
     int column = 1;
     if (!splitField(line, {"Frame", "Time"}, value, column))
@@ -77,10 +81,12 @@ Status readFrameTime(LineReader& lines, const std::string& file, Clip& clip) {
     double seconds = 0.0;
     auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
     if (value.empty() || ec != std::errc() || end != value.data() + value.size())
-        return syntaxError(file, lines.lineNumber(), column, "the frame time '" + std::string(value) + "' is not a number");
+        return syntaxError(file, lines.lineNumber(), column,
+                           "the frame time '" + std::string(value) + "' is not a number");
     if (!std::isfinite(seconds) || seconds <= 0.0)
         return syntaxError(file, lines.lineNumber(), column,
-                           "the frame time " + std::string(value) + " must be a finite number above zero");
+                           "the frame time " + std::string(value) +
+                               " must be a finite number above zero");
     clip.frameTimeText.assign(value);
     clip.frameTime = seconds;
     return Done{};
@@ -107,8 +113,8 @@ std::size_t countValues(std::string_view line) {
 }
 
 // Parses one frame line into out[0..expected). Checks the count and every value.
-Status parseFrameLine(std::string_view line, std::size_t frame, int lineNumber, const std::string& file,
-                      double* out, std::size_t expected) {
+Status parseFrameLine(std::string_view line, std::size_t frame, int lineNumber,
+                      const std::string& file, double* out, std::size_t expected) {
     const char* begin = line.data();
     const char* end = begin + line.size();
     const char* p = begin;
@@ -116,8 +122,9 @@ Status parseFrameLine(std::string_view line, std::size_t frame, int lineNumber, 
     auto column = [&](const char* at) { return static_cast<int>(at - begin) + 1; };
     auto countError = [&](const char* at) {
         return syntaxError(file, lineNumber, column(at),
-                           "frame " + std::to_string(frame) + " has " + std::to_string(countValues(line)) +
-                               " values, expected " + std::to_string(expected));
+                           "frame " + std::to_string(frame) + " has " +
+                               std::to_string(countValues(line)) + " values, expected " +
+                               std::to_string(expected));
     };
     for (;;) {
         while (p != end && isBlank(*p))
@@ -130,20 +137,27 @@ Status parseFrameLine(std::string_view line, std::size_t frame, int lineNumber, 
         if (*p == '+')
             ++p;
         auto [stop, ec] = std::from_chars(p, end, out[count]);
-        auto token = [&] { return std::string(tokenAt(line, static_cast<std::size_t>(start - begin))); };
+        auto token = [&] {
+            return std::string(tokenAt(line, static_cast<std::size_t>(start - begin)));
+        };
         if (ec == std::errc::result_out_of_range)
-            return syntaxError(file, lineNumber, column(start), "the value '" + token() + "' is out of range");
+            return syntaxError(file, lineNumber, column(start),
+                               "the value '" + token() + "' is out of range");
         if (ec != std::errc())
-            return syntaxError(file, lineNumber, column(start), "the value '" + token() + "' is not a number");
+            return syntaxError(file, lineNumber, column(start),
+                               "the value '" + token() + "' is not a number");
         if (stop != end && !isBlank(*stop)) {
-            bool glued = *stop == '-' || *stop == '+' || *stop == '.' || (*stop >= '0' && *stop <= '9');
+            bool glued =
+                *stop == '-' || *stop == '+' || *stop == '.' || (*stop >= '0' && *stop <= '9');
             return syntaxError(file, lineNumber, column(stop),
-                               glued ? "numbers run together in '" + token() + "': a blank is missing before column " +
+                               glued ? "numbers run together in '" + token() +
+                                           "': a blank is missing before column " +
                                            std::to_string(column(stop))
                                      : "the value '" + token() + "' is not a number");
         }
         if (!std::isfinite(out[count]))
-            return syntaxError(file, lineNumber, column(start), "the value '" + token() + "' is not a finite number");
+            return syntaxError(file, lineNumber, column(start),
+                               "the value '" + token() + "' is not a finite number");
         ++count;
         p = stop;
     }
@@ -176,7 +190,9 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
             continue;
         std::size_t at = clip.frames.size();
         clip.frames.resize(at + channels);
-        if (Status s = parseFrameLine(line, frame, lines.lineNumber(), file, clip.frames.data() + at, channels); !s)
+        if (Status s = parseFrameLine(line, frame, lines.lineNumber(), file,
+                                      clip.frames.data() + at, channels);
+            !s)
             return s;
         ++frame;
     }
@@ -184,15 +200,17 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
         return Error{ErrorCode::Io, "read error", file, lines.lineNumber(), 0};
     if (frame < clip.frameCount)
         return syntaxError(file, lines.lineNumber() + 1, 1,
-                           "expected " + std::to_string(clip.frameCount) + " frames, found " + std::to_string(frame));
+                           "expected " + std::to_string(clip.frameCount) + " frames, found " +
+                               std::to_string(frame));
     std::size_t ignored = 0;
     int firstIgnored = 0;
     while (lines.next(line))
         if (!trim(line).empty() && ignored++ == 0)
             firstIgnored = lines.lineNumber();
     if (ignored > 0)
-        clip.warnings.push_back({std::to_string(ignored) + " line" + (ignored == 1 ? "" : "s") + " after the " +
-                                     std::to_string(clip.frameCount) + " declared frames ignored",
+        clip.warnings.push_back({std::to_string(ignored) + " line" + (ignored == 1 ? "" : "s") +
+                                     " after the " + std::to_string(clip.frameCount) +
+                                     " declared frames ignored",
                                  firstIgnored});
     return Done{};
 }

@@ -14,7 +14,9 @@ namespace kg::core::bvhparse {
 Error syntaxError(const std::string& file, int line, int column, std::string message);
 
 // Whitespace between tokens: space, tab, vertical tab, form feed.
-inline bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\v' || c == '\f'; }
+inline bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\v' || c == '\f';
+}
 std::string_view trim(std::string_view text);
 bool equalsIgnoringCase(std::string_view a, std::string_view b);
 bool startsWithIgnoringCase(std::string_view text, std::string_view prefix);

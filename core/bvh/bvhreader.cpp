@@ -25,7 +25,9 @@ std::string_view trim(std::string_view text) {
     return text.substr(begin, end - begin);
 }
 
-static char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+static char lower(char c) {
+    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {
     return a.size() == b.size() && startsWithIgnoringCase(a, b);
@@ -79,9 +81,10 @@ void finish(Clip& clip, const BvhReadOptions& options) {
     std::string how = clip.positionRule == PositionRule::Add
                           ? "read as deltas added to the OFFSET (add rule"
                           : "read as replacing the OFFSET (replace rule";
-    how += detected ? (clip.positionRule == PositionRule::Add ? ", detected: their values are near zero where the "
-                                                                "OFFSET is not)"
-                                                              : ", the default)")
+    how += detected ? (clip.positionRule == PositionRule::Add
+                           ? ", detected: their values are near zero where the "
+                             "OFFSET is not)"
+                           : ", the default)")
                     : ", chosen by the user)";
     clip.warnings.push_back({"position channels on " + std::to_string(joints) + " non-root joint" +
                                  (joints == 1 ? " " : "s ") + how,
@@ -109,7 +112,8 @@ PositionRule detectPositionRule(const Clip& clip) {
         bool hasPosition = false;
         for (Channel c : node.channels)
             hasPosition = hasPosition || isPosition(c);
-        if (node.parent >= 0 && hasPosition && glm::length(node.offset) >= 1e-9 && clip.frameCount > 0) {
+        if (node.parent >= 0 && hasPosition && glm::length(node.offset) >= 1e-9 &&
+            clip.frameCount > 0) {
             ++candidates;
             nearZero += positionsNearZero(clip, i, channel) ? 1 : 0;
         }
@@ -118,7 +122,8 @@ PositionRule detectPositionRule(const Clip& clip) {
     return candidates > 0 && nearZero * 2 > candidates ? PositionRule::Add : PositionRule::Replace;
 }
 
-Result<Clip> readBvhText(std::string_view text, const std::string& fileName, const BvhReadOptions& options) {
+Result<Clip> readBvhText(std::string_view text, const std::string& fileName,
+                         const BvhReadOptions& options) {
     LineReader lines(text);
     return readFrom(lines, fileName, options);
 }
@@ -126,7 +131,8 @@ Result<Clip> readBvhText(std::string_view text, const std::string& fileName, con
 Result<Clip> readBvhFile(const std::string& path, const BvhReadOptions& options) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file)
-        return Error{ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path, 0, 0};
+        return Error{ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path, 0,
+                     0};
     LineReader lines(file);
     Result<Clip> result = readFrom(lines, path, options);
     std::fclose(file);

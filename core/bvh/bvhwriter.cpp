@@ -14,7 +14,9 @@ void appendShortest(std::string& out, double value) {
 
 namespace {
 
-void appendIndent(std::string& out, std::size_t depth) { out.append(depth, '\t'); }
+void appendIndent(std::string& out, std::size_t depth) {
+    out.append(depth, '\t');
+}
 
 void appendVector(std::string& out, const glm::dvec3& v) {
     for (int i = 0; i < 3; ++i) {
@@ -79,7 +81,8 @@ std::string writeBvhText(const Clip& clip) {
     std::string out;
     out.reserve(clip.frames.size() * 12 + clip.nodes.size() * 80 + 64);
     appendHierarchy(out, clip);
-    out += "MOTION\nFrames: " + std::to_string(clip.frameCount) + "\nFrame Time: " + clip.frameTimeText + "\n";
+    out += "MOTION\nFrames: " + std::to_string(clip.frameCount) +
+           "\nFrame Time: " + clip.frameTimeText + "\n";
     const std::size_t channels = clip.channelCount();
     for (std::size_t f = 0; f < clip.frameCount; ++f) {
         const double* row = clip.frame(f);

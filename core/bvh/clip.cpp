@@ -7,7 +7,7 @@ namespace kg::core {
 namespace {
 
 constexpr std::array<std::string_view, 6> kChannelNames = {"Xposition", "Yposition", "Zposition",
-                                                          "Xrotation", "Yrotation", "Zrotation"};
+                                                           "Xrotation", "Yrotation", "Zrotation"};
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {
     if (a.size() != b.size())
@@ -21,7 +21,9 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b) {
     return true;
 }
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 bool sameNode(const ClipNode& a, const ClipNode& b) {
     return a.name == b.name && a.parent == b.parent && a.endSite == b.endSite &&
@@ -31,7 +33,9 @@ bool sameNode(const ClipNode& a, const ClipNode& b) {
 
 } // namespace
 
-std::string_view channelName(Channel channel) { return kChannelNames[static_cast<size_t>(channel)]; }
+std::string_view channelName(Channel channel) {
+    return kChannelNames[static_cast<size_t>(channel)];
+}
 
 std::optional<Channel> channelFromName(std::string_view name) {
     for (size_t i = 0; i < kChannelNames.size(); ++i)
@@ -51,7 +55,9 @@ std::size_t Clip::channelCount() const {
     return count;
 }
 
-std::size_t Clip::jointCount() const { return nodes.size() - endSiteCount(); }
+std::size_t Clip::jointCount() const {
+    return nodes.size() - endSiteCount();
+}
 
 std::size_t Clip::endSiteCount() const {
     std::size_t count = 0;

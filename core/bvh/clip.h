@@ -11,15 +11,26 @@
 
 namespace kg::core {
 
-enum class Channel : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class Channel : std::uint8_t {
+    Xposition,
+    Yposition,
+    Zposition,
+    Xrotation,
+    Yrotation,
+    Zrotation
+};
 
 // The spelling used in BVH files ("Xrotation").
 std::string_view channelName(Channel channel);
 // Case-insensitive lookup of a BVH channel name; nullopt when unknown.
 std::optional<Channel> channelFromName(std::string_view name);
-inline bool isPosition(Channel c) { return c <= Channel::Zposition; }
+inline bool isPosition(Channel c) {
+    return c <= Channel::Zposition;
+}
 // 0 for X, 1 for Y, 2 for Z.
-inline int channelAxis(Channel c) { return static_cast<int>(c) % 3; }
+inline int channelAxis(Channel c) {
+    return static_cast<int>(c) % 3;
+}
 
 // How position channels combine with the OFFSET (conventions.md section 1).
 enum class PositionRule : std::uint8_t { Replace, Add };
@@ -49,7 +60,7 @@ struct Clip {
     std::vector<Warning> warnings; // not part of equality
 
     std::size_t channelCount() const;
-    std::size_t jointCount() const;   // ROOT and JOINT nodes
+    std::size_t jointCount() const; // ROOT and JOINT nodes
     std::size_t endSiteCount() const;
     // The name shown for a node: its own, or "<parent>_End" for an End Site.
     std::string displayName(int node) const;

@@ -28,7 +28,9 @@ LineReader::LineReader(std::FILE* file, std::size_t chunkSize) : m_file(file), m
         m_fileBytesLeft = static_cast<std::size_t>(info.st_size);
 }
 
-std::size_t LineReader::bytesLeftEstimate() const { return m_text.size() + m_fileBytesLeft; }
+std::size_t LineReader::bytesLeftEstimate() const {
+    return m_text.size() + m_fileBytesLeft;
+}
 
 bool LineReader::refill() {
     // Keep the unread tail, then append the next chunk; grow only for lines longer than a chunk.
@@ -54,7 +56,8 @@ bool LineReader::next(std::string_view& line) {
     for (;;) {
         std::size_t end = findLineEnd(m_text);
         // A CR at the very end of the buffer may be the first half of a CRLF: look further.
-        bool needMore = end == std::string_view::npos || (m_text[end] == '\r' && end + 1 == m_text.size());
+        bool needMore =
+            end == std::string_view::npos || (m_text[end] == '\r' && end + 1 == m_text.size());
         if (needMore && !m_eof) {
             refill();
             continue;
@@ -75,7 +78,8 @@ bool LineReader::next(std::string_view& line) {
             return true;
         }
         line = m_text.substr(0, end);
-        std::size_t terminator = (m_text[end] == '\r' && end + 1 < m_text.size() && m_text[end + 1] == '\n') ? 2 : 1;
+        std::size_t terminator =
+            (m_text[end] == '\r' && end + 1 < m_text.size() && m_text[end + 1] == '\n') ? 2 : 1;
         m_text.remove_prefix(end + terminator);
         return true;
     }

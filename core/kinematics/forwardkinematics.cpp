@@ -7,10 +7,13 @@
 namespace kg::core {
 namespace {
 
-Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "forward kinematics: " + why, {}, 0, 0}; }
+Error invalid(const std::string& why) {
+    return Error{ErrorCode::Invalid, "forward kinematics: " + why, {}, 0, 0};
+}
 
 // The node's translation from its parent: OFFSET, with position channels replacing or added.
-[[gnu::always_inline]] inline glm::dvec3 localTranslation(const Skeleton& s, std::size_t node, const double* row) {
+[[gnu::always_inline]] inline glm::dvec3 localTranslation(const Skeleton& s, std::size_t node,
+                                                          const double* row) {
     glm::dvec3 t = s.offsets[node];
     if (!s.hasPosition[node])
         return t;
@@ -26,7 +29,8 @@ Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "forwar
 
 // The three-rotation layouts, each with its axes fixed at compile time (nearly every joint of
 // every file has one of them); other layouts go one axis at a time.
-[[gnu::always_inline]] inline glm::dmat3 localRotation(const Skeleton& s, std::size_t node, const double* row) {
+[[gnu::always_inline]] inline glm::dmat3 localRotation(const Skeleton& s, std::size_t node,
+                                                       const double* row) {
     const std::uint8_t count = s.rotationCount[node];
     const std::array<std::uint8_t, 3>& axis = s.rotationAxis[node];
     if (count == 3) {
@@ -34,12 +38,18 @@ Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "forwar
         for (int k = 0; k < 3; ++k)
             sinCosDegrees(row[s.rotationChannel[node][static_cast<size_t>(k)]], sine[k], cosine[k]);
         switch (axis[0] * 9 + axis[1] * 3 + axis[2]) {
-        case 0 * 9 + 1 * 3 + 2: return threeAxisRotation<0, 1, 2>(sine, cosine);
-        case 0 * 9 + 2 * 3 + 1: return threeAxisRotation<0, 2, 1>(sine, cosine);
-        case 1 * 9 + 0 * 3 + 2: return threeAxisRotation<1, 0, 2>(sine, cosine);
-        case 1 * 9 + 2 * 3 + 0: return threeAxisRotation<1, 2, 0>(sine, cosine);
-        case 2 * 9 + 0 * 3 + 1: return threeAxisRotation<2, 0, 1>(sine, cosine);
-        default: return threeAxisRotation<2, 1, 0>(sine, cosine);
+        case 0 * 9 + 1 * 3 + 2:
+            return threeAxisRotation<0, 1, 2>(sine, cosine);
+        case 0 * 9 + 2 * 3 + 1:
+            return threeAxisRotation<0, 2, 1>(sine, cosine);
+        case 1 * 9 + 0 * 3 + 2:
+            return threeAxisRotation<1, 0, 2>(sine, cosine);
+        case 1 * 9 + 2 * 3 + 0:
+            return threeAxisRotation<1, 2, 0>(sine, cosine);
+        case 2 * 9 + 0 * 3 + 1:
+            return threeAxisRotation<2, 0, 1>(sine, cosine);
+        default:
+            return threeAxisRotation<2, 1, 0>(sine, cosine);
         }
     }
     glm::dmat3 local(1.0);
@@ -79,14 +89,14 @@ Status ForwardKinematicsJob::validate() const {
     if (!skeleton)
         return invalid("no skeleton");
     if (channels.size() != skeleton->channelCount)
-        return invalid("expected " + std::to_string(skeleton->channelCount) + " channel values, got " +
-                       std::to_string(channels.size()));
+        return invalid("expected " + std::to_string(skeleton->channelCount) +
+                       " channel values, got " + std::to_string(channels.size()));
     if (positions.size() != skeleton->size())
-        return invalid("the positions output holds " + std::to_string(positions.size()) + " entries, the skeleton has " +
-                       std::to_string(skeleton->size()) + " nodes");
+        return invalid("the positions output holds " + std::to_string(positions.size()) +
+                       " entries, the skeleton has " + std::to_string(skeleton->size()) + " nodes");
     if (rotations.size() != skeleton->size())
-        return invalid("the rotations output holds " + std::to_string(rotations.size()) + " entries, the skeleton has " +
-                       std::to_string(skeleton->size()) + " nodes");
+        return invalid("the rotations output holds " + std::to_string(rotations.size()) +
+                       " entries, the skeleton has " + std::to_string(skeleton->size()) + " nodes");
     return Done{};
 }
 

@@ -13,10 +13,11 @@ namespace kg::core {
 
 struct ForwardKinematicsJob {
     const Skeleton* skeleton = nullptr;
-    std::span<const double> channels;  // one frame row: skeleton->channelCount values (degrees, file units)
-    std::span<glm::dvec3> positions;   // caller-owned, skeleton->size() entries; world positions
-    std::span<glm::dmat3> rotations;   // caller-owned, skeleton->size() entries; world rotations
-                                       // (any earlier node may be a parent, so all are kept)
+    std::span<const double>
+        channels; // one frame row: skeleton->channelCount values (degrees, file units)
+    std::span<glm::dvec3> positions; // caller-owned, skeleton->size() entries; world positions
+    std::span<glm::dmat3> rotations; // caller-owned, skeleton->size() entries; world rotations
+                                     // (any earlier node may be a parent, so all are kept)
 
     // Names what is wrong with the inputs (ErrorCode::Invalid), or Done.
     Status validate() const;

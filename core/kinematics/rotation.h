@@ -60,15 +60,22 @@ inline void rotateLocal(glm::dmat3& m, std::uint8_t axis, double degrees) {
     double c = 1.0;
     sinCosDegrees(degrees, s, c);
     switch (axis) {
-    case 0: mixColumns<kFirstMixed<0>, kSecondMixed<0>>(m, s, c); break;
-    case 1: mixColumns<kFirstMixed<1>, kSecondMixed<1>>(m, s, c); break;
-    default: mixColumns<kFirstMixed<2>, kSecondMixed<2>>(m, s, c); break;
+    case 0:
+        mixColumns<kFirstMixed<0>, kSecondMixed<0>>(m, s, c);
+        break;
+    case 1:
+        mixColumns<kFirstMixed<1>, kSecondMixed<1>>(m, s, c);
+        break;
+    default:
+        mixColumns<kFirstMixed<2>, kSecondMixed<2>>(m, s, c);
+        break;
     }
 }
 
 // Rx * Ry * Rz style product of three axis rotations with the axes known at compile time, from
 // each angle's sine and cosine: the first factor is written directly, the others mix columns.
-template <int A, int B, int C> inline glm::dmat3 threeAxisRotation(const double (&s)[3], const double (&c)[3]) {
+template <int A, int B, int C>
+inline glm::dmat3 threeAxisRotation(const double (&s)[3], const double (&c)[3]) {
     glm::dmat3 m(1.0);
     constexpr int i = kFirstMixed<A>;
     constexpr int j = kSecondMixed<A>;

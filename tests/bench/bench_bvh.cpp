@@ -24,8 +24,12 @@ void readFile(benchmark::State& state, const std::string& path) {
     state.SetBytesProcessed(state.iterations() * bytes);
 }
 
-void BM_ReadLadder(benchmark::State& state) { readFile(state, bench::ladderPath()); }
-void BM_Read100MB(benchmark::State& state) { readFile(state, bench::largeFilePath(100)); }
+void BM_ReadLadder(benchmark::State& state) {
+    readFile(state, bench::ladderPath());
+}
+void BM_Read100MB(benchmark::State& state) {
+    readFile(state, bench::largeFilePath(100));
+}
 
 void BM_ForwardKinematics(benchmark::State& state) {
     core::Clip clip = core::readBvhFile(bench::ladderPath()).value();
@@ -34,7 +38,8 @@ void BM_ForwardKinematics(benchmark::State& state) {
     std::vector<glm::dmat3> rotations(skeleton.size());
     std::size_t frame = 0;
     for (auto _ : state) {
-        core::ForwardKinematicsJob job{&skeleton, {clip.frame(frame), clip.channelCount()}, positions, rotations};
+        core::ForwardKinematicsJob job{
+            &skeleton, {clip.frame(frame), clip.channelCount()}, positions, rotations};
         benchmark::DoNotOptimize(job.run());
         benchmark::ClobberMemory();
         frame = frame + 1 == clip.frameCount ? 0 : frame + 1;

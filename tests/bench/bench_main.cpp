@@ -20,7 +20,9 @@ std::string ladderPath() {
 }
 
 std::string largeFilePath(int megabytes) {
-    std::string path = (std::filesystem::temp_directory_path() / ("kg-bench-" + std::to_string(megabytes) + "mb.bvh")).string();
+    std::string path = (std::filesystem::temp_directory_path() /
+                        ("kg-bench-" + std::to_string(megabytes) + "mb.bvh"))
+                           .string();
     if (std::filesystem::exists(path))
         return path;
     std::string text = core::readWholeFile(ladderPath()).value();

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     const double framesMb = static_cast<double>(clip->frames.size() * sizeof(double)) / (1 << 20);
     const double peakMb = static_cast<double>(after.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
     const double startMb = static_cast<double>(before.ru_maxrss) / 1024.0;
-    std::printf("frames as doubles: %.1f MiB\npeak RSS: %.1f MiB (%.1f MiB before reading)\nratio peak/frames: %.3f\n",
+    std::printf("frames as doubles: %.1f MiB\npeak RSS: %.1f MiB (%.1f MiB before reading)\nratio "
+                "peak/frames: %.3f\n",
                 framesMb, peakMb, startMb, peakMb / framesMb);
     return 0;
 }

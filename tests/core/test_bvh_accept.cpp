@@ -18,13 +18,15 @@ Clip mustRead(const std::string& text) {
     return std::move(clip).value();
 }
 
-const std::string kTwoJoints = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
-                               "Zrotation Xrotation Yrotation\n JOINT Chest\n {\n  OFFSET 0 5 0\n  CHANNELS 3 "
-                               "Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 3 0\n  }\n }\n}\nMOTION\n"
-                               "Frames: 2\nFrame Time: 0.033333\n0 1 2 3 4 5 6 7 8\n9 10 11 12 13 14 15 16 17\n";
+const std::string kTwoJoints =
+    "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+    "Zrotation Xrotation Yrotation\n JOINT Chest\n {\n  OFFSET 0 5 0\n  CHANNELS 3 "
+    "Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 3 0\n  }\n }\n}\nMOTION\n"
+    "Frames: 2\nFrame Time: 0.033333\n0 1 2 3 4 5 6 7 8\n9 10 11 12 13 14 15 16 17\n";
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    for (std::size_t at = text.find(from); at != std::string::npos;
+         at = text.find(from, at + to.size()))
         text.replace(at, from.size(), to);
     return text;
 }
@@ -48,20 +50,23 @@ TEST_CASE("whitespace, braces and keywords in any layout and case", "[bvh][accep
     std::string loose = replaceAll(kTwoJoints, " ", " \t  ");
     loose = replaceAll(loose, "Frames: \t  2", "Frames:2");
     CHECK(sameContent(reference, mustRead(loose)));
-    std::string sameLineBraces = replaceAll(replaceAll(kTwoJoints, "Hips\n{", "Hips {"), "Chest\n {", "Chest{");
+    std::string sameLineBraces =
+        replaceAll(replaceAll(kTwoJoints, "Hips\n{", "Hips {"), "Chest\n {", "Chest{");
     sameLineBraces = replaceAll(sameLineBraces, "End Site\n  {", "End Site {");
     CHECK(sameContent(reference, mustRead(sameLineBraces)));
-    std::string lower = replaceAll(replaceAll(replaceAll(kTwoJoints, "HIERARCHY", "hierarchy"), "OFFSET", "offset"),
-                                   "MOTION", "Motion");
+    std::string lower =
+        replaceAll(replaceAll(replaceAll(kTwoJoints, "HIERARCHY", "hierarchy"), "OFFSET", "offset"),
+                   "MOTION", "Motion");
     lower = replaceAll(replaceAll(lower, "Frame Time", "FRAME TIME"), "End Site", "end site");
     CHECK(sameContent(reference, mustRead(lower)));
-    CHECK(sameContent(reference, mustRead(replaceAll(kTwoJoints, "End Site", "End Site ChestTip"))));
+    CHECK(
+        sameContent(reference, mustRead(replaceAll(kTwoJoints, "End Site", "End Site ChestTip"))));
     CHECK(sameContent(reference, mustRead(replaceAll(kTwoJoints, "Frames: 2", "Frames:\t2"))));
 }
 
 TEST_CASE("names with colons, dots, dashes and spaces", "[bvh][accept]") {
-    Clip clip = mustRead(replaceAll(replaceAll(kTwoJoints, "ROOT Hips", "ROOT mixamorig:Hips"), "JOINT Chest",
-                                    "JOINT  upper chest.L-2  "));
+    Clip clip = mustRead(replaceAll(replaceAll(kTwoJoints, "ROOT Hips", "ROOT mixamorig:Hips"),
+                                    "JOINT Chest", "JOINT  upper chest.L-2  "));
     CHECK(clip.nodes[0].name == "mixamorig:Hips");
     CHECK(clip.nodes[1].name == "upper chest.L-2");
     CHECK(clip.displayName(2) == "upper chest.L-2_End");
@@ -76,8 +81,10 @@ TEST_CASE("duplicate names are kept and reported", "[bvh][accept]") {
 }
 
 TEST_CASE("channel layouts: any count and order, several roots, no End Site", "[bvh][accept]") {
-    std::string text = "HIERARCHY\nROOT a\n{\n OFFSET 1 2 3\n CHANNELS 2 Yrotation Xposition\n JOINT b\n {\n  OFFSET 0 1 0\n"
-                       "  CHANNELS 0\n }\n}\nROOT c\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 1\nFrame Time: .5\n7 8\n";
+    std::string text = "HIERARCHY\nROOT a\n{\n OFFSET 1 2 3\n CHANNELS 2 Yrotation Xposition\n "
+                       "JOINT b\n {\n  OFFSET 0 1 0\n"
+                       "  CHANNELS 0\n }\n}\nROOT c\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 1\nFrame "
+                       "Time: .5\n7 8\n";
     Clip clip = mustRead(text);
     REQUIRE(clip.nodes.size() == 3);
     CHECK(clip.nodes[2].parent == -1);
@@ -89,11 +96,13 @@ TEST_CASE("channel layouts: any count and order, several roots, no End Site", "[
 }
 
 TEST_CASE("zero frames, a single frame and numbers in every spelling", "[bvh][accept]") {
-    Clip none = mustRead(replaceAll(kTwoJoints.substr(0, kTwoJoints.find("0 1 2")), "Frames: 2", "Frames: 0"));
+    Clip none = mustRead(
+        replaceAll(kTwoJoints.substr(0, kTwoJoints.find("0 1 2")), "Frames: 2", "Frames: 0"));
     CHECK(none.frameCount == 0);
     CHECK(none.frames.empty());
-    std::string numbers = replaceAll(kTwoJoints, "0 1 2 3 4 5 6 7 8", "-0.000000 1e-06 9.27E-16 .5 -.25 +3 "
-                                                                       "0.12345678901234567 1E+2 7");
+    std::string numbers = replaceAll(kTwoJoints, "0 1 2 3 4 5 6 7 8",
+                                     "-0.000000 1e-06 9.27E-16 .5 -.25 +3 "
+                                     "0.12345678901234567 1E+2 7");
     Clip clip = mustRead(numbers);
     CHECK(std::signbit(clip.frames[0]));
     CHECK(clip.frames[1] == 1e-06);
@@ -129,15 +138,17 @@ TEST_CASE("streaming across chunk boundaries, CRLF split included", "[bvh][accep
 }
 
 TEST_CASE("the position rule can be set by the caller", "[bvh][accept]") {
-    std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n JOINT j\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Xposition "
-                       "Yposition Zposition\n }\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0 0.000001 0\n";
+    std::string text =
+        "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n JOINT j\n {\n  OFFSET 0 10 0\n  CHANNELS 3 "
+        "Xposition "
+        "Yposition Zposition\n }\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0 0.000001 0\n";
     Clip detected = mustRead(text);
     CHECK(detected.positionRule == PositionRule::Add);
     REQUIRE(detected.warnings.size() == 1);
     Clip forced = readBvhText(text, "t", {PositionRule::Replace}).value();
     CHECK(forced.positionRule == PositionRule::Replace);
-    CHECK(forced.warnings[0].message ==
-          "position channels on 1 non-root joint read as replacing the OFFSET (replace rule, chosen by the user)");
+    CHECK(forced.warnings[0].message == "position channels on 1 non-root joint read as replacing "
+                                        "the OFFSET (replace rule, chosen by the user)");
     Clip equal = mustRead(replaceAll(text, "0 0.000001 0", "0 10 0"));
     CHECK(equal.positionRule == PositionRule::Replace);
 }

@@ -26,13 +26,20 @@ struct ManifestEntry {
     std::vector<std::string> warnings; // exact messages, in order
 };
 
-const std::string kReplace21 = "position channels on 21 non-root joints read as replacing the OFFSET (replace rule, the default)";
+const std::string kReplace21 = "position channels on 21 non-root joints read as replacing the "
+                               "OFFSET (replace rule, the default)";
 
 const std::vector<ManifestEntry>& manifest() {
     static const std::vector<ManifestEntry> entries = {
         {"cmu31_01_01_hops_zyx.bvh", 31, 7, 96, 2752, ".0083333", {}},
         {"cmu31_01_03_ladder_large.bvh", 31, 7, 96, 4511, ".0083333", {}},
-        {"boxing_toes_frames_mismatch.bvh", 21, 5, 66, 3069, "0.010000", {"1 line after the 3069 declared frames ignored"}},
+        {"boxing_toes_frames_mismatch.bvh",
+         21,
+         5,
+         66,
+         3069,
+         "0.010000",
+         {"1 line after the 3069 declared frames ignored"}},
         {"cmu31_pfnn_hierarchy_crlf_noeol.bvh", 31, 7, 96, 60, "0.0333333", {}},
         {"synthetic_sinusoidal_no_endsite.bvh", 4, 0, 15, 120, "0.016666666666666666", {}},
         {"cmu31_dme_example_mixed_eol.bvh", 31, 7, 96, 278, ".0083333", {}},
@@ -45,14 +52,31 @@ const std::vector<ManifestEntry>& manifest() {
         {"pymo_av8walk_xyz_120fps.bvh", 23, 7, 72, 1064, "0.008333", {}},
         {"video2bvh_cxk_zup_spaces.bvh", 22, 5, 69, 900, "0.03333333333333333", {}},
         {"makehuman_face_poseunits_163j.bvh", 163, 49, 492, 60, "0.041667", {}},
-        {"makehuman_tpose_173j_nonroot_pos.bvh", 173, 49, 144 * 6 + 29 * 3, 1, "0.041667",
-         {"position channels on 143 non-root joints read as deltas added to the OFFSET (add rule, detected: their "
+        {"makehuman_tpose_173j_nonroot_pos.bvh",
+         173,
+         49,
+         144 * 6 + 29 * 3,
+         1,
+         "0.041667",
+         {"position channels on 143 non-root joints read as deltas added to the OFFSET (add rule, "
+          "detected: their "
           "values are near zero where the OFFSET is not)"}},
-        {"secondlife_foot_bottom_mixed_orders_qavimator.bvh", 19, 5, 60, 290, "0.033333",
+        {"secondlife_foot_bottom_mixed_orders_qavimator.bvh",
+         19,
+         5,
+         60,
+         290,
+         "0.033333",
          {"24 lines after the 290 declared frames ignored"}},
         {"secondlife_bento_tower_69j.bvh", 69, 43, 210, 71, "0.041667", {}},
-        {"secondlife_stiffneck_partial.bvh", 8, 1, 30, 2, "0.041667",
-         {"position channels on 1 non-root joint read as replacing the OFFSET (replace rule, the default)"}},
+        {"secondlife_stiffneck_partial.bvh",
+         8,
+         1,
+         30,
+         2,
+         "0.041667",
+         {"position channels on 1 non-root joint read as replacing the OFFSET (replace rule, the "
+          "default)"}},
         {"manipnet_cup1_single_joint_yxz.bvh", 1, 1, 6, 4000, "0.008333334", {}},
     };
     return entries;
@@ -156,22 +180,26 @@ TEST_CASE("position channels follow the rule each file needs", "[bvh][shared][ki
         int hips = clip.nodes[static_cast<size_t>(spine)].parent;
         std::vector<glm::dvec3> p = pose(clip, 100);
         double length = glm::distance(p[static_cast<size_t>(spine)], p[static_cast<size_t>(hips)]);
-        CHECK(length == Approx(glm::length(clip.nodes[static_cast<size_t>(spine)].offset)).epsilon(1e-6));
+        CHECK(length ==
+              Approx(glm::length(clip.nodes[static_cast<size_t>(spine)].offset)).epsilon(1e-6));
         Clip forcedAdd = readBvhFile(bandai, {PositionRule::Add}).value();
         std::vector<glm::dvec3> q = pose(forcedAdd, 100);
         CHECK(glm::distance(q[static_cast<size_t>(spine)], q[static_cast<size_t>(hips)]) ==
               Approx(2 * length).epsilon(1e-3));
     }
     SECTION("MakeHuman: values near zero, add keeps bones from collapsing") {
-        Clip clip = readBvhFile(kg::test::sharedPath("bvh/makehuman_tpose_173j_nonroot_pos.bvh")).value();
+        Clip clip =
+            readBvhFile(kg::test::sharedPath("bvh/makehuman_tpose_173j_nonroot_pos.bvh")).value();
         REQUIRE(clip.positionRule == PositionRule::Add);
-        Clip replaced = readBvhFile(kg::test::sharedPath("bvh/makehuman_tpose_173j_nonroot_pos.bvh"),
-                                    {PositionRule::Replace})
-                            .value();
+        Clip replaced =
+            readBvhFile(kg::test::sharedPath("bvh/makehuman_tpose_173j_nonroot_pos.bvh"),
+                        {PositionRule::Replace})
+                .value();
         std::vector<glm::dvec3> added = pose(clip, 0);
         std::vector<glm::dvec3> collapsed = pose(replaced, 0);
         auto height = [](const std::vector<glm::dvec3>& p) {
-            auto [lo, hi] = std::minmax_element(p.begin(), p.end(), [](auto& a, auto& b) { return a.z < b.z; });
+            auto [lo, hi] =
+                std::minmax_element(p.begin(), p.end(), [](auto& a, auto& b) { return a.z < b.z; });
             return hi->z - lo->z; // MakeHuman is Z-up
         };
         CHECK(height(added) > 10.0);

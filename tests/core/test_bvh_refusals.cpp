@@ -45,7 +45,8 @@ std::vector<Expected> expectations() {
 
 } // namespace
 
-TEST_CASE("every malformed file is refused with its exact message, line and column", "[bvh][refuse]") {
+TEST_CASE("every malformed file is refused with its exact message, line and column",
+          "[bvh][refuse]") {
     std::vector<Expected> all = expectations();
     REQUIRE(all.size() >= 30);
     for (const Expected& e : all) {
@@ -57,8 +58,8 @@ TEST_CASE("every malformed file is refused with its exact message, line and colu
         CHECK(clip.error().line == e.line);
         CHECK(clip.error().column == e.column);
         CHECK(clip.error().file == path);
-        CHECK(clip.error().format() ==
-              path + ":" + std::to_string(e.line) + ":" + std::to_string(e.column) + ": " + e.message);
+        CHECK(clip.error().format() == path + ":" + std::to_string(e.line) + ":" +
+                                           std::to_string(e.column) + ": " + e.message);
         // The in-memory reader refuses the same way.
         Result<Clip> again = readBvhText(readWholeFile(path).value(), e.file);
         REQUIRE_FALSE(again.ok());

@@ -9,7 +9,9 @@
 using kg::test::runCli;
 
 namespace {
-std::string shellQuoted(const std::string& path) { return "'" + path + "'"; }
+std::string shellQuoted(const std::string& path) {
+    return "'" + path + "'";
+}
 } // namespace
 
 TEST_CASE("every subcommand answers --help with exit 0", "[cli]") {
@@ -38,7 +40,8 @@ TEST_CASE("bad input exits 2 with file:line:col: error:", "[cli]") {
     for (const std::string command : {"info ", "positions ", "convert -o /tmp/kg-never.bvh "}) {
         kg::test::CliRun run = runCli(command + shellQuoted(path));
         CHECK(run.exitCode == 2);
-        CHECK(run.err == path + ":20:10: error: numbers run together in '3.0-7.5': a blank is missing before column 10\n");
+        CHECK(run.err == path + ":20:10: error: numbers run together in '3.0-7.5': a blank is "
+                                "missing before column 10\n");
         CHECK(run.out.empty());
     }
     CHECK(runCli("info /nonexistent.bvh").exitCode == 2);
@@ -50,9 +53,10 @@ TEST_CASE("info prints counts as text and JSON", "[cli][shared]") {
         return;
     kg::test::CliRun text = runCli("info " + shellQuoted(path));
     CHECK(text.exitCode == 0);
-    CHECK(text.out.find("joints: 21\nend sites: 5\nchannels: 66\nframes: 3069\nframe time: 0.010000 s (100 fps)\n") !=
+    CHECK(text.out.find("joints: 21\nend sites: 5\nchannels: 66\nframes: 3069\nframe time: "
+                        "0.010000 s (100 fps)\n") != std::string::npos);
+    CHECK(text.out.find("warning: line 3199: 1 line after the 3069 declared frames ignored") !=
           std::string::npos);
-    CHECK(text.out.find("warning: line 3199: 1 line after the 3069 declared frames ignored") != std::string::npos);
     kg::test::CliRun json = runCli("info --json " + shellQuoted(path));
     REQUIRE(json.exitCode == 0);
     nlohmann::json info = nlohmann::json::parse(json.out);
@@ -88,12 +92,14 @@ TEST_CASE("positions prints one row per node per printed frame", "[cli][shared]"
 }
 
 TEST_CASE("convert writes a file that reads back the same", "[cli][shared]") {
-    std::string path = kg::test::sharedPath("bvh/secondlife_foot_bottom_mixed_orders_qavimator.bvh");
+    std::string path =
+        kg::test::sharedPath("bvh/secondlife_foot_bottom_mixed_orders_qavimator.bvh");
     if (path.empty())
         return;
     std::string out = kg::test::tempPath(".bvh");
     kg::test::CliRun run = runCli("convert " + shellQuoted(path) + " -o " + shellQuoted(out));
     REQUIRE(run.exitCode == 0);
-    CHECK(kg::core::sameContent(kg::core::readBvhFile(path).value(), kg::core::readBvhFile(out).value()));
+    CHECK(kg::core::sameContent(kg::core::readBvhFile(path).value(),
+                                kg::core::readBvhFile(out).value()));
     std::filesystem::remove(out);
 }

@@ -18,15 +18,16 @@ struct Pose {
 Pose solve(const Clip& clip, std::size_t frame = 0) {
     Skeleton skeleton = compileSkeleton(clip).value();
     Pose pose{std::vector<glm::dvec3>(skeleton.size()), std::vector<glm::dmat3>(skeleton.size())};
-    ForwardKinematicsJob job{&skeleton, {clip.frame(frame), clip.channelCount()}, pose.positions, pose.rotations};
+    ForwardKinematicsJob job{
+        &skeleton, {clip.frame(frame), clip.channelCount()}, pose.positions, pose.rotations};
     Status status = job.run();
     REQUIRE(status.ok());
     return pose;
 }
 
 void checkNear(const glm::dvec3& got, const glm::dvec3& want) {
-    INFO("got (" << got.x << ", " << got.y << ", " << got.z << ") want (" << want.x << ", " << want.y << ", "
-                 << want.z << ")");
+    INFO("got (" << got.x << ", " << got.y << ", " << got.z << ") want (" << want.x << ", "
+                 << want.y << ", " << want.z << ")");
     CHECK(std::abs(got.x - want.x) < 1e-12);
     CHECK(std::abs(got.y - want.y) < 1e-12);
     CHECK(std::abs(got.z - want.z) < 1e-12);
@@ -36,9 +37,12 @@ Clip rootAndChild(const std::string& order) {
     std::string rotations;
     for (char axis : order)
         rotations += std::string(" ") + axis + "rotation";
-    std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition" + rotations +
-                       "\n JOINT c\n {\n  OFFSET 1 2 3\n  CHANNELS 0\n  End Site\n  {\n   OFFSET 0 0 1\n  }\n }\n}\n"
-                       "MOTION\nFrames: 1\nFrame Time: 0.1\n10 20 30 90 90 90\n";
+    std::string text =
+        "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition" +
+        rotations +
+        "\n JOINT c\n {\n  OFFSET 1 2 3\n  CHANNELS 0\n  End Site\n  {\n   OFFSET 0 0 1\n  }\n "
+        "}\n}\n"
+        "MOTION\nFrames: 1\nFrame Time: 0.1\n10 20 30 90 90 90\n";
     return readBvhText(text, "order.bvh").value();
 }
 
@@ -61,23 +65,28 @@ TEST_CASE("all six rotation orders compose in the file's order", "[kinematics]")
     }
     // The End Site of XYZ: R*(0,0,1) = Rx(Ry(Rz(0,0,1))) = Rx(1,0,0) = (1,0,0).
     Pose xyz = solve(rootAndChild("XYZ"));
-    checkNear(xyz.positions[2], glm::dvec3(10, 20, 30) + glm::dvec3(3, -2, 1) + glm::dvec3(1, 0, 0));
+    checkNear(xyz.positions[2],
+              glm::dvec3(10, 20, 30) + glm::dvec3(3, -2, 1) + glm::dvec3(1, 0, 0));
 }
 
 TEST_CASE("a single rotation turns the child by the given degrees", "[kinematics]") {
-    std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n End Site\n {\n  OFFSET 2 0 0\n }\n}\n"
+    std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n End Site\n "
+                       "{\n  OFFSET 2 0 0\n }\n}\n"
                        "MOTION\nFrames: 2\nFrame Time: 0.1\n30\n-120\n";
     Clip clip = readBvhText(text, "t").value();
     checkNear(solve(clip, 0).positions[1], {2 * std::cos(M_PI / 6), 2 * std::sin(M_PI / 6), 0});
-    checkNear(solve(clip, 1).positions[1], {2 * std::cos(-2 * M_PI / 3), 2 * std::sin(-2 * M_PI / 3), 0});
+    checkNear(solve(clip, 1).positions[1],
+              {2 * std::cos(-2 * M_PI / 3), 2 * std::sin(-2 * M_PI / 3), 0});
 }
 
 TEST_CASE("position channels on a non-root joint, under both rules", "[kinematics]") {
     // Root turned 90 degrees about Y: Ry90 (x,y,z)->(z,y,-x). The joint's channels give (0.5,2,0)
     // and it turns 90 about Z; its End Site offset (0,1,0) becomes Ry90(Rz90(0,1,0)) = (0,0,1).
-    std::string text = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 1 Yrotation\n JOINT j\n {\n  OFFSET 1 0 0\n"
-                       "  CHANNELS 4 Xposition Yposition Zposition Zrotation\n  End Site\n  {\n   OFFSET 0 1 0\n  }\n"
-                       " }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n90 0.5 2 0 90\n";
+    std::string text =
+        "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 1 Yrotation\n JOINT j\n {\n  OFFSET 1 0 0\n"
+        "  CHANNELS 4 Xposition Yposition Zposition Zrotation\n  End Site\n  {\n   OFFSET 0 1 0\n  "
+        "}\n"
+        " }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n90 0.5 2 0 90\n";
     SECTION("replace: the channels are the translation") {
         Clip clip = readBvhText(text, "t", {PositionRule::Replace}).value();
         Pose pose = solve(clip);
@@ -91,8 +100,9 @@ TEST_CASE("position channels on a non-root joint, under both rules", "[kinematic
         checkNear(pose.positions[2], {0, 2, -0.5});
     }
     SECTION("replace with one position channel keeps the other OFFSET components") {
-        std::string partial = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n JOINT j\n {\n  OFFSET 1 5 7\n  CHANNELS 1 "
-                              "Yposition\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n2\n";
+        std::string partial =
+            "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n JOINT j\n {\n  OFFSET 1 5 7\n  CHANNELS 1 "
+            "Yposition\n }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n2\n";
         Clip clip = readBvhText(partial, "t", {PositionRule::Replace}).value();
         checkNear(solve(clip).positions[1], {1, 2, 7});
         Clip added = readBvhText(partial, "t", {PositionRule::Add}).value();
@@ -111,7 +121,8 @@ TEST_CASE("the job names every kind of invalid input", "[kinematics]") {
     CHECK(noSkeleton.run().error().message == "forward kinematics: no skeleton");
 
     ForwardKinematicsJob shortRow{&skeleton, {row.data(), 5}, positions, rotations};
-    CHECK(shortRow.validate().error().message == "forward kinematics: expected 6 channel values, got 5");
+    CHECK(shortRow.validate().error().message ==
+          "forward kinematics: expected 6 channel values, got 5");
 
     std::vector<glm::dvec3> fewPositions(2);
     ForwardKinematicsJob smallOut{&skeleton, row, fewPositions, rotations};

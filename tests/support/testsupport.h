@@ -9,9 +9,13 @@
 
 namespace kg::test {
 
-inline std::string dataPath(const std::string& relative) { return std::string(KG_TEST_DATA_DIR) + "/" + relative; }
+inline std::string dataPath(const std::string& relative) {
+    return std::string(KG_TEST_DATA_DIR) + "/" + relative;
+}
 
-inline bool sharedAvailable() { return std::filesystem::exists(std::string(KG_SHARED_DIR) + "/bvh/MANIFEST.md"); }
+inline bool sharedAvailable() {
+    return std::filesystem::exists(std::string(KG_SHARED_DIR) + "/bvh/MANIFEST.md");
+}
 
 inline bool underCi() {
     const char* ci = std::getenv("CI");
@@ -69,7 +73,8 @@ inline std::string slurp(const std::string& path) {
 inline CliRun runCli(const std::string& arguments) {
     std::string out = tempPath(".out");
     std::string err = tempPath(".err");
-    std::string command = std::string("'") + KG_CLI_PATH + "' " + arguments + " >'" + out + "' 2>'" + err + "'";
+    std::string command =
+        std::string("'") + KG_CLI_PATH + "' " + arguments + " >'" + out + "' 2>'" + err + "'";
     int status = std::system(command.c_str());
     CliRun run;
     run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
