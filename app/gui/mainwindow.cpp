@@ -1,0 +1,157 @@
+#include "mainwindow.h"
+
+#include "widgets/glsupport.h"
+#include "widgets/skeletonpreview.h"
+#include "widgets/transportbar.h"
+
+#include <QAction>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace kg::app {
+
+namespace {
+const QString kSampleResource = QStringLiteral(":/sample/kinetograph_sample.bvh");
+}
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_transport(new widgets::TransportBar(this)) {
+    setWindowTitle(tr("Kinetograph"));
+    auto* central = new QWidget(this);
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    if (widgets::openGlAvailable()) {
+        m_preview = new widgets::SkeletonPreview(central);
+        layout->addWidget(m_preview, 1);
+    } else {
+        auto* placeholder = new QLabel(tr("The skeleton preview needs OpenGL, which this platform does not offer."),
+                                       central);
+        placeholder->setObjectName(QStringLiteral("previewPlaceholder"));
+        placeholder->setAlignment(Qt::AlignCenter);
+        placeholder->setMinimumSize(320, 240);
+        layout->addWidget(placeholder, 1);
+    }
+    layout->addWidget(m_transport);
+    setCentralWidget(central);
+    m_status = new QLabel(this);
+    statusBar()->addWidget(m_status, 1);
+    createMenus();
+    connect(&m_document, &widgets::MotionDocument::clipChanged, this, &MainWindow::showClip);
+    connect(m_transport, &widgets::TransportBar::frameChanged, this, &MainWindow::showFrame);
+    resize(1100, 720);
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open BVH..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open BVH"), QString(),
+                                                          tr("BVH motion (*.bvh);;All files (*)"));
+        if (!path.isEmpty())
+            openBvh(path);
+    });
+    open->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open &Sample Motion"), this, &MainWindow::openSample);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* play = view->addAction(tr("&Play / Pause"), m_transport, &widgets::TransportBar::togglePlay);
+    play->setShortcut(Qt::Key_Space);
+    QAction* next = view->addAction(tr("&Next Frame"), this, [this] { m_transport->setFrame(m_transport->frame() + 1); });
+    next->setShortcut(Qt::Key_Right);
+    QAction* previous =
+        view->addAction(tr("P&revious Frame"), this, [this] { m_transport->setFrame(m_transport->frame() - 1); });
+    previous->setShortcut(Qt::Key_Left);
+    view->addSeparator();
+    m_zUpAction = view->addAction(tr("File's Up Axis Is &Z"));
+    m_zUpAction->setCheckable(true);
+    m_zUpAction->setToolTip(tr("Stand up a file whose up axis is Z"));
+    connect(m_zUpAction, &QAction::toggled, this, &MainWindow::showClip);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Kinetograph"), this, [this] {
+        QMessageBox::about(this, tr("About Kinetograph"),
+                           tr("<b>Kinetograph</b><p>Editing motion capture through Labanotation.</p>"));
+    });
+}
+
+bool MainWindow::openBvh(const QString& path) {
+    core::Status opened = m_document.openBvh(path);
+    if (!opened)
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), QString::fromStdString(opened.error().format()));
+    return opened.ok();
+}
+
+bool MainWindow::openSample() {
+    QFile sample(kSampleResource);
+    if (!sample.open(QIODevice::ReadOnly)) {
+        showError(tr("Cannot open the sample"), tr("The bundled sample motion is missing from this build."));
+        return false;
+    }
+    core::Status opened = m_document.openBvhText(sample.readAll(), QStringLiteral("kinetograph_sample.bvh"));
+    if (!opened)
+        showError(tr("Cannot open the sample"), QString::fromStdString(opened.error().format()));
+    return opened.ok();
+}
+
+void MainWindow::showError(const QString& title, const QString& text) {
+    delete m_errorDialog;
+    m_errorDialog = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
+    m_errorDialog->setObjectName(QStringLiteral("errorDialog"));
+    m_errorDialog->open(); // window-modal, does not block: the open clip stays as it was
+}
+
+float MainWindow::groundHeight() {
+    // The lowest point the figure reaches (every tenth frame), in the view's up axis.
+    float ground = 0.0f;
+    bool first = true;
+    const bool zUp = m_zUpAction->isChecked();
+    for (int f = 0; f < m_document.frameCount(); f += 10)
+        for (const glm::dvec3& p : m_document.positionsAt(f)) {
+            const auto up = static_cast<float>(zUp ? p.z : p.y);
+            ground = first ? up : std::min(ground, up);
+            first = false;
+        }
+    return ground;
+}
+
+void MainWindow::showClip() {
+    if (!m_document.hasClip())
+        return;
+    const core::Clip& clip = m_document.clip();
+    setWindowTitle(tr("%1 - Kinetograph").arg(QFileInfo(m_document.path()).fileName()));
+    m_status->setText(tr("%1 joints, %2 frames at %3 fps, position rule: %4%5")
+                          .arg(clip.jointCount())
+                          .arg(clip.frameCount)
+                          .arg(1.0 / clip.frameTime, 0, 'f', 2)
+                          .arg(QString::fromUtf8(core::positionRuleName(clip.positionRule).data()))
+                          .arg(clip.warnings.empty() ? QString() : tr(", %n warning(s)", "", static_cast<int>(clip.warnings.size()))));
+    QStringList warnings;
+    for (const core::Warning& w : clip.warnings)
+        warnings << QString::fromStdString(w.message);
+    m_status->setToolTip(warnings.join(QLatin1Char('\n')));
+    if (m_preview) {
+        m_preview->setHierarchy(m_document.skeleton().parents, m_zUpAction->isChecked());
+        m_preview->setPose(m_document.positionsAt(0));
+        m_preview->frameFigure(groundHeight());
+    }
+    m_transport->setClip(m_document.frameCount(), m_document.frameTime());
+    showFrame(m_transport->frame());
+}
+
+void MainWindow::showFrame(int frame) {
+    if (m_preview && m_document.hasClip())
+        m_preview->setPose(m_document.positionsAt(frame));
+}
+
+} // namespace kg::app

@@ -1,0 +1,83 @@
+// The first window: the sample opens and plays, the preview changes over time, a bad file
+// leaves the open clip alone, and without OpenGL a placeholder stands in.
+
+#include "glskip.h"
+#include "mainwindow.h"
+#include "widgets/skeletonpreview.h"
+#include "widgets/transportbar.h"
+
+#include <QLabel>
+#include <QMessageBox>
+#include <QSlider>
+#include <QTest>
+#include <QToolButton>
+
+using kg::app::MainWindow;
+
+TEST_CASE("the sample opens, plays, and the preview shows different poses over time", "[gui][gl]") {
+    KG_REQUIRE_OPENGL();
+    MainWindow window;
+    window.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    REQUIRE(window.openSample());
+    CHECK(window.document().clip().jointCount() == 31);
+    CHECK(window.document().frameCount() == 1200);
+    REQUIRE(window.preview() != nullptr);
+
+    QImage first = window.preview()->grabFramebuffer();
+    auto* play = window.findChild<QToolButton*>(QStringLiteral("playButton"));
+    REQUIRE(play);
+    QTest::mouseClick(play, Qt::LeftButton);
+    CHECK(window.transport()->isPlaying());
+    QTest::qWait(700); // the clip plays at 120 fps: about 84 frames later
+    window.transport()->pause();
+    const int reached = window.transport()->frame();
+    CHECK(reached > 30);
+    CHECK(reached < 200);
+    QImage later = window.preview()->grabFramebuffer();
+    REQUIRE(first.size() == later.size());
+    CHECK(first != later);
+    auto* counter = window.findChild<QLabel*>(QStringLiteral("frameCounter"));
+    CHECK(counter->text().startsWith(QStringLiteral("frame %1 / 1200").arg(reached)));
+    // The slider follows the transport and moves it back.
+    auto* slider = window.findChild<QSlider*>(QStringLiteral("frameSlider"));
+    CHECK(slider->value() == reached);
+    slider->setValue(0);
+    CHECK(window.transport()->frame() == 0);
+    CHECK(window.preview()->grabFramebuffer() == first);
+}
+
+TEST_CASE("opening a bad file shows an error and keeps the open clip", "[gui]") {
+    MainWindow window;
+    REQUIRE(window.openSample());
+    const std::size_t frames = window.document().clip().frameCount;
+    const QString bad = QString::fromStdString(kg::test::dataPath("bvh/bad/frame_glued_numbers.bvh"));
+    CHECK_FALSE(window.openBvh(bad));
+    REQUIRE(window.lastErrorDialog() != nullptr);
+    CHECK(window.lastErrorDialog()->isVisible());
+    CHECK(window.lastErrorDialog()->text() ==
+          bad + QStringLiteral(":20:10: numbers run together in '3.0-7.5': a blank is missing before column 10"));
+    CHECK(window.document().clip().frameCount == frames);
+    CHECK(window.document().path() == QStringLiteral("kinetograph_sample.bvh"));
+}
+
+TEST_CASE("a real file from the shared folder opens", "[gui][shared]") {
+    std::string path = kg::test::sharedPath("bvh/cmu31_01_01_hops_zyx.bvh");
+    if (path.empty())
+        return;
+    MainWindow window;
+    REQUIRE(window.openBvh(QString::fromStdString(path)));
+    CHECK(window.transport()->frameCount() == 2752);
+    CHECK(window.windowTitle() == QStringLiteral("cmu31_01_01_hops_zyx.bvh - Kinetograph"));
+}
+
+TEST_CASE("without OpenGL the window shows a placeholder", "[offscreen]") {
+    REQUIRE(kg::widgets::openGlAvailable() == false);
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openSample());
+    CHECK(window.preview() == nullptr);
+    CHECK(window.findChild<QLabel*>(QStringLiteral("previewPlaceholder")) != nullptr);
+    window.transport()->setFrame(600);
+    CHECK(window.transport()->frame() == 600);
+}

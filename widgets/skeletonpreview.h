@@ -1,0 +1,67 @@
+#pragma once
+// The OpenGL skeleton preview: bones as lines, joints as points, a ground grid; orbit (left
+// drag), pan (right or middle drag, or Shift+left) and zoom (wheel) with the mouse.
+// Create it only where openGlAvailable() is true.
+
+#include "widgets/previewcamera.h"
+
+#include <QOpenGLBuffer>
+#include <QOpenGLFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLWidget>
+
+#include <glm/vec3.hpp>
+#include <vector>
+
+namespace kg::widgets {
+
+class SkeletonPreview : public QOpenGLWidget, protected QOpenGLFunctions {
+    Q_OBJECT
+public:
+    explicit SkeletonPreview(QWidget* parent = nullptr);
+    ~SkeletonPreview() override;
+
+    // The bones to draw: parents[i] is node i's parent (-1 for roots). zUp: the file's up axis is
+    // Z, so the view turns it to stand upright.
+    void setHierarchy(std::vector<int> parents, bool zUp);
+    // World positions of every node (the clip's units), in the order of setHierarchy.
+    void setPose(const std::vector<glm::dvec3>& positions);
+    // A second pose drawn faintly behind the first (the source motion); empty hides it.
+    void setGhostPose(const std::vector<glm::dvec3>& positions);
+    // Nodes drawn larger and in the highlight colour (the joints of a mapping row).
+    void setHighlighted(std::vector<int> nodes);
+    // Points the camera at the current pose and puts the ground grid at `groundHeight` (view Y).
+    void frameFigure(float groundHeight);
+    PreviewCamera& camera() { return m_camera; }
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+private:
+    void drawLines(const std::vector<glm::vec3>& vertices, const QColor& color, float width);
+    void drawPoints(const std::vector<glm::vec3>& vertices, const QColor& color, float size);
+    std::vector<glm::vec3> toView(const std::vector<glm::dvec3>& positions) const;
+    std::vector<glm::vec3> boneVertices(const std::vector<glm::vec3>& joints) const;
+    void rebuildGrid();
+
+    QOpenGLShaderProgram m_program;
+    QOpenGLBuffer m_buffer{QOpenGLBuffer::VertexBuffer};
+    bool m_ready = false;
+    PreviewCamera m_camera;
+    std::vector<int> m_parents;
+    bool m_zUp = false;
+    std::vector<glm::vec3> m_joints; // view space (Y up)
+    std::vector<glm::vec3> m_ghost;
+    std::vector<int> m_highlighted;
+    std::vector<glm::vec3> m_grid;
+    float m_ground = 0.0f;
+    float m_figureSize = 2.0f;
+    QPoint m_lastMouse;
+};
+
+} // namespace kg::widgets

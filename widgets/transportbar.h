@@ -1,0 +1,51 @@
+#pragma once
+// Play/pause, a frame slider and a frame counter. Playback runs in real time at the clip's own
+// rate (its Frame Time) and loops; frameChanged() reports every new frame.
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <QWidget>
+
+class QLabel;
+class QSlider;
+class QToolButton;
+
+namespace kg::widgets {
+
+class TransportBar : public QWidget {
+    Q_OBJECT
+public:
+    explicit TransportBar(QWidget* parent = nullptr);
+
+    // A clip of `frames` frames, `frameTime` seconds each; stops playback and goes to frame 0.
+    void setClip(int frames, double frameTime);
+    int frame() const { return m_frame; }
+    int frameCount() const { return m_frames; }
+    bool isPlaying() const { return m_timer.isActive(); }
+
+public slots:
+    void setFrame(int frame);
+    void play();
+    void pause();
+    void togglePlay();
+
+signals:
+    void frameChanged(int frame);
+    void playingChanged(bool playing);
+
+private:
+    void advance();
+    void updateLabel();
+
+    QToolButton* m_playButton;
+    QSlider* m_slider;
+    QLabel* m_counter;
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    int m_frames = 0;
+    double m_frameTime = 1.0 / 30.0;
+    int m_frame = 0;
+    int m_startFrame = 0;
+};
+
+} // namespace kg::widgets
