@@ -14,9 +14,10 @@ core::Status MotionDocument::openBvh(const QString& path) {
 }
 
 core::Status MotionDocument::openBvhText(const QByteArray& text, const QString& name) {
-    return adopt(core::readBvhText(std::string_view(text.constData(), static_cast<size_t>(text.size())),
-                                   name.toStdString()),
-                 name);
+    return adopt(
+        core::readBvhText(std::string_view(text.constData(), static_cast<size_t>(text.size())),
+                          name.toStdString()),
+        name);
 }
 
 core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString& path) {
@@ -45,7 +46,8 @@ const std::vector<glm::dvec3>& MotionDocument::positionsAt(int frame) {
         return m_positions;
     }
     const auto f = static_cast<std::size_t>(std::clamp(frame, 0, frameCount() - 1));
-    core::ForwardKinematicsJob job{&m_skeleton, {m_clip.frame(f), m_clip.channelCount()}, m_positions, m_rotations};
+    core::ForwardKinematicsJob job{
+        &m_skeleton, {m_clip.frame(f), m_clip.channelCount()}, m_positions, m_rotations};
     (void)job.run(); // the sizes are ours and always right
     return m_positions;
 }

@@ -26,16 +26,21 @@ void PreviewCamera::pan(float dxPixels, float dyPixels, float viewHeightPixels) 
     m_target += (-dxPixels * right + dyPixels * up) * unitsPerPixel;
 }
 
-void PreviewCamera::zoom(float steps) { m_distance = std::clamp(m_distance * std::pow(0.9f, steps), 1e-3f, 1e7f); }
+void PreviewCamera::zoom(float steps) {
+    m_distance = std::clamp(m_distance * std::pow(0.9f, steps), 1e-3f, 1e7f);
+}
 
 glm::vec3 PreviewCamera::eye() const {
     const float yaw = glm::radians(m_yaw);
     const float pitch = glm::radians(m_pitch);
-    const glm::vec3 direction(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    const glm::vec3 direction(std::cos(pitch) * std::sin(yaw), std::sin(pitch),
+                              std::cos(pitch) * std::cos(yaw));
     return m_target + direction * m_distance;
 }
 
-glm::mat4 PreviewCamera::view() const { return glm::lookAt(eye(), m_target, glm::vec3(0.0f, 1.0f, 0.0f)); }
+glm::mat4 PreviewCamera::view() const {
+    return glm::lookAt(eye(), m_target, glm::vec3(0.0f, 1.0f, 0.0f));
+}
 
 glm::mat4 PreviewCamera::projection(float aspect) const {
     return glm::perspective(glm::radians(m_fovDegrees), std::max(aspect, 1e-3f), m_distance * 0.01f,

@@ -37,7 +37,8 @@ const QColor kGhostColor(140, 150, 170, 90);
 
 SkeletonPreview::SkeletonPreview(QWidget* parent) : QOpenGLWidget(parent) {
     setMinimumSize(320, 240);
-    setToolTip(tr("Drag to orbit, right-drag or Shift+drag to pan, wheel to zoom, double-click to frame"));
+    setToolTip(
+        tr("Drag to orbit, right-drag or Shift+drag to pan, wheel to zoom, double-click to frame"));
 }
 
 SkeletonPreview::~SkeletonPreview() {
@@ -127,12 +128,14 @@ void SkeletonPreview::initializeGL() {
     initializeOpenGLFunctions();
     m_ready = m_program.addShaderFromSourceCode(QOpenGLShader::Vertex, kVertexShader) &&
               m_program.addShaderFromSourceCode(QOpenGLShader::Fragment, kFragmentShader) &&
-              (m_program.bindAttributeLocation("position", 0), m_program.link()) && m_buffer.create();
+              (m_program.bindAttributeLocation("position", 0), m_program.link()) &&
+              m_buffer.create();
     if (!m_ready)
         qWarning("skeleton preview: %s", qPrintable(m_program.log()));
 }
 
-void SkeletonPreview::drawLines(const std::vector<glm::vec3>& vertices, const QColor& color, float width) {
+void SkeletonPreview::drawLines(const std::vector<glm::vec3>& vertices, const QColor& color,
+                                float width) {
     if (vertices.empty())
         return;
     m_buffer.bind();
@@ -144,7 +147,8 @@ void SkeletonPreview::drawLines(const std::vector<glm::vec3>& vertices, const QC
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size()));
 }
 
-void SkeletonPreview::drawPoints(const std::vector<glm::vec3>& vertices, const QColor& color, float size) {
+void SkeletonPreview::drawPoints(const std::vector<glm::vec3>& vertices, const QColor& color,
+                                 float size) {
     if (vertices.empty())
         return;
     m_buffer.bind();
@@ -184,16 +188,20 @@ void SkeletonPreview::paintGL() {
     m_program.release();
 }
 
-void SkeletonPreview::mousePressEvent(QMouseEvent* event) { m_lastMouse = event->position().toPoint(); }
+void SkeletonPreview::mousePressEvent(QMouseEvent* event) {
+    m_lastMouse = event->position().toPoint();
+}
 
 void SkeletonPreview::mouseMoveEvent(QMouseEvent* event) {
     const QPoint now = event->position().toPoint();
     const QPoint delta = now - m_lastMouse;
     m_lastMouse = now;
-    const bool panning = (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
-                         ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+    const bool panning =
+        (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
+        ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
     if (panning)
-        m_camera.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), static_cast<float>(height()));
+        m_camera.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()),
+                     static_cast<float>(height()));
     else if (event->buttons() & Qt::LeftButton)
         m_camera.orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
     else
@@ -206,6 +214,8 @@ void SkeletonPreview::wheelEvent(QWheelEvent* event) {
     update();
 }
 
-void SkeletonPreview::mouseDoubleClickEvent(QMouseEvent*) { frameFigure(m_ground); }
+void SkeletonPreview::mouseDoubleClickEvent(QMouseEvent*) {
+    frameFigure(m_ground);
+}
 
 } // namespace kg::widgets

@@ -12,8 +12,8 @@
 namespace kg::widgets {
 
 TransportBar::TransportBar(QWidget* parent)
-    : QWidget(parent), m_playButton(new QToolButton(this)), m_slider(new QSlider(Qt::Horizontal, this)),
-      m_counter(new QLabel(this)) {
+    : QWidget(parent), m_playButton(new QToolButton(this)),
+      m_slider(new QSlider(Qt::Horizontal, this)), m_counter(new QLabel(this)) {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 2, 6, 2);
     m_playButton->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
@@ -21,7 +21,8 @@ TransportBar::TransportBar(QWidget* parent)
     m_playButton->setObjectName(QStringLiteral("playButton"));
     m_slider->setObjectName(QStringLiteral("frameSlider"));
     m_counter->setObjectName(QStringLiteral("frameCounter"));
-    m_counter->setMinimumWidth(m_counter->fontMetrics().horizontalAdvance(QStringLiteral("frame 00000 / 00000  000.00 s")));
+    m_counter->setMinimumWidth(m_counter->fontMetrics().horizontalAdvance(
+        QStringLiteral("frame 00000 / 00000  000.00 s")));
     layout->addWidget(m_playButton);
     layout->addWidget(m_slider, 1);
     layout->addWidget(m_counter);
@@ -60,7 +61,8 @@ void TransportBar::play() {
     m_startFrame = m_frame;
     m_clock.start();
     // Redraw at the display's pace or the clip's, whichever is slower.
-    m_timer.start(std::max(1, static_cast<int>(std::lround(std::max(m_frameTime, 1.0 / 60.0) * 1000.0))));
+    m_timer.start(
+        std::max(1, static_cast<int>(std::lround(std::max(m_frameTime, 1.0 / 60.0) * 1000.0))));
     m_playButton->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
     emit playingChanged(true);
 }
@@ -73,7 +75,9 @@ void TransportBar::pause() {
     emit playingChanged(false);
 }
 
-void TransportBar::togglePlay() { isPlaying() ? pause() : play(); }
+void TransportBar::togglePlay() {
+    isPlaying() ? pause() : play();
+}
 
 void TransportBar::advance() {
     const double elapsed = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
@@ -82,10 +86,11 @@ void TransportBar::advance() {
 }
 
 void TransportBar::updateLabel() {
-    m_counter->setText(tr("frame %1 / %2  %3 s")
-                           .arg(m_frame)
-                           .arg(m_frames)
-                           .arg(static_cast<double>(std::max(m_frame, 0)) * m_frameTime, 0, 'f', 2));
+    m_counter->setText(
+        tr("frame %1 / %2  %3 s")
+            .arg(m_frame)
+            .arg(m_frames)
+            .arg(static_cast<double>(std::max(m_frame, 0)) * m_frameTime, 0, 'f', 2));
 }
 
 } // namespace kg::widgets

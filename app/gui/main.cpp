@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Editing motion capture through Labanotation"));
     parser.addHelpOption();
-    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("A BVH file to open (default: the sample)"));
+    parser.addPositionalArgument(QStringLiteral("file"),
+                                 QStringLiteral("A BVH file to open (default: the sample)"));
     parser.process(app);
 
     kg::app::MainWindow window;

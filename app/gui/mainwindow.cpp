@@ -23,7 +23,8 @@ namespace {
 const QString kSampleResource = QStringLiteral(":/sample/kinetograph_sample.bvh");
 }
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_transport(new widgets::TransportBar(this)) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_transport(new widgets::TransportBar(this)) {
     setWindowTitle(tr("Kinetograph"));
     auto* central = new QWidget(this);
     auto* layout = new QVBoxLayout(central);
@@ -33,8 +34,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_transport(new w
         m_preview = new widgets::SkeletonPreview(central);
         layout->addWidget(m_preview, 1);
     } else {
-        auto* placeholder = new QLabel(tr("The skeleton preview needs OpenGL, which this platform does not offer."),
-                                       central);
+        auto* placeholder = new QLabel(
+            tr("The skeleton preview needs OpenGL, which this platform does not offer."), central);
         placeholder->setObjectName(QStringLiteral("previewPlaceholder"));
         placeholder->setAlignment(Qt::AlignCenter);
         placeholder->setMinimumSize(320, 240);
@@ -65,12 +66,14 @@ void MainWindow::createMenus() {
     quit->setShortcut(QKeySequence::Quit);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    QAction* play = view->addAction(tr("&Play / Pause"), m_transport, &widgets::TransportBar::togglePlay);
+    QAction* play =
+        view->addAction(tr("&Play / Pause"), m_transport, &widgets::TransportBar::togglePlay);
     play->setShortcut(Qt::Key_Space);
-    QAction* next = view->addAction(tr("&Next Frame"), this, [this] { m_transport->setFrame(m_transport->frame() + 1); });
+    QAction* next = view->addAction(tr("&Next Frame"), this,
+                                    [this] { m_transport->setFrame(m_transport->frame() + 1); });
     next->setShortcut(Qt::Key_Right);
-    QAction* previous =
-        view->addAction(tr("P&revious Frame"), this, [this] { m_transport->setFrame(m_transport->frame() - 1); });
+    QAction* previous = view->addAction(
+        tr("P&revious Frame"), this, [this] { m_transport->setFrame(m_transport->frame() - 1); });
     previous->setShortcut(Qt::Key_Left);
     view->addSeparator();
     m_zUpAction = view->addAction(tr("File's Up Axis Is &Z"));
@@ -80,25 +83,29 @@ void MainWindow::createMenus() {
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Kinetograph"), this, [this] {
-        QMessageBox::about(this, tr("About Kinetograph"),
-                           tr("<b>Kinetograph</b><p>Editing motion capture through Labanotation.</p>"));
+        QMessageBox::about(
+            this, tr("About Kinetograph"),
+            tr("<b>Kinetograph</b><p>Editing motion capture through Labanotation.</p>"));
     });
 }
 
 bool MainWindow::openBvh(const QString& path) {
     core::Status opened = m_document.openBvh(path);
     if (!opened)
-        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), QString::fromStdString(opened.error().format()));
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
+                  QString::fromStdString(opened.error().format()));
     return opened.ok();
 }
 
 bool MainWindow::openSample() {
     QFile sample(kSampleResource);
     if (!sample.open(QIODevice::ReadOnly)) {
-        showError(tr("Cannot open the sample"), tr("The bundled sample motion is missing from this build."));
+        showError(tr("Cannot open the sample"),
+                  tr("The bundled sample motion is missing from this build."));
         return false;
     }
-    core::Status opened = m_document.openBvhText(sample.readAll(), QStringLiteral("kinetograph_sample.bvh"));
+    core::Status opened =
+        m_document.openBvhText(sample.readAll(), QStringLiteral("kinetograph_sample.bvh"));
     if (!opened)
         showError(tr("Cannot open the sample"), QString::fromStdString(opened.error().format()));
     return opened.ok();
@@ -135,7 +142,9 @@ void MainWindow::showClip() {
                           .arg(clip.frameCount)
                           .arg(1.0 / clip.frameTime, 0, 'f', 2)
                           .arg(QString::fromUtf8(core::positionRuleName(clip.positionRule).data()))
-                          .arg(clip.warnings.empty() ? QString() : tr(", %n warning(s)", "", static_cast<int>(clip.warnings.size()))));
+                          .arg(clip.warnings.empty() ? QString()
+                                                     : tr(", %n warning(s)", "",
+                                                          static_cast<int>(clip.warnings.size()))));
     QStringList warnings;
     for (const core::Warning& w : clip.warnings)
         warnings << QString::fromStdString(w.message);

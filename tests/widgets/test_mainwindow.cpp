@@ -51,12 +51,16 @@ TEST_CASE("opening a bad file shows an error and keeps the open clip", "[gui]") 
     MainWindow window;
     REQUIRE(window.openSample());
     const std::size_t frames = window.document().clip().frameCount;
-    const QString bad = QString::fromStdString(kg::test::dataPath("bvh/bad/frame_glued_numbers.bvh"));
+    const QString bad =
+        QString::fromStdString(kg::test::dataPath("bvh/bad/frame_glued_numbers.bvh"));
     CHECK_FALSE(window.openBvh(bad));
     REQUIRE(window.lastErrorDialog() != nullptr);
     CHECK(window.lastErrorDialog()->isVisible());
-    CHECK(window.lastErrorDialog()->text() ==
-          bad + QStringLiteral(":20:10: numbers run together in '3.0-7.5': a blank is missing before column 10"));
+    CHECK(
+        window.lastErrorDialog()->text() ==
+        bad +
+            QStringLiteral(
+                ":20:10: numbers run together in '3.0-7.5': a blank is missing before column 10"));
     CHECK(window.document().clip().frameCount == frames);
     CHECK(window.document().path() == QStringLiteral("kinetograph_sample.bvh"));
 }

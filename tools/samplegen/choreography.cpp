@@ -73,25 +73,58 @@ struct KeyPose {
 };
 
 // Raising an arm: Z rotation lifts it in the side plane; Y rotation swings it forward or back.
-// Left arm (rest +X): +Z lifts, -Y brings forward. Right arm (rest -X): -Z lifts, +Y brings forward.
+// Left arm (rest +X): +Z lifts, -Y brings forward. Right arm (rest -X): -Z lifts, +Y brings
+// forward.
 const std::vector<KeyPose>& keyPoses() {
     static const std::vector<KeyPose> poses = {
-        {0, {-80, 0, 0}, {80, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {}},                       // arms down
-        {2, {0, 0, 0}, {0, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {}},                           // arms side
-        {4, {45, 0, 0}, {-45, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {0, 0, -10}},               // side high
-        {6, {0, -90, 0}, {0, 90, 0}, {0, 0, 0}, {}, {0, 0, -30}, {}, {0, 0, 40}, {}, {}, {}}, // forward
+        {0, {-80, 0, 0}, {80, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {}},          // arms down
+        {2, {0, 0, 0}, {0, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {}},             // arms side
+        {4, {45, 0, 0}, {-45, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {0, 0, -10}}, // side high
+        {6,
+         {0, -90, 0},
+         {0, 90, 0},
+         {0, 0, 0},
+         {},
+         {0, 0, -30},
+         {},
+         {0, 0, 40},
+         {},
+         {},
+         {}}, // forward
         {8, {40, -90, 0}, {-40, 90, 0}, {}, {}, {}, {0, 0, -30}, {}, {0, 0, 40}, {0, 0, 8}, {}},
         {10, {-45, -45, 0}, {0, 45, 0}, {0, -60, 0}, {0, 60, 0}, {}, {}, {}, {}, {0, 15, 0}, {}},
-        {12, {80, 0, 0}, {-80, 0, 0}, {}, {}, {0, 0, 20}, {0, 0, 20}, {0, 0, -35}, {0, 0, -35}, {}, {}},
-        {14, {0, 45, 0}, {0, -45, 0}, {}, {}, {}, {}, {}, {}, {0, 0, 12}, {0, 0, 10}},         // back
-        {16, {-45, 0, 0}, {45, 0, 0}, {}, {}, {0, 0, -45}, {}, {0, 0, 60}, {}, {}, {}},        // side low
-        {18, {0, 0, 0}, {-80, 0, 0}, {0, -90, 0}, {}, {}, {0, 0, -45}, {}, {0, 0, 60}, {0, -20, 0}, {}},
-        {20, {-80, 0, 0}, {80, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {}},                         // arms down
+        {12,
+         {80, 0, 0},
+         {-80, 0, 0},
+         {},
+         {},
+         {0, 0, 20},
+         {0, 0, 20},
+         {0, 0, -35},
+         {0, 0, -35},
+         {},
+         {}},
+        {14, {0, 45, 0}, {0, -45, 0}, {}, {}, {}, {}, {}, {}, {0, 0, 12}, {0, 0, 10}},  // back
+        {16, {-45, 0, 0}, {45, 0, 0}, {}, {}, {0, 0, -45}, {}, {0, 0, 60}, {}, {}, {}}, // side low
+        {18,
+         {0, 0, 0},
+         {-80, 0, 0},
+         {0, -90, 0},
+         {},
+         {},
+         {0, 0, -45},
+         {},
+         {0, 0, 60},
+         {0, -20, 0},
+         {}},
+        {20, {-80, 0, 0}, {80, 0, 0}, {}, {}, {}, {}, {}, {}, {}, {}}, // arms down
     };
     return poses;
 }
 
-double smoothStep(double t) { return t <= 0 ? 0 : (t >= 1 ? 1 : t * t * (3 - 2 * t)); }
+double smoothStep(double t) {
+    return t <= 0 ? 0 : (t >= 1 ? 1 : t * t * (3 - 2 * t));
+}
 
 Angles blend(const Angles& a, const Angles& b, double t) {
     return {a.z + (b.z - a.z) * t, a.y + (b.y - a.y) * t, a.x + (b.x - a.x) * t};
@@ -110,15 +143,18 @@ KeyPose poseAt(double beat) {
     const double moveStart = b.beat - 0.5;
     const double t = smoothStep((beat - moveStart) / 0.5);
     KeyPose out = a;
-    Angles KeyPose::*parts[] = {&KeyPose::leftArm,   &KeyPose::rightArm,  &KeyPose::leftForeArm, &KeyPose::rightForeArm,
-                                &KeyPose::leftUpLeg, &KeyPose::rightUpLeg, &KeyPose::leftLeg,     &KeyPose::rightLeg,
-                                &KeyPose::spine,     &KeyPose::neck};
+    Angles KeyPose::*parts[] = {&KeyPose::leftArm,      &KeyPose::rightArm,  &KeyPose::leftForeArm,
+                                &KeyPose::rightForeArm, &KeyPose::leftUpLeg, &KeyPose::rightUpLeg,
+                                &KeyPose::leftLeg,      &KeyPose::rightLeg,  &KeyPose::spine,
+                                &KeyPose::neck};
     for (auto part : parts)
         out.*part = blend(a.*part, b.*part, t);
     return out;
 }
 
-double rounded(double v) { return std::round(v * 1e4) / 1e4 + 0.0; } // + 0.0 turns -0 into 0
+double rounded(double v) {
+    return std::round(v * 1e4) / 1e4 + 0.0;
+} // + 0.0 turns -0 into 0
 
 core::Clip makeHierarchy() {
     core::Clip clip;
@@ -130,7 +166,8 @@ core::Clip makeHierarchy() {
         node.offset = j.offset;
         node.channels = {Channel::Zrotation, Channel::Yrotation, Channel::Xrotation};
         if (!j.parent)
-            node.channels.insert(node.channels.begin(), {Channel::Xposition, Channel::Yposition, Channel::Zposition});
+            node.channels.insert(node.channels.begin(),
+                                 {Channel::Xposition, Channel::Yposition, Channel::Zposition});
         clip.nodes.push_back(node);
         index[j.name] = static_cast<int>(clip.nodes.size()) - 1;
         if (j.endSite != glm::dvec3(0.0)) {
@@ -174,10 +211,12 @@ core::Clip makeSampleClip() {
         // The root: a gentle bounce on every beat, a sway, and a quarter turn to the left in bar 4.
         const double bounce = -2.0 * (0.5 - 0.5 * std::cos(2 * M_PI * beat));
         const double knees = std::max(std::fabs(pose.leftLeg.x), std::fabs(pose.rightLeg.x));
-        const double turn = 90.0 * smoothStep((beat - 12.0) / 2.0) - 90.0 * smoothStep((beat - 17.0) / 2.0);
+        const double turn =
+            90.0 * smoothStep((beat - 12.0) / 2.0) - 90.0 * smoothStep((beat - 17.0) / 2.0);
         row[0] = rounded(4.0 * std::sin(M_PI * beat / 2.0));
         row[1] = rounded(95.0 + bounce - 0.08 * knees);
-        row[2] = rounded(10.0 * smoothStep((beat - 4.0) / 4.0) - 10.0 * smoothStep((beat - 14.0) / 4.0));
+        row[2] =
+            rounded(10.0 * smoothStep((beat - 4.0) / 4.0) - 10.0 * smoothStep((beat - 14.0) / 4.0));
         set("Hips", {0, turn, 0});
         set("LeftArm", pose.leftArm);
         set("RightArm", pose.rightArm);
