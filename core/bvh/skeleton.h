@@ -11,19 +11,25 @@
 
 namespace kg::core {
 
+// One node's part of the pass, in one record so forward kinematics reads a single stream.
+struct SkeletonNode {
+    glm::dvec3 offset{0.0}; // the OFFSET
+    int parent = -1;        // -1 for roots; always lower than the node's index
+    std::array<int, 3> positionChannel{-1, -1, -1}; // channel index in a frame row per axis, or -1
+    std::array<int, 3> rotationChannel{-1, -1, -1}; // channel index of each rotation, file order
+    std::array<std::uint8_t, 3> rotationAxis{0, 0, 0}; // 0 X, 1 Y, 2 Z, in the file's order
+    std::uint8_t rotationCount = 0;                    // 0 to 3
+    bool hasPosition = false;                          // any position channel
+    bool endSite = false;
+};
+
 struct Skeleton {
-    std::vector<int> parents;        // -1 for roots; always lower than the node's own index
-    std::vector<glm::dvec3> offsets; // the OFFSET of every node
-    std::vector<std::array<int, 3>> positionChannel; // channel index in a frame row per axis, or -1
-    std::vector<std::uint8_t> hasPosition;           // 1 where any position channel exists
-    std::vector<std::uint8_t> rotationCount;         // 0 to 3 rotation channels
-    std::vector<std::array<std::uint8_t, 3>> rotationAxis; // 0 X, 1 Y, 2 Z, in the file's order
-    std::vector<std::array<int, 3>> rotationChannel;       // channel index per rotation
-    std::vector<bool> endSite;
+    std::vector<SkeletonNode> nodes; // declaration order
+    std::vector<int> parents;        // nodes[i].parent, as its own array for drawing
     PositionRule positionRule = PositionRule::Replace;
     std::size_t channelCount = 0; // values in one frame row
 
-    std::size_t size() const { return parents.size(); }
+    std::size_t size() const { return nodes.size(); }
 };
 
 // Compiles the clip's nodes under the clip's position rule. Fails (ErrorCode::Structure) when a

@@ -12,15 +12,13 @@ Error invalid(const std::string& why) {
 }
 
 // The node's translation from its parent: OFFSET, with position channels replacing or added.
-[[gnu::always_inline]] inline glm::dvec3 localTranslation(const Skeleton& s, std::size_t node,
+[[gnu::always_inline]] inline glm::dvec3 localTranslation(const SkeletonNode& node, bool add,
                                                           const double* row) {
-    glm::dvec3 t = s.offsets[node];
-    if (!s.hasPosition[node])
+    glm::dvec3 t = node.offset;
+    if (!node.hasPosition)
         return t;
-    const std::array<int, 3>& pc = s.positionChannel[node];
-    const bool add = s.positionRule == PositionRule::Add;
     for (int axis = 0; axis < 3; ++axis) {
-        int channel = pc[static_cast<size_t>(axis)];
+        const int channel = node.positionChannel[static_cast<size_t>(axis)];
         if (channel >= 0)
             t[axis] = add ? t[axis] + row[channel] : row[channel];
     }
@@ -29,14 +27,13 @@ Error invalid(const std::string& why) {
 
 // The three-rotation layouts, each with its axes fixed at compile time (nearly every joint of
 // every file has one of them); other layouts go one axis at a time.
-[[gnu::always_inline]] inline glm::dmat3 localRotation(const Skeleton& s, std::size_t node,
+[[gnu::always_inline]] inline glm::dmat3 localRotation(const SkeletonNode& node,
                                                        const double* row) {
-    const std::uint8_t count = s.rotationCount[node];
-    const std::array<std::uint8_t, 3>& axis = s.rotationAxis[node];
-    if (count == 3) {
+    const std::array<std::uint8_t, 3>& axis = node.rotationAxis;
+    if (node.rotationCount == 3) {
         double sine[3], cosine[3];
-        for (int k = 0; k < 3; ++k)
-            sinCosDegrees(row[s.rotationChannel[node][static_cast<size_t>(k)]], sine[k], cosine[k]);
+        for (std::size_t k = 0; k < 3; ++k)
+            sinCosDegrees(row[node.rotationChannel[k]], sine[k], cosine[k]);
         switch (axis[0] * 9 + axis[1] * 3 + axis[2]) {
         case 0 * 9 + 1 * 3 + 2:
             return threeAxisRotation<0, 1, 2>(sine, cosine);
@@ -53,33 +50,34 @@ Error invalid(const std::string& why) {
         }
     }
     glm::dmat3 local(1.0);
-    for (std::uint8_t k = 0; k < count; ++k)
-        rotateLocal(local, axis[k], row[s.rotationChannel[node][k]]);
+    for (std::uint8_t k = 0; k < node.rotationCount; ++k)
+        rotateLocal(local, axis[k], row[node.rotationChannel[k]]);
     return local;
 }
 
 // One pass over the nodes in declaration order. Built twice (baseline x86-64 and x86-64-v3
 // with FMA and AVX2) and picked at load time: the polynomials of sinCosDegrees run much faster
-// with fused multiply-add, and the program still runs on any x86-64.
+// with fused multiply-add, and the program still runs on any x86-64. (So the last bit of a
+// position may differ between machines with and without FMA.)
 #if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(KG_NO_TARGET_CLONES)
 __attribute__((target_clones("default", "arch=x86-64-v3")))
 #endif
 void solvePass(const Skeleton& s, const double* row, glm::dvec3* positions, glm::dmat3* rotations) {
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const glm::dvec3 t = localTranslation(s, i, row);
-        const int p = s.parents[i];
+    const bool add = s.positionRule == PositionRule::Add;
+    for (std::size_t i = 0; i < s.nodes.size(); ++i) {
+        const SkeletonNode& node = s.nodes[i];
+        const glm::dvec3 t = localTranslation(node, add, row);
         // The local rotation does not depend on the parent, so it is built first (the CPU
         // overlaps it with the parent's work), then joined to the parent in one product.
-        const glm::dmat3 local = localRotation(s, i, row);
-        if (p < 0) {
+        const glm::dmat3 local = localRotation(node, row);
+        if (node.parent < 0) {
             positions[i] = t;
             rotations[i] = local;
             continue;
         }
-        const glm::dmat3& parent = rotations[static_cast<size_t>(p)];
-        positions[i] = positions[static_cast<size_t>(p)] + parent * t;
-        const glm::dmat3 world = s.rotationCount[i] == 0 ? parent : parent * local;
-        rotations[i] = world;
+        const glm::dmat3& parent = rotations[static_cast<size_t>(node.parent)];
+        positions[i] = positions[static_cast<size_t>(node.parent)] + parent * t;
+        rotations[i] = node.rotationCount == 0 ? parent : parent * local;
     }
 }
 
