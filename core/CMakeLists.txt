@@ -11,6 +11,12 @@ add_library(kgcore STATIC
   bvh/bvhwriter.cpp
   bvh/skeleton.cpp
   kinematics/forwardkinematics.cpp
+  util/json.cpp
+  translate/columns.cpp
+  translate/mapping.cpp
+  translate/jointnames.cpp
+  translate/mappingsuggest.cpp
+  translate/mappingtopology.cpp
 )
 target_include_directories(kgcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kgcore PUBLIC glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE kg_warnings)

@@ -12,5 +12,6 @@ using Arguments = std::vector<std::string>;
 int runInfo(const Arguments& args);
 int runPositions(const Arguments& args);
 int runConvert(const Arguments& args);
+int runMapping(const Arguments& args);
 
 } // namespace kg::cli

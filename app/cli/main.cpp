@@ -17,6 +17,7 @@ Commands:
   positions FILE.bvh [--every N] [--position-rule replace|add]
                                     world positions of every node as CSV
   convert IN.bvh -o OUT.bvh         read, then write
+  mapping FILE.bvh [-o MAP.json]    the suggested joint mapping, and what it could not map
 
 Every command answers --help. Exit codes: 0 done, 1 wrong usage, 2 bad input.
 )";
@@ -30,6 +31,7 @@ constexpr Command kCommands[] = {
     {"info", kg::cli::runInfo},
     {"positions", kg::cli::runPositions},
     {"convert", kg::cli::runConvert},
+    {"mapping", kg::cli::runMapping},
 };
 
 } // namespace

@@ -6,6 +6,7 @@ add_executable(kgcore_tests
   test_rotation.cpp
   test_cli.cpp
   test_sample.cpp
+  test_mapping.cpp
 )
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)

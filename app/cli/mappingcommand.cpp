@@ -1,0 +1,83 @@
+// mapping: the suggested joint mapping of a BVH file.
+
+#include "args.h"
+#include "commands.h"
+#include "loading.h"
+
+#include "translate/mappingsuggest.h"
+#include "util/atomicfile.h"
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace kg::cli {
+namespace {
+
+constexpr const char* kMappingHelp = R"(usage: kinetograph-cli mapping FILE.bvh [-o MAP.json]
+
+Suggests a joint mapping for the file's skeleton and prints it as JSON (or saves it to MAP.json,
+a preset that notate --mapping reads). The "suggestion" member says which skeleton family was
+recognised, how sure the suggestion is, and which columns could not be mapped; those columns
+are also named on standard error.
+)";
+
+} // namespace
+
+nlohmann::json suggestionJson(const core::MappingSuggestion& suggestion) {
+    nlohmann::json json = core::mappingToJson(suggestion.mapping);
+    nlohmann::json unmapped = nlohmann::json::array();
+    for (const core::ColumnKey& key : suggestion.unmapped)
+        unmapped.push_back(core::columnKeyText(key));
+    nlohmann::json topology = nlohmann::json::array();
+    for (const core::ColumnKey& key : suggestion.byTopology)
+        topology.push_back(core::columnKeyText(key));
+    json["suggestion"] = {{"family", suggestion.family},
+                          {"confidence", suggestion.confidence},
+                          {"sure", suggestion.sure},
+                          {"unmapped", unmapped},
+                          {"by_topology", topology}};
+    return json;
+}
+
+void reportUnmapped(const core::MappingSuggestion& suggestion) {
+    if (suggestion.unmapped.empty())
+        return;
+    std::cerr << "kinetograph-cli: could not map:";
+    for (const core::ColumnKey& key : suggestion.unmapped)
+        std::cerr << ' ' << core::columnKeyText(key);
+    std::cerr << "\n";
+}
+
+int runMapping(const Arguments& argv) {
+    std::optional<Args> args = parseArgs(argv, {{"-o", "--position-rule"}, {}}, "mapping");
+    if (!args)
+        return kUsage;
+    if (args->help) {
+        std::cout << kMappingHelp;
+        return kDone;
+    }
+    if (args->positionals.size() != 1) {
+        std::cerr << kMappingHelp;
+        return kUsage;
+    }
+    std::optional<core::BvhReadOptions> options = readOptions(*args);
+    if (!options)
+        return kUsage;
+    std::optional<core::Clip> clip = loadClip(args->positionals[0], *options);
+    if (!clip)
+        return kBadInput;
+    const core::MappingSuggestion suggestion = core::suggestMapping(*clip);
+    const std::string text = suggestionJson(suggestion).dump(2) + "\n";
+    reportUnmapped(suggestion);
+    if (auto out = args->value("-o")) {
+        if (core::Status s = core::writeFileAtomically(*out, text); !s) {
+            std::cerr << s.error().format("error") << "\n";
+            return kBadInput;
+        }
+        return kDone;
+    }
+    std::cout << text;
+    return kDone;
+}
+
+} // namespace kg::cli

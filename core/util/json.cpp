@@ -1,0 +1,84 @@
+#include "util/json.h"
+
+namespace kg::core {
+
+Result<nlohmann::json> parseJson(std::string_view text, const std::string& file) {
+    try {
+        return nlohmann::json::parse(text.begin(), text.end());
+    } catch (const nlohmann::json::parse_error& e) {
+        // Turn the byte offset into a line and column.
+        const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+        int line = 1;
+        int column = 1;
+        for (std::size_t i = 0; i < end; ++i) {
+            if (text[i] == '\n') {
+                ++line;
+                column = 1;
+            } else {
+                ++column;
+            }
+        }
+        std::string what = e.what();
+        const std::size_t colon = what.find(": ", what.find("parse error"));
+        const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+        return Error{ErrorCode::Syntax, "JSON: " + reason, file, line, column};
+    }
+}
+
+Error jsonError(const std::string& file, const std::string& path, const std::string& message) {
+    return Error{ErrorCode::Value, (path.empty() ? std::string("/") : path) + ": " + message, file,
+                 0, 0};
+}
+
+Result<std::string> requireString(const nlohmann::json& object, const char* key,
+                                  const std::string& file, const std::string& path) {
+    auto it = object.find(key);
+    if (it == object.end())
+        return jsonError(file, path, std::string("missing \"") + key + "\"");
+    if (!it->is_string())
+        return jsonError(file, path + "/" + key, "must be a string");
+    return it->get<std::string>();
+}
+
+Result<long long> requireInteger(const nlohmann::json& object, const char* key,
+                                 const std::string& file, const std::string& path) {
+    auto it = object.find(key);
+    if (it == object.end())
+        return jsonError(file, path, std::string("missing \"") + key + "\"");
+    if (!it->is_number_integer())
+        return jsonError(file, path + "/" + key, "must be a whole number");
+    return it->get<long long>();
+}
+
+Result<double> requireNumber(const nlohmann::json& object, const char* key, const std::string& file,
+                             const std::string& path) {
+    auto it = object.find(key);
+    if (it == object.end())
+        return jsonError(file, path, std::string("missing \"") + key + "\"");
+    if (!it->is_number())
+        return jsonError(file, path + "/" + key, "must be a number");
+    return it->get<double>();
+}
+
+Result<long long> requireFormat(const nlohmann::json& root, std::string_view format,
+                                long long maxVersion, const std::string& file) {
+    if (!root.is_object())
+        return jsonError(file, "", "must be a JSON object");
+    Result<std::string> name = requireString(root, "format", file, "");
+    if (!name)
+        return name.error();
+    if (*name != format)
+        return jsonError(file, "/format",
+                         "is \"" + *name + "\", expected \"" + std::string(format) + "\"");
+    Result<long long> version = requireInteger(root, "version", file, "");
+    if (!version)
+        return version.error();
+    if (*version < 1 || *version > maxVersion)
+        return jsonError(file, "/version",
+                         "version " + std::to_string(*version) +
+                             " is not supported (this program reads 1 to " +
+                             std::to_string(maxVersion) + "; a newer Kinetograph wrote it?)");
+    return *version;
+}
+
+} // namespace kg::core

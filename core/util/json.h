@@ -1,0 +1,30 @@
+#pragma once
+// Reading JSON files with errors that say where: syntax errors get a line and column, content
+// errors name the JSON path ("/columns/L.thigh/distal").
+
+#include "util/result.h"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace kg::core {
+
+// Parses JSON text; a syntax error names the file, line and column.
+Result<nlohmann::json> parseJson(std::string_view text, const std::string& file);
+
+// An ErrorCode::Value error about the value at `path` in `file`.
+Error jsonError(const std::string& file, const std::string& path, const std::string& message);
+
+// Reads a required member of the given JSON type, or says what is missing or wrong.
+Result<std::string> requireString(const nlohmann::json& object, const char* key,
+                                  const std::string& file, const std::string& path);
+Result<long long> requireInteger(const nlohmann::json& object, const char* key,
+                                 const std::string& file, const std::string& path);
+Result<double> requireNumber(const nlohmann::json& object, const char* key, const std::string& file,
+                             const std::string& path);
+// Checks "format" and "version": the name must match, the version must be 1..maxVersion.
+Result<long long> requireFormat(const nlohmann::json& root, std::string_view format,
+                                long long maxVersion, const std::string& file);
+
+} // namespace kg::core
