@@ -17,6 +17,13 @@ add_library(kgcore STATIC
   translate/jointnames.cpp
   translate/mappingsuggest.cpp
   translate/mappingtopology.cpp
+  notation/symbolvalue.cpp
+  notation/settings.cpp
+  notation/score.cpp
+  notation/scoreedit.cpp
+  notation/lndfile.cpp
+  translate/sectors.cpp
+  translate/notator.cpp
 )
 target_include_directories(kgcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kgcore PUBLIC glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE kg_warnings)

@@ -18,6 +18,11 @@ Commands:
                                     world positions of every node as CSV
   convert IN.bvh -o OUT.bvh         read, then write
   mapping FILE.bvh [-o MAP.json]    the suggested joint mapping, and what it could not map
+  notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N] [--beats-per-bar N]
+         [--subdivision N] -o SCORE.lnd
+                                    notate the motion as a score
+  symbols SCORE.lnd                 the score's symbols, one per line
+  edit SCORE.lnd -o OUT.lnd OP...   apply --set, --move, --resize, --insert, --delete
 
 Every command answers --help. Exit codes: 0 done, 1 wrong usage, 2 bad input.
 )";
@@ -32,6 +37,9 @@ constexpr Command kCommands[] = {
     {"positions", kg::cli::runPositions},
     {"convert", kg::cli::runConvert},
     {"mapping", kg::cli::runMapping},
+    {"notate", kg::cli::runNotate},
+    {"symbols", kg::cli::runSymbols},
+    {"edit", kg::cli::runEdit},
 };
 
 } // namespace

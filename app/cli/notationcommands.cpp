@@ -1,0 +1,289 @@
+// notate, symbols and edit: motion to score, the score's symbols, and score edits.
+
+#include "args.h"
+#include "commands.h"
+#include "loading.h"
+
+#include "notation/lndfile.h"
+#include "notation/scoreedit.h"
+#include "translate/mappingsuggest.h"
+#include "translate/notator.h"
+#include "util/atomicfile.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+
+namespace kg::cli {
+namespace {
+
+constexpr const char* kNotateHelp = R"(usage: kinetograph-cli notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N]
+                              [--beats-per-bar N] [--subdivision N] -o SCORE.lnd
+
+Notates the motion as a Labanotation score. Uses the suggested joint mapping unless one is
+given; a column it cannot map is left out and named on standard error. Defaults: frames per
+beat = half a second of frames (120 BPM), 4 beats per bar, boundaries on quarter beats.
+)";
+
+constexpr const char* kSymbolsHelp = R"(usage: kinetograph-cli symbols SCORE.lnd
+
+Prints the score's symbols after a header line starting with '#': one line per symbol, tab
+separated, "column start_tick duration_ticks direction/level" (480 ticks a beat), sorted by
+column key in byte order, then by start tick.
+)";
+
+constexpr const char* kEditHelp = R"(usage: kinetograph-cli edit SCORE.lnd -o OUT.lnd OP...
+
+Applies the operations in order and writes the result (nothing is written if one fails):
+  --set COL@BEAT=DIR/LEVEL        the symbol covering BEAT takes the value
+  --move COL@BEAT=DELTA           shift that symbol by DELTA beats (signed)
+  --resize COL@BEAT=BEATS         give it a new duration (its start stays)
+  --insert COL@BEAT:BEATS=DIR/LEVEL
+                                  a new symbol from BEAT, BEATS long
+  --delete COL@BEAT               remove the symbol covering BEAT
+BEAT is a decimal number of beats from the start; COL a column key such as L.upper_arm.
+)";
+
+std::optional<int> setting(const Args& args, const char* option, int fallback) {
+    std::optional<std::string> text = args.value(option);
+    if (!text)
+        return fallback;
+    std::optional<long long> n = parseCount(*text, option, 1);
+    if (!n || *n > 100000)
+        return std::nullopt;
+    return static_cast<int>(*n);
+}
+
+std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Clip& clip) {
+    if (auto path = args.value("--mapping")) {
+        core::Result<core::JointMapping> mapping = core::loadMappingFile(*path);
+        if (!mapping) {
+            std::cerr << mapping.error().format("error") << "\n";
+            return std::nullopt;
+        }
+        return *mapping;
+    }
+    core::MappingSuggestion suggestion = core::suggestMapping(clip);
+    reportUnmapped(suggestion);
+    return suggestion.mapping;
+}
+
+// Turns "1.5" (beats) into ticks; nullopt when not a finite decimal number.
+std::optional<std::int64_t> beatsToTicks(std::string_view text) {
+    double beats = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), beats);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(beats) || std::fabs(beats) > 1e12)
+        return std::nullopt;
+    return static_cast<std::int64_t>(std::llround(beats * static_cast<double>(core::kTicksPerBeat)));
+}
+
+} // namespace
+
+int runNotate(const Arguments& argv) {
+    std::optional<Args> args = parseArgs(
+        argv, {{"-o", "--mapping", "--frames-per-beat", "--beats-per-bar", "--subdivision", "--position-rule"}, {}},
+        "notate");
+    if (!args)
+        return kUsage;
+    if (args->help) {
+        std::cout << kNotateHelp;
+        return kDone;
+    }
+    std::optional<std::string> output = args->value("-o");
+    if (args->positionals.size() != 1 || !output) {
+        std::cerr << kNotateHelp;
+        return kUsage;
+    }
+    std::optional<core::BvhReadOptions> options = readOptions(*args);
+    if (!options)
+        return kUsage;
+    const std::string& path = args->positionals[0];
+    std::optional<core::Clip> clip = loadClip(path, *options);
+    if (!clip)
+        return kBadInput;
+    std::optional<core::JointMapping> mapping = chooseMapping(*args, *clip);
+    if (!mapping)
+        return kBadInput;
+    if (mapping->positionRule && !options->positionRule && *mapping->positionRule != clip->positionRule) {
+        options->positionRule = mapping->positionRule; // the rule saved with the mapping wins
+        clip = loadClip(path, *options);
+    }
+    core::NotationSettings settings = core::NotationSettings::defaultsFor(clip->frameTime);
+    std::optional<int> fpb = setting(*args, "--frames-per-beat", settings.framesPerBeat);
+    std::optional<int> bpb = setting(*args, "--beats-per-bar", settings.beatsPerBar);
+    std::optional<int> subdivision = setting(*args, "--subdivision", settings.subdivision);
+    if (!fpb || !bpb || !subdivision)
+        return kUsage;
+    settings.framesPerBeat = *fpb;
+    settings.beatsPerBar = *bpb;
+    settings.subdivision = *subdivision;
+    if (core::Status valid = settings.validate(); !valid) {
+        std::cerr << "kinetograph-cli: " << valid.error().message << "\n";
+        return kUsage;
+    }
+    core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
+    core::Result<std::string> bytes = core::readWholeFile(path);
+    if (!skeleton || !bytes) {
+        std::cerr << (skeleton ? bytes.error() : skeleton.error()).format("error") << "\n";
+        return kBadInput;
+    }
+    core::NotatorJob job{&*clip, &*skeleton, &*mapping, settings, {path, core::contentHash(*bytes), 0, "", 0.0}, {}};
+    core::Result<core::Score> score = job.run();
+    if (!score) {
+        std::cerr << path << ": error: " << score.error().message << "\n";
+        return kBadInput;
+    }
+    if (core::Status s = core::saveScoreFile(*score, *output); !s) {
+        std::cerr << s.error().format("error") << "\n";
+        return kBadInput;
+    }
+    return kDone;
+}
+
+int runSymbols(const Arguments& argv) {
+    std::optional<Args> args = parseArgs(argv, {{}, {}}, "symbols");
+    if (!args)
+        return kUsage;
+    if (args->help) {
+        std::cout << kSymbolsHelp;
+        return kDone;
+    }
+    if (args->positionals.size() != 1) {
+        std::cerr << kSymbolsHelp;
+        return kUsage;
+    }
+    core::Result<core::Score> score = core::loadScoreFile(args->positionals[0]);
+    if (!score) {
+        std::cerr << score.error().format("error") << "\n";
+        return kBadInput;
+    }
+    std::vector<const core::ScoreColumn*> columns;
+    for (const core::ScoreColumn& column : score->columns)
+        columns.push_back(&column);
+    std::sort(columns.begin(), columns.end(),
+              [](auto* a, auto* b) { return core::columnKeyText(a->key) < core::columnKeyText(b->key); });
+    std::string out = "# column\tstart_tick\tduration_ticks\tdirection/level\n";
+    for (const core::ScoreColumn* column : columns)
+        for (const core::Symbol& s : column->symbols)
+            out += core::columnKeyText(column->key) + '\t' + std::to_string(s.start) + '\t' +
+                   std::to_string(s.duration) + '\t' + core::valueText(s.value) + '\n';
+    std::cout << out;
+    return kDone;
+}
+
+namespace {
+
+struct Operation {
+    std::string option, column, where, what;
+};
+
+// Splits "COL@BEAT=REST" (REST may be empty for --delete).
+std::optional<Operation> splitOperation(const std::string& option, const std::string& text) {
+    const std::size_t at = text.find('@');
+    if (at == std::string::npos)
+        return std::nullopt;
+    const std::size_t equals = text.find('=', at);
+    Operation op{option, text.substr(0, at), text.substr(at + 1, equals == std::string::npos ? std::string::npos : equals - at - 1),
+                 equals == std::string::npos ? std::string() : text.substr(equals + 1)};
+    if ((option == "--delete") != (equals == std::string::npos))
+        return std::nullopt;
+    return op;
+}
+
+// The edit for one operation, or an error message.
+core::Result<core::Edit> buildEdit(const core::Score& score, const Operation& op) {
+    auto fail = [&](const std::string& why) {
+        return core::Error{core::ErrorCode::Invalid, op.option + " " + op.column + "@" + op.where + ": " + why, {}, 0, 0};
+    };
+    std::optional<core::ColumnKey> key = core::parseColumnKey(op.column);
+    if (!key)
+        return fail("unknown column '" + op.column + "'");
+    const core::ScoreColumn* column = score.column(*key);
+    if (!column)
+        return fail("the score has no column " + op.column);
+    std::string beatText = op.where;
+    std::string lengthText;
+    if (op.option == "--insert") {
+        const std::size_t colon = beatText.find(':');
+        if (colon == std::string::npos)
+            return fail("expected BEAT:BEATS");
+        lengthText = beatText.substr(colon + 1);
+        beatText = beatText.substr(0, colon);
+    }
+    std::optional<std::int64_t> tick = beatsToTicks(beatText);
+    if (!tick)
+        return fail("'" + beatText + "' is not a number of beats");
+    if (op.option == "--insert") {
+        std::optional<std::int64_t> length = beatsToTicks(lengthText);
+        std::optional<core::SymbolValue> value = core::parseValue(op.what);
+        if (!length || !value)
+            return fail(!length ? "'" + lengthText + "' is not a number of beats" : "'" + op.what + "' is not a direction/level");
+        return core::Edit{core::InsertEdit{*key, {0, *tick, *length, *value, std::nullopt}}};
+    }
+    const core::Symbol* symbol = core::symbolAt(*column, *tick);
+    if (!symbol)
+        return fail("no symbol covers beat " + beatText);
+    if (op.option == "--delete")
+        return core::Edit{core::DeleteEdit{*key, symbol->id}};
+    if (op.option == "--set") {
+        std::optional<core::SymbolValue> value = core::parseValue(op.what);
+        if (!value)
+            return fail("'" + op.what + "' is not a direction/level");
+        return core::Edit{core::SetValueEdit{*key, symbol->id, *value}};
+    }
+    std::optional<std::int64_t> amount = beatsToTicks(op.what);
+    if (!amount)
+        return fail("'" + op.what + "' is not a number of beats");
+    if (op.option == "--move")
+        return core::Edit{core::MoveEdit{*key, symbol->id, *amount}};
+    return core::Edit{core::ResizeEdit{*key, symbol->id, symbol->start, *amount}};
+}
+
+} // namespace
+
+int runEdit(const Arguments& argv) {
+    std::optional<Args> args = parseArgs(argv, {{"-o", "--set", "--move", "--resize", "--insert", "--delete"}, {}}, "edit");
+    if (!args)
+        return kUsage;
+    if (args->help) {
+        std::cout << kEditHelp;
+        return kDone;
+    }
+    std::optional<std::string> output = args->value("-o");
+    std::vector<Operation> operations;
+    for (const auto& [option, text] : args->ordered) {
+        if (option == "-o")
+            continue;
+        std::optional<Operation> op = splitOperation(option, text);
+        if (!op) {
+            std::cerr << "kinetograph-cli edit: cannot read " << option << " " << text << " (see --help)\n";
+            return kUsage;
+        }
+        operations.push_back(*op);
+    }
+    if (args->positionals.size() != 1 || !output || operations.empty()) {
+        std::cerr << kEditHelp;
+        return kUsage;
+    }
+    core::Result<core::Score> score = core::loadScoreFile(args->positionals[0]);
+    if (!score) {
+        std::cerr << score.error().format("error") << "\n";
+        return kBadInput;
+    }
+    for (const Operation& op : operations) {
+        core::Result<core::Edit> edit = buildEdit(*score, op);
+        core::Result<core::Edit> applied = edit ? core::applyEdit(*score, *edit) : core::Result<core::Edit>(edit.error());
+        if (!applied) {
+            std::cerr << args->positionals[0] << ": error: " << applied.error().message << "\n";
+            return kBadInput;
+        }
+    }
+    if (core::Status s = core::saveScoreFile(*score, *output); !s) {
+        std::cerr << s.error().format("error") << "\n";
+        return kBadInput;
+    }
+    return kDone;
+}
+
+} // namespace kg::cli

@@ -1,0 +1,308 @@
+#include "notation/lndfile.h"
+
+#include "util/atomicfile.h"
+#include "util/json.h"
+
+#include <charconv>
+#include <nlohmann/json.hpp>
+#include <set>
+
+namespace kg::core {
+namespace {
+
+constexpr std::string_view kFormat = "kinetograph-lnd";
+
+nlohmann::json settingsJson(const NotationSettings& s) {
+    return {{"frames_per_beat", s.framesPerBeat},
+            {"beats_per_bar", s.beatsPerBar},
+            {"subdivision", s.subdivision},
+            {"hysteresis_degrees", s.hysteresisDegrees},
+            {"facing_hysteresis_degrees", s.facingHysteresisDegrees},
+            {"level_boundary_degrees", s.levelBoundaryDegrees},
+            {"place_boundary_degrees", s.placeBoundaryDegrees}};
+}
+
+nlohmann::json facingJson(const std::vector<std::uint8_t>& facing) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (std::size_t f = 0; f < facing.size(); ++f)
+        if (f == 0 || facing[f] != facing[f - 1])
+            runs.push_back({f, facing[f]});
+    return runs;
+}
+
+nlohmann::json symbolJson(const Symbol& s) {
+    nlohmann::json json = {{"id", s.id}, {"start", s.start}, {"duration", s.duration}, {"value", valueText(s.value)}};
+    json["source_frames"] = s.source ? nlohmann::json{s.source->first, s.source->end} : nlohmann::json(nullptr);
+    return json;
+}
+
+// Reads the members of a JSON object into a score, checking each; the path names the place.
+class ScoreReader {
+public:
+    ScoreReader(const std::string& file) : m_file(file) {}
+
+    Result<Score> read(const nlohmann::json& json) {
+        if (Result<long long> version = requireFormat(json, kFormat, kLndVersion, m_file); !version)
+            return version.error();
+        Score score;
+        for (Status s : {source(json, score), mapping(json, score), settings(json, score), facing(json, score),
+                         columns(json, score)})
+            if (!s)
+                return s.error();
+        if (auto t = json.find("template"); t != json.end() && t->is_string())
+            score.conversionTemplate = t->get<std::string>();
+        return score;
+    }
+
+private:
+    Error error(const std::string& path, const std::string& message) const { return jsonError(m_file, path, message); }
+
+    const nlohmann::json* object(const nlohmann::json& json, const char* key, Status& status) const {
+        auto it = json.find(key);
+        if (it == json.end() || !it->is_object()) {
+            status = error(std::string("/") + key, it == json.end() ? "missing" : "must be an object");
+            return nullptr;
+        }
+        return &*it;
+    }
+
+    Status source(const nlohmann::json& json, Score& score) const {
+        Status status = Done{};
+        const nlohmann::json* src = object(json, "source", status);
+        if (!src)
+            return status;
+        Result<std::string> path = requireString(*src, "path", m_file, "/source");
+        Result<std::string> hash = requireString(*src, "hash", m_file, "/source");
+        Result<long long> frames = requireInteger(*src, "frames", m_file, "/source");
+        Result<std::string> frameTime = requireString(*src, "frame_time", m_file, "/source");
+        for (const Error* e : {path ? nullptr : &path.error(), hash ? nullptr : &hash.error(),
+                               frames ? nullptr : &frames.error(), frameTime ? nullptr : &frameTime.error()})
+            if (e)
+                return *e;
+        double seconds = 0;
+        auto [end, ec] = std::from_chars(frameTime->data(), frameTime->data() + frameTime->size(), seconds);
+        if (ec != std::errc() || end != frameTime->data() + frameTime->size() || !(seconds > 0) || seconds > 1e6)
+            return error("/source/frame_time", "\"" + *frameTime + "\" is not a frame time above zero");
+        if (*frames < 0 || *frames > (1ll << 40))
+            return error("/source/frames", "must be between 0 and 2^40");
+        score.source = {*path, *hash, *frames, *frameTime, seconds};
+        return Done{};
+    }
+
+    Status mapping(const nlohmann::json& json, Score& score) const {
+        Status status = Done{};
+        const nlohmann::json* m = object(json, "mapping", status);
+        if (!m)
+            return status;
+        Result<JointMapping> mapping = mappingFromJson(*m, m_file);
+        if (!mapping) {
+            Error e = mapping.error();
+            e.message = "/mapping" + e.message;
+            return e;
+        }
+        score.mapping = *mapping;
+        return Done{};
+    }
+
+    Status settings(const nlohmann::json& json, Score& score) const {
+        Status status = Done{};
+        const nlohmann::json* s = object(json, "settings", status);
+        if (!s)
+            return status;
+        NotationSettings out;
+        for (auto [key, target] : {std::pair{"frames_per_beat", &out.framesPerBeat},
+                                   std::pair{"beats_per_bar", &out.beatsPerBar}, std::pair{"subdivision", &out.subdivision}}) {
+            Result<long long> v = requireInteger(*s, key, m_file, "/settings");
+            if (!v)
+                return v.error();
+            if (*v < -1000000 || *v > 1000000)
+                return error(std::string("/settings/") + key, "is out of range");
+            *target = static_cast<int>(*v);
+        }
+        for (auto [key, target] : {std::pair{"hysteresis_degrees", &out.hysteresisDegrees},
+                                   std::pair{"facing_hysteresis_degrees", &out.facingHysteresisDegrees},
+                                   std::pair{"level_boundary_degrees", &out.levelBoundaryDegrees},
+                                   std::pair{"place_boundary_degrees", &out.placeBoundaryDegrees}}) {
+            Result<double> v = requireNumber(*s, key, m_file, "/settings");
+            if (!v)
+                return v.error();
+            *target = *v;
+        }
+        if (Status valid = out.validate(); !valid)
+            return error("/settings", valid.error().message);
+        score.settings = out;
+        return Done{};
+    }
+
+    Status facing(const nlohmann::json& json, Score& score) const {
+        auto runs = json.find("facing");
+        if (runs == json.end() || !runs->is_array())
+            return error("/facing", runs == json.end() ? "missing" : "must be an array of [frame, k] runs");
+        const auto frames = static_cast<std::size_t>(score.source.frames);
+        if (frames > 0 && runs->empty())
+            return error("/facing", "is empty but the motion has frames");
+        score.facing.assign(frames, 0);
+        std::size_t expected = 0;
+        for (std::size_t i = 0; i < runs->size(); ++i) {
+            const nlohmann::json& run = (*runs)[i];
+            const std::string path = "/facing/" + std::to_string(i);
+            if (!run.is_array() || run.size() != 2 || !run[0].is_number_unsigned() || !run[1].is_number_unsigned())
+                return error(path, "must be [first frame, k] with whole numbers");
+            const auto first = run[0].get<std::uint64_t>();
+            const auto k = run[1].get<std::uint64_t>();
+            if (k > 7)
+                return error(path, "k must be 0 to 7 (multiples of 45 degrees)");
+            if ((i == 0 && first != 0) || (i > 0 && first <= expected) || first >= std::max<std::size_t>(frames, 1))
+                return error(path, "runs must start at frame 0 and go up, inside the motion");
+            std::fill(score.facing.begin() + static_cast<std::ptrdiff_t>(first), score.facing.end(),
+                      static_cast<std::uint8_t>(k));
+            expected = first;
+        }
+        return Done{};
+    }
+
+    Status columns(const nlohmann::json& json, Score& score) {
+        auto list = json.find("columns");
+        if (list == json.end() || !list->is_array())
+            return error("/columns", list == json.end() ? "missing" : "must be an array");
+        auto next = json.find("next_id");
+        if (next == json.end() || !next->is_number_unsigned())
+            return error("/next_id", "missing or not a whole number");
+        score.nextId = next->get<std::uint64_t>();
+        std::set<ColumnKey> seen;
+        for (std::size_t c = 0; c < list->size(); ++c) {
+            const std::string path = "/columns/" + std::to_string(c);
+            const nlohmann::json& entry = (*list)[c];
+            if (!entry.is_object())
+                return error(path, "must be an object");
+            Result<std::string> key = requireString(entry, "column", m_file, path);
+            if (!key)
+                return key.error();
+            std::optional<ColumnKey> column = parseColumnKey(*key);
+            if (!column)
+                return error(path + "/column", "unknown column \"" + *key + "\"");
+            if (!seen.insert(*column).second)
+                return error(path + "/column", "column \"" + *key + "\" appears twice");
+            ScoreColumn out{*column, {}};
+            if (Status s = symbols(entry, path, score, out); !s)
+                return s;
+            score.columns.push_back(std::move(out));
+        }
+        std::sort(score.columns.begin(), score.columns.end(),
+                  [](const ScoreColumn& a, const ScoreColumn& b) { return staffSlot(a.key) < staffSlot(b.key); });
+        return Done{};
+    }
+
+    Status symbols(const nlohmann::json& entry, const std::string& path, const Score& score, ScoreColumn& out) {
+        auto list = entry.find("symbols");
+        if (list == entry.end() || !list->is_array())
+            return error(path + "/symbols", list == entry.end() ? "missing" : "must be an array");
+        out.symbols.reserve(list->size());
+        for (std::size_t i = 0; i < list->size(); ++i) {
+            const std::string at = path + "/symbols/" + std::to_string(i);
+            Result<Symbol> symbol = readSymbol((*list)[i], at, score);
+            if (!symbol)
+                return symbol.error();
+            if (!out.symbols.empty() && symbol->start < out.symbols.back().end())
+                return error(at, "starts at tick " + std::to_string(symbol->start) +
+                                     ", before the previous symbol ends (symbols must be in time order, not overlapping)");
+            if (!m_ids.insert(symbol->id).second)
+                return error(at + "/id", "id " + std::to_string(symbol->id) + " is used twice");
+            if (symbol->id >= score.nextId)
+                return error(at + "/id", "id " + std::to_string(symbol->id) + " is not below next_id");
+            out.symbols.push_back(*symbol);
+        }
+        return Done{};
+    }
+
+    Result<Symbol> readSymbol(const nlohmann::json& json, const std::string& at, const Score& score) const {
+        if (!json.is_object())
+            return error(at, "must be an object");
+        Symbol s;
+        auto id = json.find("id");
+        if (id == json.end() || !id->is_number_unsigned() || id->get<std::uint64_t>() == 0)
+            return error(at + "/id", "missing or not a whole number above zero");
+        s.id = id->get<std::uint64_t>();
+        Result<long long> start = requireInteger(json, "start", m_file, at);
+        if (!start)
+            return start.error();
+        Result<long long> duration = requireInteger(json, "duration", m_file, at);
+        if (!duration)
+            return duration.error();
+        if (*duration <= 0)
+            return error(at + "/duration", "must be above zero");
+        if (*start < 0 || *start > score.endTick() - *duration)
+            return error(at, "ticks " + std::to_string(*start) + " to " + std::to_string(*start + *duration) +
+                                 " lie outside the motion (0 to " + std::to_string(score.endTick()) + ")");
+        s.start = *start;
+        s.duration = *duration;
+        Result<std::string> value = requireString(json, "value", m_file, at);
+        if (!value)
+            return value.error();
+        std::optional<SymbolValue> parsed = parseValue(*value);
+        if (!parsed)
+            return error(at + "/value", "\"" + *value + "\" is not a direction/level");
+        s.value = *parsed;
+        auto frames = json.find("source_frames");
+        if (frames != json.end() && !frames->is_null()) {
+            if (!frames->is_array() || frames->size() != 2 || !(*frames)[0].is_number_integer() ||
+                !(*frames)[1].is_number_integer())
+                return error(at + "/source_frames", "must be [first, end] or null");
+            FrameRange range{(*frames)[0].get<std::int64_t>(), (*frames)[1].get<std::int64_t>()};
+            if (range.first < 0 || range.end <= range.first || range.end > score.source.frames)
+                return error(at + "/source_frames", "must lie inside the motion's frames");
+            s.source = range;
+        }
+        return s;
+    }
+
+    const std::string& m_file;
+    std::set<std::uint64_t> m_ids;
+};
+
+} // namespace
+
+nlohmann::json scoreToJson(const Score& score) {
+    nlohmann::json columns = nlohmann::json::array();
+    for (const ScoreColumn& column : score.columns) {
+        nlohmann::json symbols = nlohmann::json::array();
+        for (const Symbol& s : column.symbols)
+            symbols.push_back(symbolJson(s));
+        columns.push_back({{"column", columnKeyText(column.key)}, {"symbols", symbols}});
+    }
+    return {{"format", kFormat},
+            {"version", kLndVersion},
+            {"source",
+             {{"path", score.source.path},
+              {"hash", score.source.hash},
+              {"frames", score.source.frames},
+              {"frame_time", score.source.frameTimeText}}},
+            {"mapping", mappingToJson(score.mapping)},
+            {"settings", settingsJson(score.settings)},
+            {"template", score.conversionTemplate},
+            {"facing", facingJson(score.facing)},
+            {"next_id", score.nextId},
+            {"columns", columns}};
+}
+
+Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file) { return ScoreReader(file).read(json); }
+
+std::string scoreText(const Score& score) { return scoreToJson(score).dump(1, '\t') + "\n"; }
+
+Result<Score> loadScoreText(std::string_view text, const std::string& file) {
+    Result<nlohmann::json> json = parseJson(text, file);
+    if (!json)
+        return json.error();
+    return scoreFromJson(*json, file);
+}
+
+Result<Score> loadScoreFile(const std::string& path) {
+    Result<std::string> text = readWholeFile(path);
+    if (!text)
+        return text.error();
+    return loadScoreText(*text, path);
+}
+
+Status saveScoreFile(const Score& score, const std::string& path) { return writeFileAtomically(path, scoreText(score)); }
+
+} // namespace kg::core

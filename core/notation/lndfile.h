@@ -1,0 +1,25 @@
+#pragma once
+// The score file (.lnd): JSON, format "kinetograph-lnd", version 1. Specified with its
+// changelog in docs/formats/lnd.md. Loading checks everything and loads nothing on error.
+
+#include "notation/score.h"
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+namespace kg::core {
+
+inline constexpr int kLndVersion = 1;
+
+nlohmann::json scoreToJson(const Score& score);
+// Reads and checks a score; the error names the file and the JSON path (or line and column for
+// a syntax error).
+Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file);
+
+std::string scoreText(const Score& score);
+Result<Score> loadScoreText(std::string_view text, const std::string& file);
+Result<Score> loadScoreFile(const std::string& path);
+// Writes a temporary file beside `path`, flushes it and renames it over the old one.
+Status saveScoreFile(const Score& score, const std::string& path);
+
+} // namespace kg::core

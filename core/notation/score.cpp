@@ -1,0 +1,51 @@
+#include "notation/score.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace kg::core {
+
+ScoreColumn* Score::column(const ColumnKey& key) {
+    for (ScoreColumn& c : columns)
+        if (c.key == key)
+            return &c;
+    return nullptr;
+}
+
+const ScoreColumn* Score::column(const ColumnKey& key) const { return const_cast<Score*>(this)->column(key); }
+
+std::size_t Score::symbolCount() const {
+    std::size_t count = 0;
+    for (const ScoreColumn& c : columns)
+        count += c.symbols.size();
+    return count;
+}
+
+const Symbol* symbolAt(const ScoreColumn& column, std::int64_t tick) {
+    auto it = std::upper_bound(column.symbols.begin(), column.symbols.end(), tick,
+                               [](std::int64_t t, const Symbol& s) { return t < s.start; });
+    if (it == column.symbols.begin())
+        return nullptr;
+    --it;
+    return tick < it->end() ? &*it : nullptr;
+}
+
+const Symbol* findSymbol(const ScoreColumn& column, std::uint64_t id) {
+    for (const Symbol& s : column.symbols)
+        if (s.id == id)
+            return &s;
+    return nullptr;
+}
+
+std::string contentHash(std::string_view bytes) {
+    std::uint64_t hash = 14695981039346656037ull;
+    for (unsigned char c : bytes) {
+        hash ^= c;
+        hash *= 1099511628211ull;
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(hash));
+    return text;
+}
+
+} // namespace kg::core

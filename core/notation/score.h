@@ -1,0 +1,74 @@
+#pragma once
+// The score (LND, conventions.md section 6): where the motion came from, the mapping and the
+// settings it was notated with, the facing per frame, and per column the symbols in time order.
+// A passive model: the editor's document wraps it; edits go through applyEdit (scoreedit.h).
+
+#include "notation/settings.h"
+#include "notation/symbolvalue.h"
+#include "translate/columns.h"
+#include "translate/mapping.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kg::core {
+
+// Frames [first, end) of the source motion.
+struct FrameRange {
+    std::int64_t first = 0;
+    std::int64_t end = 0;
+    friend bool operator==(const FrameRange&, const FrameRange&) = default;
+};
+
+struct Symbol {
+    std::uint64_t id = 0;        // stable within the score, never reused
+    std::int64_t start = 0;      // ticks from the start of the motion
+    std::int64_t duration = 0;   // ticks, above zero
+    SymbolValue value;
+    std::optional<FrameRange> source; // the frames it was notated from; none when inserted
+    std::int64_t end() const { return start + duration; }
+    friend bool operator==(const Symbol&, const Symbol&) = default;
+};
+
+struct ScoreColumn {
+    ColumnKey key;
+    std::vector<Symbol> symbols; // sorted by start, never overlapping
+    friend bool operator==(const ScoreColumn&, const ScoreColumn&) = default;
+};
+
+struct SourceMotion {
+    std::string path;          // as given when notating
+    std::string hash;          // "fnv1a64:<16 hex digits>" of the file's bytes
+    std::int64_t frames = 0;
+    std::string frameTimeText; // as in the file
+    double frameTime = 0.0;
+    friend bool operator==(const SourceMotion&, const SourceMotion&) = default;
+};
+
+struct Score {
+    SourceMotion source;
+    JointMapping mapping;
+    NotationSettings settings;
+    std::string conversionTemplate = "default"; // the template synthesis uses (issue 4)
+    std::vector<std::uint8_t> facing;           // per frame: k, facing k*45 degrees left of the room's front
+    std::vector<ScoreColumn> columns;           // the mapped columns, in staff order
+    std::uint64_t nextId = 1;
+    friend bool operator==(const Score&, const Score&) = default;
+
+    // The tick where the motion ends (that of frame `frames`).
+    std::int64_t endTick() const { return frameTick(source.frames, settings.framesPerBeat); }
+    ScoreColumn* column(const ColumnKey& key);
+    const ScoreColumn* column(const ColumnKey& key) const;
+    std::size_t symbolCount() const;
+};
+
+// The symbol of `column` covering `tick` (start <= tick < end); null where there is none.
+const Symbol* symbolAt(const ScoreColumn& column, std::int64_t tick);
+const Symbol* findSymbol(const ScoreColumn& column, std::uint64_t id);
+
+// FNV-1a, 64 bits, of the bytes, as "fnv1a64:<16 hex digits>": the source's content hash.
+std::string contentHash(std::string_view bytes);
+
+} // namespace kg::core
