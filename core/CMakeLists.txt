@@ -11,6 +11,8 @@ add_library(kgcore STATIC
   bvh/bvhwriter.cpp
   bvh/skeleton.cpp
   kinematics/forwardkinematics.cpp
+  kinematics/eulerangles.cpp
+  kinematics/posesolve.cpp
   util/json.cpp
   translate/columns.cpp
   translate/mapping.cpp

@@ -245,36 +245,57 @@ private:
         return "generic";
     }
 
-    // Y or Z: the axis along which the body stands in the first frame (the rest pose if none).
+    // Y or Z: the axis the torso stands along in the rest pose (the OFFSETs), where that is
+    // clear; else on average over the motion (up to 100 frames sampled); else the axis along
+    // which the figure extends most. (A lying pose in the frames cannot fool the rest pose, and a
+    // rest pose along X, as Bandai Namco's, leaves it to the frames.)
     UpAxis upAxis(const JointMapping& mapping) const {
+        if (auto torso = mapping.columns.find({Side::Centre, BodyPart::Torso});
+            torso != mapping.columns.end()) {
+            const int pelvis = findNode(m_clip, torso->second.proximal);
+            glm::dvec3 rest(0.0);
+            for (int n = findNode(m_clip, torso->second.distal); n != pelvis && n >= 0;
+                 n = m_clip.nodes[static_cast<size_t>(n)].parent)
+                rest += m_clip.nodes[static_cast<size_t>(n)].offset;
+            const glm::dvec3 a = glm::abs(rest);
+            if (a.y > 2.0 * std::max(a.x, a.z))
+                return UpAxis::Y;
+            if (a.z > 2.0 * std::max(a.x, a.y))
+                return UpAxis::Z;
+        }
         Result<Skeleton> skeleton = compileSkeleton(m_clip);
         if (!skeleton || skeleton->size() == 0)
             return UpAxis::Y;
         std::vector<glm::dvec3> positions(skeleton->size());
         std::vector<glm::dmat3> rotations(skeleton->size());
         std::vector<double> zeros(skeleton->channelCount, 0.0);
-        std::span<const double> row =
-            m_clip.frameCount > 0 ? std::span<const double>(m_clip.frame(0), skeleton->channelCount)
-                                  : std::span<const double>(zeros);
-        if (!ForwardKinematicsJob{&*skeleton, row, positions, rotations}.run())
-            return UpAxis::Y;
-        glm::dvec3 low(0.0), high(0.0);
         auto torso = mapping.columns.find({Side::Centre, BodyPart::Torso});
-        auto leftLeg = mapping.columns.find({Side::Left, BodyPart::LowerLeg});
-        if (torso != mapping.columns.end() && leftLeg != mapping.columns.end()) {
-            low = positions[static_cast<size_t>(findNode(m_clip, leftLeg->second.distal))];
-            high = positions[static_cast<size_t>(findNode(m_clip, torso->second.distal))];
-        } else {
-            glm::dvec3 minimum = positions[0], maximum = positions[0];
+        const int pelvis =
+            torso == mapping.columns.end() ? -1 : findNode(m_clip, torso->second.proximal);
+        const int neck =
+            torso == mapping.columns.end() ? -1 : findNode(m_clip, torso->second.distal);
+        glm::dvec3 along(0.0), minimum(0.0), maximum(0.0);
+        const std::size_t frames = std::max<std::size_t>(m_clip.frameCount, 1);
+        const std::size_t step = std::max<std::size_t>(frames / 100, 1);
+        for (std::size_t f = 0; f < frames; f += step) {
+            std::span<const double> row =
+                m_clip.frameCount > 0
+                    ? std::span<const double>(m_clip.frame(f), skeleton->channelCount)
+                    : std::span<const double>(zeros);
+            if (!ForwardKinematicsJob{&*skeleton, row, positions, rotations}.run())
+                return UpAxis::Y;
+            if (pelvis >= 0 && neck >= 0)
+                along += glm::abs(positions[static_cast<size_t>(neck)] -
+                                  positions[static_cast<size_t>(pelvis)]);
             for (const glm::dvec3& p : positions) {
-                minimum = glm::min(minimum, p);
-                maximum = glm::max(maximum, p);
+                minimum = f == 0 ? p : glm::min(minimum, p);
+                maximum = f == 0 ? p : glm::max(maximum, p);
             }
-            const glm::dvec3 extent = maximum - minimum;
-            return extent.z > extent.y * 1.2 ? UpAxis::Z : UpAxis::Y;
         }
-        const glm::dvec3 along = high - low;
-        return std::fabs(along.z) > std::fabs(along.y) ? UpAxis::Z : UpAxis::Y;
+        if (pelvis >= 0 && neck >= 0)
+            return along.z > along.y ? UpAxis::Z : UpAxis::Y;
+        const glm::dvec3 extent = maximum - minimum;
+        return extent.z > extent.y * 1.2 ? UpAxis::Z : UpAxis::Y;
     }
 
     void finish(MappingSuggestion& out) const {

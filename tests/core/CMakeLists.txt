@@ -7,8 +7,9 @@ add_executable(kgcore_tests
   test_cli.cpp
   test_sample.cpp
   test_mapping.cpp
+  test_notator.cpp
 )
-target_link_libraries(kgcore_tests PRIVATE kgcore kg_test_support Catch2::Catch2WithMain kg_warnings)
+target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)
 target_compile_definitions(kgcore_tests PRIVATE KG_SAMPLEGEN_PATH="$<TARGET_FILE:kg-make-sample>")
 catch_discover_tests(kgcore_tests PROPERTIES LABELS core)
