@@ -21,6 +21,10 @@ endif()
 add_library(kg_warnings INTERFACE)
 target_compile_options(kg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # gcc 12 reports false -Wrestrict errors inside std::string concatenation at -O3 (gcc bug 105651).
+  target_compile_options(kg_warnings INTERFACE -Wno-restrict)
+endif()
 
 if(KG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

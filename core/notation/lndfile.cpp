@@ -31,8 +31,10 @@ nlohmann::json facingJson(const std::vector<std::uint8_t>& facing) {
 }
 
 nlohmann::json symbolJson(const Symbol& s) {
-    nlohmann::json json = {{"id", s.id}, {"start", s.start}, {"duration", s.duration}, {"value", valueText(s.value)}};
-    json["source_frames"] = s.source ? nlohmann::json{s.source->first, s.source->end} : nlohmann::json(nullptr);
+    nlohmann::json json = {
+        {"id", s.id}, {"start", s.start}, {"duration", s.duration}, {"value", valueText(s.value)}};
+    json["source_frames"] =
+        s.source ? nlohmann::json{s.source->first, s.source->end} : nlohmann::json(nullptr);
     return json;
 }
 
@@ -45,8 +47,8 @@ public:
         if (Result<long long> version = requireFormat(json, kFormat, kLndVersion, m_file); !version)
             return version.error();
         Score score;
-        for (Status s : {source(json, score), mapping(json, score), settings(json, score), facing(json, score),
-                         columns(json, score)})
+        for (Status s : {source(json, score), mapping(json, score), settings(json, score),
+                         facing(json, score), columns(json, score)})
             if (!s)
                 return s.error();
         if (auto t = json.find("template"); t != json.end() && t->is_string())
@@ -55,12 +57,16 @@ public:
     }
 
 private:
-    Error error(const std::string& path, const std::string& message) const { return jsonError(m_file, path, message); }
+    Error error(const std::string& path, const std::string& message) const {
+        return jsonError(m_file, path, message);
+    }
 
-    const nlohmann::json* object(const nlohmann::json& json, const char* key, Status& status) const {
+    const nlohmann::json* object(const nlohmann::json& json, const char* key,
+                                 Status& status) const {
         auto it = json.find(key);
         if (it == json.end() || !it->is_object()) {
-            status = error(std::string("/") + key, it == json.end() ? "missing" : "must be an object");
+            status =
+                error(std::string("/") + key, it == json.end() ? "missing" : "must be an object");
             return nullptr;
         }
         return &*it;
@@ -75,14 +81,18 @@ private:
         Result<std::string> hash = requireString(*src, "hash", m_file, "/source");
         Result<long long> frames = requireInteger(*src, "frames", m_file, "/source");
         Result<std::string> frameTime = requireString(*src, "frame_time", m_file, "/source");
-        for (const Error* e : {path ? nullptr : &path.error(), hash ? nullptr : &hash.error(),
-                               frames ? nullptr : &frames.error(), frameTime ? nullptr : &frameTime.error()})
+        for (const Error* e :
+             {path ? nullptr : &path.error(), hash ? nullptr : &hash.error(),
+              frames ? nullptr : &frames.error(), frameTime ? nullptr : &frameTime.error()})
             if (e)
                 return *e;
         double seconds = 0;
-        auto [end, ec] = std::from_chars(frameTime->data(), frameTime->data() + frameTime->size(), seconds);
-        if (ec != std::errc() || end != frameTime->data() + frameTime->size() || !(seconds > 0) || seconds > 1e6)
-            return error("/source/frame_time", "\"" + *frameTime + "\" is not a frame time above zero");
+        auto [end, ec] =
+            std::from_chars(frameTime->data(), frameTime->data() + frameTime->size(), seconds);
+        if (ec != std::errc() || end != frameTime->data() + frameTime->size() || !(seconds > 0) ||
+            seconds > 1e6)
+            return error("/source/frame_time",
+                         "\"" + *frameTime + "\" is not a frame time above zero");
         if (*frames < 0 || *frames > (1ll << 40))
             return error("/source/frames", "must be between 0 and 2^40");
         score.source = {*path, *hash, *frames, *frameTime, seconds};
@@ -111,7 +121,8 @@ private:
             return status;
         NotationSettings out;
         for (auto [key, target] : {std::pair{"frames_per_beat", &out.framesPerBeat},
-                                   std::pair{"beats_per_bar", &out.beatsPerBar}, std::pair{"subdivision", &out.subdivision}}) {
+                                   std::pair{"beats_per_bar", &out.beatsPerBar},
+                                   std::pair{"subdivision", &out.subdivision}}) {
             Result<long long> v = requireInteger(*s, key, m_file, "/settings");
             if (!v)
                 return v.error();
@@ -119,10 +130,11 @@ private:
                 return error(std::string("/settings/") + key, "is out of range");
             *target = static_cast<int>(*v);
         }
-        for (auto [key, target] : {std::pair{"hysteresis_degrees", &out.hysteresisDegrees},
-                                   std::pair{"facing_hysteresis_degrees", &out.facingHysteresisDegrees},
-                                   std::pair{"level_boundary_degrees", &out.levelBoundaryDegrees},
-                                   std::pair{"place_boundary_degrees", &out.placeBoundaryDegrees}}) {
+        for (auto [key, target] :
+             {std::pair{"hysteresis_degrees", &out.hysteresisDegrees},
+              std::pair{"facing_hysteresis_degrees", &out.facingHysteresisDegrees},
+              std::pair{"level_boundary_degrees", &out.levelBoundaryDegrees},
+              std::pair{"place_boundary_degrees", &out.placeBoundaryDegrees}}) {
             Result<double> v = requireNumber(*s, key, m_file, "/settings");
             if (!v)
                 return v.error();
@@ -137,7 +149,8 @@ private:
     Status facing(const nlohmann::json& json, Score& score) const {
         auto runs = json.find("facing");
         if (runs == json.end() || !runs->is_array())
-            return error("/facing", runs == json.end() ? "missing" : "must be an array of [frame, k] runs");
+            return error("/facing",
+                         runs == json.end() ? "missing" : "must be an array of [frame, k] runs");
         const auto frames = static_cast<std::size_t>(score.source.frames);
         if (frames > 0 && runs->empty())
             return error("/facing", "is empty but the motion has frames");
@@ -146,13 +159,15 @@ private:
         for (std::size_t i = 0; i < runs->size(); ++i) {
             const nlohmann::json& run = (*runs)[i];
             const std::string path = "/facing/" + std::to_string(i);
-            if (!run.is_array() || run.size() != 2 || !run[0].is_number_unsigned() || !run[1].is_number_unsigned())
+            if (!run.is_array() || run.size() != 2 || !run[0].is_number_unsigned() ||
+                !run[1].is_number_unsigned())
                 return error(path, "must be [first frame, k] with whole numbers");
             const auto first = run[0].get<std::uint64_t>();
             const auto k = run[1].get<std::uint64_t>();
             if (k > 7)
                 return error(path, "k must be 0 to 7 (multiples of 45 degrees)");
-            if ((i == 0 && first != 0) || (i > 0 && first <= expected) || first >= std::max<std::size_t>(frames, 1))
+            if ((i == 0 && first != 0) || (i > 0 && first <= expected) ||
+                first >= std::max<std::size_t>(frames, 1))
                 return error(path, "runs must start at frame 0 and go up, inside the motion");
             std::fill(score.facing.begin() + static_cast<std::ptrdiff_t>(first), score.facing.end(),
                       static_cast<std::uint8_t>(k));
@@ -189,11 +204,14 @@ private:
             score.columns.push_back(std::move(out));
         }
         std::sort(score.columns.begin(), score.columns.end(),
-                  [](const ScoreColumn& a, const ScoreColumn& b) { return staffSlot(a.key) < staffSlot(b.key); });
+                  [](const ScoreColumn& a, const ScoreColumn& b) {
+                      return staffSlot(a.key) < staffSlot(b.key);
+                  });
         return Done{};
     }
 
-    Status symbols(const nlohmann::json& entry, const std::string& path, const Score& score, ScoreColumn& out) {
+    Status symbols(const nlohmann::json& entry, const std::string& path, const Score& score,
+                   ScoreColumn& out) {
         auto list = entry.find("symbols");
         if (list == entry.end() || !list->is_array())
             return error(path + "/symbols", list == entry.end() ? "missing" : "must be an array");
@@ -205,17 +223,20 @@ private:
                 return symbol.error();
             if (!out.symbols.empty() && symbol->start < out.symbols.back().end())
                 return error(at, "starts at tick " + std::to_string(symbol->start) +
-                                     ", before the previous symbol ends (symbols must be in time order, not overlapping)");
+                                     ", before the previous symbol ends (symbols must be in time "
+                                     "order, not overlapping)");
             if (!m_ids.insert(symbol->id).second)
                 return error(at + "/id", "id " + std::to_string(symbol->id) + " is used twice");
             if (symbol->id >= score.nextId)
-                return error(at + "/id", "id " + std::to_string(symbol->id) + " is not below next_id");
+                return error(at + "/id",
+                             "id " + std::to_string(symbol->id) + " is not below next_id");
             out.symbols.push_back(*symbol);
         }
         return Done{};
     }
 
-    Result<Symbol> readSymbol(const nlohmann::json& json, const std::string& at, const Score& score) const {
+    Result<Symbol> readSymbol(const nlohmann::json& json, const std::string& at,
+                              const Score& score) const {
         if (!json.is_object())
             return error(at, "must be an object");
         Symbol s;
@@ -232,8 +253,10 @@ private:
         if (*duration <= 0)
             return error(at + "/duration", "must be above zero");
         if (*start < 0 || *start > score.endTick() - *duration)
-            return error(at, "ticks " + std::to_string(*start) + " to " + std::to_string(*start + *duration) +
-                                 " lie outside the motion (0 to " + std::to_string(score.endTick()) + ")");
+            return error(at, "ticks " + std::to_string(*start) + " to " +
+                                 std::to_string(*start + *duration) +
+                                 " lie outside the motion (0 to " +
+                                 std::to_string(score.endTick()) + ")");
         s.start = *start;
         s.duration = *duration;
         Result<std::string> value = requireString(json, "value", m_file, at);
@@ -285,9 +308,35 @@ nlohmann::json scoreToJson(const Score& score) {
             {"columns", columns}};
 }
 
-Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file) { return ScoreReader(file).read(json); }
+Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file) {
+    return ScoreReader(file).read(json);
+}
 
-std::string scoreText(const Score& score) { return scoreToJson(score).dump(1, '\t') + "\n"; }
+std::string scoreText(const Score& score) {
+    // Written by hand around nlohmann's dumps so that each symbol sits on one line: a score stays
+    // readable, and diffs of edited scores stay small.
+    const nlohmann::json json = scoreToJson(score);
+    std::string out = "{\n";
+    for (const char* key :
+         {"format", "version", "source", "settings", "template", "next_id", "facing"})
+        out += "\t\"" + std::string(key) + "\": " + json[key].dump() + ",\n";
+    std::string mapping = json["mapping"].dump(1, '\t');
+    for (std::size_t at = mapping.find('\n'); at != std::string::npos;
+         at = mapping.find('\n', at + 2))
+        mapping.insert(at + 1, "\t");
+    out += "\t\"mapping\": " + mapping + ",\n\t\"columns\": [";
+    const nlohmann::json& columns = json["columns"];
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        out += (c ? ",\n" : "\n");
+        out += "\t\t{\"column\": " + columns[c]["column"].dump() + ", \"symbols\": [";
+        const nlohmann::json& symbols = columns[c]["symbols"];
+        for (std::size_t i = 0; i < symbols.size(); ++i)
+            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + symbols[i].dump();
+        out += symbols.empty() ? "]}" : "\n\t\t]}";
+    }
+    out += columns.empty() ? "]\n}\n" : "\n\t]\n}\n";
+    return out;
+}
 
 Result<Score> loadScoreText(std::string_view text, const std::string& file) {
     Result<nlohmann::json> json = parseJson(text, file);
@@ -303,6 +352,8 @@ Result<Score> loadScoreFile(const std::string& path) {
     return loadScoreText(*text, path);
 }
 
-Status saveScoreFile(const Score& score, const std::string& path) { return writeFileAtomically(path, scoreText(score)); }
+Status saveScoreFile(const Score& score, const std::string& path) {
+    return writeFileAtomically(path, scoreText(score));
+}
 
 } // namespace kg::core

@@ -8,6 +8,8 @@ add_executable(kgcore_tests
   test_sample.cpp
   test_mapping.cpp
   test_notator.cpp
+  test_score.cpp
+  test_cli_notation.cpp
 )
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)

@@ -1,0 +1,126 @@
+// The command-line contract of mapping, notate, symbols and edit.
+
+#include "testsupport.h"
+
+#include "notation/lndfile.h"
+
+#include <nlohmann/json.hpp>
+
+using kg::test::runCli;
+
+namespace {
+std::string quote(const std::string& path) {
+    return "'" + path + "'";
+}
+const std::string kSample = std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
+} // namespace
+
+TEST_CASE("notation subcommands answer --help", "[cli]") {
+    for (const char* command : {"mapping", "notate", "symbols", "edit"}) {
+        INFO(command);
+        kg::test::CliRun run = runCli(std::string(command) + " --help");
+        CHECK(run.exitCode == 0);
+        CHECK(run.out.find(std::string("usage: kinetograph-cli ") + command) == 0);
+    }
+}
+
+TEST_CASE("mapping prints the suggestion and names what it could not map", "[cli][shared]") {
+    kg::test::CliRun sample = runCli("mapping " + quote(kSample));
+    REQUIRE(sample.exitCode == 0);
+    nlohmann::json json = nlohmann::json::parse(sample.out);
+    CHECK(json["columns"]["L.upper_arm"]["proximal"] == "LeftArm");
+    CHECK(json["suggestion"]["sure"] == true);
+    CHECK(sample.err.empty());
+    std::string partial = kg::test::sharedPath("bvh/secondlife_stiffneck_partial.bvh");
+    if (partial.empty())
+        return;
+    std::string out = kg::test::tempPath(".json");
+    kg::test::CliRun run = runCli("mapping " + quote(partial) + " -o " + quote(out));
+    CHECK(run.exitCode == 0);
+    CHECK(run.err.rfind("kinetograph-cli: could not map: L.hand L.lower_arm", 0) == 0);
+    CHECK(nlohmann::json::parse(kg::test::slurp(out))["columns"]["torso"]["proximal"] == "hip");
+    std::filesystem::remove(out);
+}
+
+TEST_CASE("notate then symbols lists every symbol, sorted", "[cli]") {
+    std::string score = kg::test::tempPath(".lnd");
+    kg::test::CliRun run = runCli("notate " + quote(kSample) + " -o " + quote(score));
+    REQUIRE(run.exitCode == 0);
+    kg::test::CliRun symbols = runCli("symbols " + quote(score));
+    REQUIRE(symbols.exitCode == 0);
+    std::istringstream lines(symbols.out);
+    std::string line;
+    std::getline(lines, line);
+    CHECK(line == "# column\tstart_tick\tduration_ticks\tdirection/level");
+    std::vector<std::pair<std::string, long>> keys;
+    std::size_t count = 0;
+    while (std::getline(lines, line)) {
+        std::istringstream fields(line);
+        std::string column, start, duration, value;
+        std::getline(fields, column, '\t');
+        std::getline(fields, start, '\t');
+        std::getline(fields, duration, '\t');
+        std::getline(fields, value);
+        keys.push_back({column, std::stol(start)});
+        CHECK(value.find('/') != std::string::npos);
+        ++count;
+    }
+    CHECK(std::is_sorted(keys.begin(), keys.end()));
+    CHECK(count == kg::core::loadScoreFile(score).value().symbolCount());
+    CHECK(keys.front().first == "L.foot");
+    CHECK(keys.back().first == "torso");
+    // Settings reach the score.
+    kg::test::CliRun slow =
+        runCli("notate " + quote(kSample) +
+               " --frames-per-beat 120 --beats-per-bar 3 --subdivision 2 -o " + quote(score));
+    REQUIRE(slow.exitCode == 0);
+    kg::core::Score s = kg::core::loadScoreFile(score).value();
+    CHECK(s.settings.framesPerBeat == 120);
+    CHECK(s.settings.beatsPerBar == 3);
+    CHECK(s.settings.subdivision == 2);
+    CHECK(runCli("notate " + quote(kSample) + " --subdivision 7 -o " + quote(score)).exitCode == 1);
+    CHECK(runCli("notate " + quote(kSample) + " --mapping /nonexistent.json -o " + quote(score))
+              .exitCode == 2);
+    std::filesystem::remove(score);
+}
+
+TEST_CASE("edit applies operations in order and writes nothing when one fails", "[cli]") {
+    std::string score = kg::test::tempPath(".lnd");
+    std::string out = kg::test::tempPath(".lnd");
+    REQUIRE(runCli("notate " + quote(kSample) + " -o " + quote(score)).exitCode == 0);
+    const kg::core::Score before = kg::core::loadScoreFile(score).value();
+    // L.upper_arm: the first symbol is 0..840 (place/low), the second 840..1800.
+    const auto& arm = before.column({kg::core::Side::Left, kg::core::BodyPart::UpperArm})->symbols;
+    REQUIRE(arm[0].duration == 840);
+    kg::test::CliRun run = runCli(
+        "edit " + quote(score) + " -o " + quote(out) +
+        " --set L.upper_arm@0.5=right/high --resize L.upper_arm@0=1.5 --move L.upper_arm@0=0.25"
+        " --delete L.upper_arm@2 --insert L.upper_arm@2:0.5=forward/low");
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    kg::core::Score after = kg::core::loadScoreFile(out).value();
+    const auto& edited =
+        after.column({kg::core::Side::Left, kg::core::BodyPart::UpperArm})->symbols;
+    CHECK(edited[0].start == 120);
+    CHECK(edited[0].duration == 720);
+    CHECK(kg::core::valueText(edited[0].value) == "right/high");
+    CHECK(edited[1].start == 960);
+    CHECK(edited[1].duration == 240);
+    CHECK(kg::core::valueText(edited[1].value) == "forward/low");
+    CHECK_FALSE(edited[1].source.has_value());
+    std::filesystem::remove(out);
+    kg::test::CliRun bad = runCli("edit " + quote(score) + " -o " + quote(out) +
+                                  " --set L.upper_arm@0=left/low --move L.upper_arm@0=-1");
+    CHECK(bad.exitCode == 2);
+    CHECK(bad.err.find("lie outside the motion") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
+    CHECK(runCli("edit " + quote(score) + " -o " + quote(out) + " --set L.wing@0=left/low")
+              .exitCode == 2);
+    CHECK(runCli("edit " + quote(score) + " -o " + quote(out) + " --set L.upper_arm@0=up/high")
+              .exitCode == 2);
+    CHECK(runCli("edit " + quote(score) + " -o " + quote(out) + " --delete L.upper_arm").exitCode ==
+          1);
+    CHECK(runCli("edit " + quote(score) + " -o " + quote(out)).exitCode == 1);
+    CHECK(runCli("symbols " + quote(kg::test::dataPath("bvh/bad/empty.bvh"))).exitCode == 2);
+    std::filesystem::remove(score);
+}
