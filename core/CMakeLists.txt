@@ -11,6 +11,7 @@ add_library(kgcore STATIC
   bvh/bvhwriter.cpp
   bvh/skeleton.cpp
   kinematics/forwardkinematics.cpp
+  kinematics/batchkinematics.cpp
   kinematics/eulerangles.cpp
   kinematics/posesolve.cpp
   util/json.cpp

@@ -1,8 +1,9 @@
 #include "translate/notator.h"
 
-#include "kinematics/forwardkinematics.h"
+#include "kinematics/batchkinematics.h"
 #include "translate/sectors.h"
 
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -11,38 +12,9 @@ namespace {
 
 constexpr double kRadians = 3.14159265358979323846 / 180.0;
 
-Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "notation: " + why, {}, 0, 0}; }
-
-// The room's axes: up, front and left (left = up x front), for a Y-up or a Z-up file.
-struct RoomAxes {
-    glm::dvec3 up, front, left;
-    explicit RoomAxes(UpAxis axis)
-        : up(axis == UpAxis::Y ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1)),
-          front(axis == UpAxis::Y ? glm::dvec3(0, 0, 1) : glm::dvec3(0, -1, 0)), left(glm::cross(up, front)) {}
-};
-
-// Facing per frame (section 3), from the hips; the previous frame's when the hips say nothing.
-class FacingTracker {
-public:
-    FacingTracker(const RoomAxes& room, double hysteresis) : m_room(room), m_hysteresis(hysteresis) {}
-
-    int next(const glm::dvec3& leftHip, const glm::dvec3& rightHip, bool first) {
-        const glm::dvec3 across = leftHip - rightHip;
-        glm::dvec3 forward = glm::cross(across, m_room.up);
-        forward -= m_room.up * glm::dot(forward, m_room.up);
-        const double width = glm::length(across);
-        if (glm::length(forward) >= 1e-6 * width && width > 0.0)
-            m_azimuth = std::atan2(glm::dot(forward, m_room.left), glm::dot(forward, m_room.front)) / kRadians;
-        m_k = first ? nearestFacing(m_azimuth) : nextFacing(m_k, m_azimuth, m_hysteresis);
-        return m_k;
-    }
-
-private:
-    const RoomAxes& m_room;
-    double m_hysteresis;
-    double m_azimuth = 0.0; // the room's front until the hips give a facing
-    int m_k = 0;
-};
+Error invalid(const std::string& why) {
+    return Error{ErrorCode::Invalid, "notation: " + why, {}, 0, 0};
+}
 
 struct Run {
     SymbolValue value;
@@ -51,20 +23,19 @@ struct Run {
 
 } // namespace
 
-std::vector<Symbol> segmentLabels(const std::vector<SymbolValue>& labels, const NotationSettings& settings,
-                                  std::uint64_t& nextId) {
-    const auto frames = static_cast<std::int64_t>(labels.size());
+std::vector<Symbol> segmentChanges(const std::vector<LabelChange>& changes, std::int64_t frames,
+                                   const NotationSettings& settings, std::uint64_t& nextId) {
     const std::int64_t endTick = frameTick(frames, settings.framesPerBeat);
     std::vector<Run> runs;
-    for (std::int64_t f = 0; f < frames; ++f) {
-        if (f > 0 && labels[static_cast<size_t>(f)] == runs.back().value)
-            continue;
-        const std::int64_t tick = f == 0 ? 0 : std::min(snappedFrameTick(f, settings), endTick);
+    runs.reserve(changes.size());
+    for (const LabelChange& change : changes) {
+        const std::int64_t tick =
+            change.frame == 0 ? 0 : std::min(snappedFrameTick(change.frame, settings), endTick);
         if (!runs.empty()) {
-            runs.back().endFrame = f;
+            runs.back().endFrame = change.frame;
             runs.back().endTick = tick;
         }
-        runs.push_back({labels[static_cast<size_t>(f)], f, frames, tick, endTick});
+        runs.push_back({change.value, change.frame, frames, tick, endTick});
     }
     std::vector<Symbol> symbols;
     std::int64_t orphanFrames = -1; // frames of dropped runs before the first kept one
@@ -76,15 +47,27 @@ std::vector<Symbol> segmentLabels(const std::vector<SymbolValue>& labels, const 
                 orphanFrames = run.firstFrame;
             continue;
         }
-        if (!symbols.empty() && symbols.back().value == run.value && symbols.back().end() == run.startTick) {
+        if (!symbols.empty() && symbols.back().value == run.value &&
+            symbols.back().end() == run.startTick) {
             symbols.back().duration = run.endTick - symbols.back().start;
             symbols.back().source->end = run.endFrame;
             continue;
         }
-        const std::int64_t first = symbols.empty() && orphanFrames >= 0 ? orphanFrames : run.firstFrame;
-        symbols.push_back({nextId++, run.startTick, run.endTick - run.startTick, run.value, FrameRange{first, run.endFrame}});
+        const std::int64_t first =
+            symbols.empty() && orphanFrames >= 0 ? orphanFrames : run.firstFrame;
+        symbols.push_back({nextId++, run.startTick, run.endTick - run.startTick, run.value,
+                           FrameRange{first, run.endFrame}});
     }
     return symbols;
+}
+
+std::vector<Symbol> segmentLabels(const std::vector<SymbolValue>& labels,
+                                  const NotationSettings& settings, std::uint64_t& nextId) {
+    std::vector<LabelChange> changes;
+    for (std::size_t f = 0; f < labels.size(); ++f)
+        if (f == 0 || !(labels[f] == labels[f - 1]))
+            changes.push_back({static_cast<std::int64_t>(f), labels[f]});
+    return segmentChanges(changes, static_cast<std::int64_t>(labels.size()), settings, nextId);
 }
 
 Status NotatorJob::validate() const {
@@ -114,40 +97,66 @@ Result<Score> NotatorJob::run() const {
     score.mapping = *mapping;
     score.settings = settings;
     score.facing.resize(frames);
+    std::array<glm::dvec3, 8> facingForward; // the performer's forward for each facing k
+    for (int k = 0; k < 8; ++k)
+        facingForward[static_cast<std::size_t>(k)] =
+            std::cos(k * 45.0 * kRadians) * room.front + std::sin(k * 45.0 * kRadians) * room.left;
 
-    std::vector<glm::dvec3> positions(skeleton->size());
-    std::vector<glm::dmat3> rotations(skeleton->size());
-    std::vector<std::vector<SymbolValue>> labels(resolved.segments.size(), std::vector<SymbolValue>(frames));
+    // Only the mapped joints and the hips are solved (with their ancestors), four frames at a time.
+    std::vector<int> wanted;
+    for (const ResolvedMapping::Segment& segment : resolved.segments)
+        wanted.insert(wanted.end(), {segment.proximal, segment.distal});
+    const bool hasHips = resolved.leftHip >= 0;
+    if (hasHips)
+        wanted.insert(wanted.end(), {resolved.leftHip, resolved.rightHip});
+    BatchForwardKinematics kinematics(*skeleton, wanted);
+    // Per column, the frames where the label changes (the runs), and the label now.
+    std::vector<std::vector<LabelChange>> changes(resolved.segments.size());
+    std::vector<SymbolValue> current(resolved.segments.size());
     std::vector<double> referenceLength(resolved.segments.size(), 1.0);
     const SectorClassifier classify(settings);
     FacingTracker facing(room, settings.facingHysteresisDegrees);
-    const bool hasHips = resolved.leftHip >= 0;
-    for (std::size_t f = 0; f < frames; ++f) {
-        if (progress && f % 4096 == 0 && !progress(static_cast<double>(f) / static_cast<double>(frames)))
+    for (std::size_t batch = 0; batch < frames; batch += BatchForwardKinematics::kLanes) {
+        if (progress && batch % 4096 == 0 &&
+            !progress(static_cast<double>(batch) / static_cast<double>(frames)))
             return Error{ErrorCode::Invalid, "notation: cancelled", {}, 0, 0};
-        ForwardKinematicsJob fk{skeleton, {clip->frames.data() + f * stride, stride}, positions, rotations};
-        (void)fk.run(); // sizes checked by validate()
-        const int k = hasHips ? facing.next(positions[static_cast<size_t>(resolved.leftHip)],
-                                            positions[static_cast<size_t>(resolved.rightHip)], f == 0)
-                              : 0;
-        score.facing[f] = static_cast<std::uint8_t>(k);
-        const double angle = k * 45.0 * kRadians;
-        const glm::dvec3 forward = std::cos(angle) * room.front + std::sin(angle) * room.left;
-        const glm::dvec3 left = glm::cross(room.up, forward);
-        for (std::size_t s = 0; s < resolved.segments.size(); ++s) {
-            const glm::dvec3 d = positions[static_cast<size_t>(resolved.segments[s].distal)] -
-                                 positions[static_cast<size_t>(resolved.segments[s].proximal)];
-            const PerformerVector v{glm::dot(d, left), glm::dot(d, room.up), glm::dot(d, forward)};
-            if (f == 0) {
-                referenceLength[s] = glm::length(d) > 0.0 ? glm::length(d) : 1.0;
-                labels[s][f] = classify.plain(v, referenceLength[s]);
-            } else {
-                labels[s][f] = classify.next(labels[s][f - 1], v, referenceLength[s]);
+        const std::size_t lanes =
+            std::min<std::size_t>(BatchForwardKinematics::kLanes, frames - batch);
+        const double* rows[BatchForwardKinematics::kLanes];
+        for (std::size_t lane = 0; lane < lanes; ++lane)
+            rows[lane] = clip->frames.data() + (batch + lane) * stride;
+        kinematics.run(std::span<const double* const>(rows, lanes));
+        for (std::size_t lane = 0; lane < lanes; ++lane) {
+            const std::size_t f = batch + lane;
+            const int l = static_cast<int>(lane);
+            const int k = hasHips ? facing.next(kinematics.position(resolved.leftHip, l),
+                                                kinematics.position(resolved.rightHip, l), f == 0)
+                                  : 0;
+            score.facing[f] = static_cast<std::uint8_t>(k);
+            const glm::dvec3& forward = facingForward[static_cast<std::size_t>(k)];
+            const glm::dvec3 left = glm::cross(room.up, forward);
+            for (std::size_t s = 0; s < resolved.segments.size(); ++s) {
+                const glm::dvec3 d = kinematics.position(resolved.segments[s].distal, l) -
+                                     kinematics.position(resolved.segments[s].proximal, l);
+                const PerformerVector v{glm::dot(d, left), glm::dot(d, room.up),
+                                        glm::dot(d, forward)};
+                SymbolValue label;
+                if (f == 0) {
+                    referenceLength[s] = glm::length(d) > 0.0 ? glm::length(d) : 1.0;
+                    label = classify.plain(v, referenceLength[s]);
+                } else {
+                    label = classify.next(current[s], v, referenceLength[s]);
+                }
+                if (f == 0 || !(label == current[s]))
+                    changes[s].push_back({static_cast<std::int64_t>(f), label});
+                current[s] = label;
             }
         }
     }
     for (std::size_t s = 0; s < resolved.segments.size(); ++s)
-        score.columns.push_back({resolved.segments[s].column, segmentLabels(labels[s], settings, score.nextId)});
+        score.columns.push_back({resolved.segments[s].column,
+                                 segmentChanges(changes[s], static_cast<std::int64_t>(frames),
+                                                settings, score.nextId)});
     if (progress)
         progress(1.0);
     return score;

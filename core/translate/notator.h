@@ -13,8 +13,8 @@ struct NotatorJob {
     const Clip* clip = nullptr;
     const Skeleton* skeleton = nullptr; // compiled from *clip
     const JointMapping* mapping = nullptr;
-    NotationSettings settings;          // NotationSettings::defaultsFor(clip->frameTime) usually
-    SourceMotion source;                // recorded in the score (path, hash); frames are taken from the clip
+    NotationSettings settings; // NotationSettings::defaultsFor(clip->frameTime) usually
+    SourceMotion source;       // recorded in the score (path, hash); frames are taken from the clip
     // Called now and then with the share done (0 to 1); returning false cancels the job.
     std::function<bool(double)> progress;
 
@@ -26,9 +26,20 @@ struct NotatorJob {
     Result<Score> run() const;
 };
 
+// A column's label from `frame` on (until the next change).
+struct LabelChange {
+    std::int64_t frame = 0;
+    SymbolValue value;
+};
+
+// Label changes to symbols (conventions.md section 5): runs of equal labels, boundaries
+// snapped to the grid, zero-length runs dropped, equal neighbours merged. Ids from `nextId` on.
+std::vector<Symbol> segmentChanges(const std::vector<LabelChange>& changes, std::int64_t frames,
+                                   const NotationSettings& settings, std::uint64_t& nextId);
+
 // Labels per frame to symbols (conventions.md section 5): runs of equal labels, boundaries
 // snapped to the grid, zero-length runs dropped, equal neighbours merged. Ids from `nextId` on.
-std::vector<Symbol> segmentLabels(const std::vector<SymbolValue>& labels, const NotationSettings& settings,
-                                  std::uint64_t& nextId);
+std::vector<Symbol> segmentLabels(const std::vector<SymbolValue>& labels,
+                                  const NotationSettings& settings, std::uint64_t& nextId);
 
 } // namespace kg::core

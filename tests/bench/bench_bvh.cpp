@@ -4,6 +4,7 @@
 
 #include "bvh/bvhreader.h"
 #include "bvh/skeleton.h"
+#include "kinematics/batchkinematics.h"
 #include "kinematics/forwardkinematics.h"
 
 #include <benchmark/benchmark.h>
@@ -48,8 +49,26 @@ void BM_ForwardKinematics(benchmark::State& state) {
         static_cast<double>(state.iterations() * skeleton.size()), benchmark::Counter::kIsRate);
 }
 
+void BM_ForwardKinematicsFourFrames(benchmark::State& state) {
+    core::Clip clip = core::readBvhFile(bench::ladderPath()).value();
+    core::Skeleton skeleton = core::compileSkeleton(clip).value();
+    core::BatchForwardKinematics batch(skeleton);
+    std::size_t frame = 0;
+    for (auto _ : state) {
+        const double* rows[4];
+        for (std::size_t lane = 0; lane < 4; ++lane)
+            rows[lane] = clip.frame((frame + lane) % clip.frameCount);
+        batch.run(rows);
+        benchmark::ClobberMemory();
+        frame = (frame + 4) % clip.frameCount;
+    }
+    state.counters["node_transforms_per_s"] = benchmark::Counter(
+        static_cast<double>(state.iterations() * 4 * skeleton.size()), benchmark::Counter::kIsRate);
+}
+
 } // namespace
 
+BENCHMARK(BM_ForwardKinematicsFourFrames);
 BENCHMARK(BM_ReadLadder)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Read100MB)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ForwardKinematics);

@@ -147,3 +147,58 @@ TEST_CASE("compiling refuses impossible hierarchies", "[kinematics]") {
     endSite.nodes[2].channels.push_back(Channel::Xrotation);
     CHECK(compileSkeleton(endSite).error().message == "node 2 ('c_End'): an End Site has channels");
 }
+
+#include "kinematics/batchkinematics.h"
+
+#include "util/atomicfile.h"
+
+#include <filesystem>
+
+TEST_CASE("four frames at once give the positions of the one-frame job", "[kinematics][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    for (const auto& entry : std::filesystem::directory_iterator(kg::test::sharedPath("bvh"))) {
+        if (entry.path().extension() != ".bvh")
+            continue;
+        INFO(entry.path().filename().string());
+        Clip clip = readBvhFile(entry.path().string()).value();
+        if (clip.frameCount == 0)
+            continue;
+        Skeleton skeleton = compileSkeleton(clip).value();
+        BatchForwardKinematics batch(skeleton);
+        std::vector<glm::dvec3> positions(skeleton.size());
+        std::vector<glm::dmat3> rotations(skeleton.size());
+        double worst = 0, scale = 1e-9;
+        for (std::size_t f = 0; f < clip.frameCount; f += 4 * 7) { // every seventh batch
+            const double* rows[4];
+            for (std::size_t lane = 0; lane < 4; ++lane)
+                rows[lane] = clip.frame(std::min(f + lane, clip.frameCount - 1));
+            batch.run(rows);
+            for (std::size_t lane = 0; lane < 4; ++lane) {
+                ForwardKinematicsJob one{
+                    &skeleton, {rows[lane], clip.channelCount()}, positions, rotations};
+                REQUIRE(one.run().ok());
+                for (std::size_t n = 0; n < skeleton.size(); ++n) {
+                    const glm::dvec3 d =
+                        batch.position(static_cast<int>(n), static_cast<int>(lane)) - positions[n];
+                    worst = std::max({worst, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+                    scale = std::max({scale, std::abs(positions[n].x), std::abs(positions[n].y),
+                                      std::abs(positions[n].z)});
+                }
+            }
+        }
+        CHECK(worst <= 1e-12 * scale);
+    }
+}
+
+TEST_CASE("four-frame kinematics skips what is not wanted and solves what is", "[kinematics]") {
+    Clip clip = rootAndChild("ZXY");
+    Skeleton skeleton = compileSkeleton(clip).value();
+    const int wanted[] = {1};
+    BatchForwardKinematics batch(skeleton, wanted);
+    const double* rows[] = {clip.frame(0)};
+    batch.run(rows);
+    checkNear(batch.position(1, 0), glm::dvec3(10, 20, 30) + glm::dvec3(-1, 3, 2));
+    checkNear(batch.position(1, 3),
+              glm::dvec3(10, 20, 30) + glm::dvec3(-1, 3, 2)); // lanes repeat the last row
+}

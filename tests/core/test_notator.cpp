@@ -171,8 +171,25 @@ TEST_CASE("sector labels and their hysteresis follow section 4", "[notator]") {
     const SymbolValue high{Direction::Place, Level::High};
     CHECK(classify.next(high, at(0, 63), 1) == high);
     CHECK(classify.next(high, at(0, 62), 1) == SymbolValue{Direction::Forward, Level::High});
-    CHECK(nextFacing(0, 32, 10) == 0);
-    CHECK(nextFacing(0, 33, 10) == 1);
-    CHECK(nextFacing(7, -20, 10) == 7);
-    CHECK(nearestFacing(-90) == 6);
+}
+
+TEST_CASE("the facing turns only once it is more than 32.5 degrees from the current one",
+          "[notator]") {
+    const RoomAxes room(UpAxis::Y); // front +Z, left +X
+    FacingTracker facing(room, 10.0);
+    // Hips across the performer: left hip on the performer's left. Facing azimuth a (degrees
+    // toward the left of the room's front) puts the left hip at (cos a, 0, -sin a).
+    auto hips = [&](double degrees, bool first = false) {
+        const double a = degrees * kDegreesToRadians;
+        return facing.next({std::cos(a), 1, -std::sin(a)}, {-std::cos(a), 1, std::sin(a)}, first);
+    };
+    CHECK(hips(10, true) == 0);
+    CHECK(hips(32) == 0);
+    CHECK(hips(33) == 1);  // past 22.5 + 10: the nearest room direction, 45
+    CHECK(hips(20) == 1);  // 25 from 45: kept
+    CHECK(hips(12) == 0);  // 33 from 45
+    CHECK(hips(-91) == 6); // the right side: 270
+    CHECK(facing.next({0, 1, 0}, {0, 1, 0}, false) == 6); // hips on top of each other: kept
+    FacingTracker zUp(RoomAxes(UpAxis::Z), 10.0);
+    CHECK(zUp.next({1, 0, 1}, {-1, 0, 1}, true) == 0); // left +X, front -Y
 }
