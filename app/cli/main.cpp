@@ -33,12 +33,9 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"info", kg::cli::runInfo},
-    {"positions", kg::cli::runPositions},
-    {"convert", kg::cli::runConvert},
-    {"mapping", kg::cli::runMapping},
-    {"notate", kg::cli::runNotate},
-    {"symbols", kg::cli::runSymbols},
+    {"info", kg::cli::runInfo},       {"positions", kg::cli::runPositions},
+    {"convert", kg::cli::runConvert}, {"mapping", kg::cli::runMapping},
+    {"notate", kg::cli::runNotate},   {"symbols", kg::cli::runSymbols},
     {"edit", kg::cli::runEdit},
 };
 

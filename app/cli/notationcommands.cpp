@@ -18,7 +18,8 @@
 namespace kg::cli {
 namespace {
 
-constexpr const char* kNotateHelp = R"(usage: kinetograph-cli notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N]
+constexpr const char* kNotateHelp =
+    R"(usage: kinetograph-cli notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N]
                               [--beats-per-bar N] [--subdivision N] -o SCORE.lnd
 
 Notates the motion as a Labanotation score. Uses the suggested joint mapping unless one is
@@ -73,17 +74,21 @@ std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Cl
 std::optional<std::int64_t> beatsToTicks(std::string_view text) {
     double beats = 0;
     auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), beats);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(beats) || std::fabs(beats) > 1e12)
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(beats) ||
+        std::fabs(beats) > 1e12)
         return std::nullopt;
-    return static_cast<std::int64_t>(std::llround(beats * static_cast<double>(core::kTicksPerBeat)));
+    return static_cast<std::int64_t>(
+        std::llround(beats * static_cast<double>(core::kTicksPerBeat)));
 }
 
 } // namespace
 
 int runNotate(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(
-        argv, {{"-o", "--mapping", "--frames-per-beat", "--beats-per-bar", "--subdivision", "--position-rule"}, {}},
-        "notate");
+    std::optional<Args> args = parseArgs(argv,
+                                         {{"-o", "--mapping", "--frames-per-beat",
+                                           "--beats-per-bar", "--subdivision", "--position-rule"},
+                                          {}},
+                                         "notate");
     if (!args)
         return kUsage;
     if (args->help) {
@@ -105,7 +110,8 @@ int runNotate(const Arguments& argv) {
     std::optional<core::JointMapping> mapping = chooseMapping(*args, *clip);
     if (!mapping)
         return kBadInput;
-    if (mapping->positionRule && !options->positionRule && *mapping->positionRule != clip->positionRule) {
+    if (mapping->positionRule && !options->positionRule &&
+        *mapping->positionRule != clip->positionRule) {
         options->positionRule = mapping->positionRule; // the rule saved with the mapping wins
         clip = loadClip(path, *options);
     }
@@ -128,7 +134,8 @@ int runNotate(const Arguments& argv) {
         std::cerr << (skeleton ? bytes.error() : skeleton.error()).format("error") << "\n";
         return kBadInput;
     }
-    core::NotatorJob job{&*clip, &*skeleton, &*mapping, settings, {path, core::contentHash(*bytes), 0, "", 0.0}, {}};
+    core::NotatorJob job{
+        &*clip, &*skeleton, &*mapping, settings, {path, core::contentHash(*bytes), 0, "", 0.0}, {}};
     core::Result<core::Score> score = job.run();
     if (!score) {
         std::cerr << path << ": error: " << score.error().message << "\n";
@@ -161,8 +168,9 @@ int runSymbols(const Arguments& argv) {
     std::vector<const core::ScoreColumn*> columns;
     for (const core::ScoreColumn& column : score->columns)
         columns.push_back(&column);
-    std::sort(columns.begin(), columns.end(),
-              [](auto* a, auto* b) { return core::columnKeyText(a->key) < core::columnKeyText(b->key); });
+    std::sort(columns.begin(), columns.end(), [](auto* a, auto* b) {
+        return core::columnKeyText(a->key) < core::columnKeyText(b->key);
+    });
     std::string out = "# column\tstart_tick\tduration_ticks\tdirection/level\n";
     for (const core::ScoreColumn* column : columns)
         for (const core::Symbol& s : column->symbols)
@@ -184,8 +192,10 @@ std::optional<Operation> splitOperation(const std::string& option, const std::st
     if (at == std::string::npos)
         return std::nullopt;
     const std::size_t equals = text.find('=', at);
-    Operation op{option, text.substr(0, at), text.substr(at + 1, equals == std::string::npos ? std::string::npos : equals - at - 1),
-                 equals == std::string::npos ? std::string() : text.substr(equals + 1)};
+    Operation op{
+        option, text.substr(0, at),
+        text.substr(at + 1, equals == std::string::npos ? std::string::npos : equals - at - 1),
+        equals == std::string::npos ? std::string() : text.substr(equals + 1)};
     if ((option == "--delete") != (equals == std::string::npos))
         return std::nullopt;
     return op;
@@ -194,7 +204,11 @@ std::optional<Operation> splitOperation(const std::string& option, const std::st
 // The edit for one operation, or an error message.
 core::Result<core::Edit> buildEdit(const core::Score& score, const Operation& op) {
     auto fail = [&](const std::string& why) {
-        return core::Error{core::ErrorCode::Invalid, op.option + " " + op.column + "@" + op.where + ": " + why, {}, 0, 0};
+        return core::Error{core::ErrorCode::Invalid,
+                           op.option + " " + op.column + "@" + op.where + ": " + why,
+                           {},
+                           0,
+                           0};
     };
     std::optional<core::ColumnKey> key = core::parseColumnKey(op.column);
     if (!key)
@@ -218,7 +232,8 @@ core::Result<core::Edit> buildEdit(const core::Score& score, const Operation& op
         std::optional<std::int64_t> length = beatsToTicks(lengthText);
         std::optional<core::SymbolValue> value = core::parseValue(op.what);
         if (!length || !value)
-            return fail(!length ? "'" + lengthText + "' is not a number of beats" : "'" + op.what + "' is not a direction/level");
+            return fail(!length ? "'" + lengthText + "' is not a number of beats"
+                                : "'" + op.what + "' is not a direction/level");
         return core::Edit{core::InsertEdit{*key, {0, *tick, *length, *value, std::nullopt}}};
     }
     const core::Symbol* symbol = core::symbolAt(*column, *tick);
@@ -243,7 +258,8 @@ core::Result<core::Edit> buildEdit(const core::Score& score, const Operation& op
 } // namespace
 
 int runEdit(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"-o", "--set", "--move", "--resize", "--insert", "--delete"}, {}}, "edit");
+    std::optional<Args> args = parseArgs(
+        argv, {{"-o", "--set", "--move", "--resize", "--insert", "--delete"}, {}}, "edit");
     if (!args)
         return kUsage;
     if (args->help) {
@@ -257,7 +273,8 @@ int runEdit(const Arguments& argv) {
             continue;
         std::optional<Operation> op = splitOperation(option, text);
         if (!op) {
-            std::cerr << "kinetograph-cli edit: cannot read " << option << " " << text << " (see --help)\n";
+            std::cerr << "kinetograph-cli edit: cannot read " << option << " " << text
+                      << " (see --help)\n";
             return kUsage;
         }
         operations.push_back(*op);
@@ -273,7 +290,8 @@ int runEdit(const Arguments& argv) {
     }
     for (const Operation& op : operations) {
         core::Result<core::Edit> edit = buildEdit(*score, op);
-        core::Result<core::Edit> applied = edit ? core::applyEdit(*score, *edit) : core::Result<core::Edit>(edit.error());
+        core::Result<core::Edit> applied =
+            edit ? core::applyEdit(*score, *edit) : core::Result<core::Edit>(edit.error());
         if (!applied) {
             std::cerr << args->positionals[0] << ": error: " << applied.error().message << "\n";
             return kBadInput;

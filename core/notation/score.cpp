@@ -12,7 +12,9 @@ ScoreColumn* Score::column(const ColumnKey& key) {
     return nullptr;
 }
 
-const ScoreColumn* Score::column(const ColumnKey& key) const { return const_cast<Score*>(this)->column(key); }
+const ScoreColumn* Score::column(const ColumnKey& key) const {
+    return const_cast<Score*>(this)->column(key);
+}
 
 std::size_t Score::symbolCount() const {
     std::size_t count = 0;

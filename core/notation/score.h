@@ -23,9 +23,9 @@ struct FrameRange {
 };
 
 struct Symbol {
-    std::uint64_t id = 0;        // stable within the score, never reused
-    std::int64_t start = 0;      // ticks from the start of the motion
-    std::int64_t duration = 0;   // ticks, above zero
+    std::uint64_t id = 0;      // stable within the score, never reused
+    std::int64_t start = 0;    // ticks from the start of the motion
+    std::int64_t duration = 0; // ticks, above zero
     SymbolValue value;
     std::optional<FrameRange> source; // the frames it was notated from; none when inserted
     std::int64_t end() const { return start + duration; }
@@ -39,8 +39,8 @@ struct ScoreColumn {
 };
 
 struct SourceMotion {
-    std::string path;          // as given when notating
-    std::string hash;          // "fnv1a64:<16 hex digits>" of the file's bytes
+    std::string path; // as given when notating
+    std::string hash; // "fnv1a64:<16 hex digits>" of the file's bytes
     std::int64_t frames = 0;
     std::string frameTimeText; // as in the file
     double frameTime = 0.0;
@@ -52,8 +52,8 @@ struct Score {
     JointMapping mapping;
     NotationSettings settings;
     std::string conversionTemplate = "default"; // the template synthesis uses (issue 4)
-    std::vector<std::uint8_t> facing;           // per frame: k, facing k*45 degrees left of the room's front
-    std::vector<ScoreColumn> columns;           // the mapped columns, in staff order
+    std::vector<std::uint8_t> facing; // per frame: k, facing k*45 degrees left of the room's front
+    std::vector<ScoreColumn> columns; // the mapped columns, in staff order
     std::uint64_t nextId = 1;
     friend bool operator==(const Score&, const Score&) = default;
 

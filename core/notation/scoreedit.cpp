@@ -6,7 +6,9 @@
 namespace kg::core {
 namespace {
 
-Error refuse(const std::string& message) { return Error{ErrorCode::Invalid, message, {}, 0, 0}; }
+Error refuse(const std::string& message) {
+    return Error{ErrorCode::Invalid, message, {}, 0, 0};
+}
 
 std::string where(const ColumnKey& key, std::uint64_t id) {
     return columnKeyText(key) + " symbol " + std::to_string(id);
@@ -27,8 +29,8 @@ Result<std::size_t> indexOf(const ScoreColumn& column, std::uint64_t id) {
 }
 
 // Checks that [start, start + duration) fits the motion and overlaps no symbol but `ignore`.
-Status checkPlace(const Score& score, const ScoreColumn& column, std::int64_t start, std::int64_t duration,
-                  std::uint64_t ignore) {
+Status checkPlace(const Score& score, const ScoreColumn& column, std::int64_t start,
+                  std::int64_t duration, std::uint64_t ignore) {
     if (duration <= 0)
         return refuse("a symbol must last longer than zero ticks");
     if (start < 0 || start + duration > score.endTick())
@@ -36,9 +38,10 @@ Status checkPlace(const Score& score, const ScoreColumn& column, std::int64_t st
                       " lie outside the motion (0 to " + std::to_string(score.endTick()) + ")");
     for (const Symbol& other : column.symbols)
         if (other.id != ignore && other.start < start + duration && start < other.end())
-            return refuse("ticks " + std::to_string(start) + " to " + std::to_string(start + duration) + " overlap " +
-                          where(column.key, other.id) + " (" + std::to_string(other.start) + " to " +
-                          std::to_string(other.end()) + ")");
+            return refuse("ticks " + std::to_string(start) + " to " +
+                          std::to_string(start + duration) + " overlap " +
+                          where(column.key, other.id) + " (" + std::to_string(other.start) +
+                          " to " + std::to_string(other.end()) + ")");
     return Done{};
 }
 
@@ -71,7 +74,8 @@ struct Applier {
         if (!i)
             return i.error();
         Symbol& symbol = (*column)->symbols[*i];
-        if (Status s = checkPlace(score, **column, symbol.start + e.delta, symbol.duration, e.id); !s)
+        if (Status s = checkPlace(score, **column, symbol.start + e.delta, symbol.duration, e.id);
+            !s)
             return s.error();
         symbol.start += e.delta;
         keepSorted(**column);
@@ -128,7 +132,8 @@ struct Applier {
 struct SpanFinder {
     const Score& score;
 
-    EditSpan of(const ColumnKey& key, std::uint64_t id, std::int64_t begin, std::int64_t end) const {
+    EditSpan of(const ColumnKey& key, std::uint64_t id, std::int64_t begin,
+                std::int64_t end) const {
         EditSpan span{key, begin, end};
         if (const ScoreColumn* column = score.column(key))
             if (const Symbol* s = findSymbol(*column, id)) {
@@ -137,19 +142,30 @@ struct SpanFinder {
             }
         return span;
     }
-    EditSpan operator()(const SetValueEdit& e) const { return of(e.column, e.id, INT64_MAX, INT64_MIN); }
+    EditSpan operator()(const SetValueEdit& e) const {
+        return of(e.column, e.id, INT64_MAX, INT64_MIN);
+    }
     EditSpan operator()(const MoveEdit& e) const {
         EditSpan span = of(e.column, e.id, INT64_MAX, INT64_MIN);
-        return {e.column, std::min(span.begin, span.begin + e.delta), std::max(span.end, span.end + e.delta)};
+        return {e.column, std::min(span.begin, span.begin + e.delta),
+                std::max(span.end, span.end + e.delta)};
     }
-    EditSpan operator()(const ResizeEdit& e) const { return of(e.column, e.id, e.start, e.start + e.duration); }
-    EditSpan operator()(const InsertEdit& e) const { return {e.column, e.symbol.start, e.symbol.end()}; }
-    EditSpan operator()(const DeleteEdit& e) const { return of(e.column, e.id, INT64_MAX, INT64_MIN); }
+    EditSpan operator()(const ResizeEdit& e) const {
+        return of(e.column, e.id, e.start, e.start + e.duration);
+    }
+    EditSpan operator()(const InsertEdit& e) const {
+        return {e.column, e.symbol.start, e.symbol.end()};
+    }
+    EditSpan operator()(const DeleteEdit& e) const {
+        return of(e.column, e.id, INT64_MAX, INT64_MIN);
+    }
 };
 
 } // namespace
 
-Result<Edit> applyEdit(Score& score, const Edit& edit) { return std::visit(Applier{score}, edit); }
+Result<Edit> applyEdit(Score& score, const Edit& edit) {
+    return std::visit(Applier{score}, edit);
+}
 
 EditSpan editSpan(const Score& score, const Edit& edit) {
     EditSpan span = std::visit(SpanFinder{score}, edit);

@@ -11,7 +11,7 @@ namespace kg::core {
 inline constexpr std::int64_t kTicksPerBeat = 480;
 
 struct NotationSettings {
-    int framesPerBeat = 60;         // whole frames per beat
+    int framesPerBeat = 60; // whole frames per beat
     int beatsPerBar = 4;
     int subdivision = 4;            // boundaries snap to 1/subdivision beat; must divide 480
     double hysteresisDegrees = 5.0; // h: how far past a sector boundary a segment must go

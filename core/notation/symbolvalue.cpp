@@ -6,21 +6,25 @@
 namespace kg::core {
 namespace {
 
-constexpr std::array<std::string_view, 9> kDirections = {"place",        "forward",       "backward",
-                                                          "left",         "right",         "left_forward",
-                                                          "right_forward", "left_backward", "right_backward"};
+constexpr std::array<std::string_view, 9> kDirections = {
+    "place",        "forward",       "backward",      "left",          "right",
+    "left_forward", "right_forward", "left_backward", "right_backward"};
 constexpr std::array<std::string_view, 3> kLevels = {"high", "middle", "low"};
 // Azimuths in degrees, in Direction order (place has none).
 constexpr std::array<double, 9> kAzimuths = {0, 0, 180, 90, -90, 45, -45, 135, -135};
 // The eight horizontal directions counter-clockwise from forward, 45 degrees apart.
-constexpr std::array<Direction, 8> kAround = {Direction::Forward,      Direction::LeftForward, Direction::Left,
-                                              Direction::LeftBackward, Direction::Backward,    Direction::RightBackward,
-                                              Direction::Right,        Direction::RightForward};
+constexpr std::array<Direction, 8> kAround = {
+    Direction::Forward,  Direction::LeftForward,   Direction::Left,  Direction::LeftBackward,
+    Direction::Backward, Direction::RightBackward, Direction::Right, Direction::RightForward};
 
 } // namespace
 
-std::string_view directionName(Direction direction) { return kDirections[static_cast<std::size_t>(direction)]; }
-std::string_view levelName(Level level) { return kLevels[static_cast<std::size_t>(level)]; }
+std::string_view directionName(Direction direction) {
+    return kDirections[static_cast<std::size_t>(direction)];
+}
+std::string_view levelName(Level level) {
+    return kLevels[static_cast<std::size_t>(level)];
+}
 
 std::string valueText(const SymbolValue& value) {
     std::string text(directionName(value.direction));
@@ -50,10 +54,13 @@ std::optional<SymbolValue> parseValue(std::string_view text) {
     return value;
 }
 
-double directionAzimuth(Direction direction) { return kAzimuths[static_cast<std::size_t>(direction)]; }
+double directionAzimuth(Direction direction) {
+    return kAzimuths[static_cast<std::size_t>(direction)];
+}
 
 Direction directionNearest(double azimuthDegrees) {
-    // Sector k covers [k*45 - 22.5, k*45 + 22.5); a boundary goes to the next sector counter-clockwise.
+    // Sector k covers [k*45 - 22.5, k*45 + 22.5); a boundary goes to the next sector
+    // counter-clockwise.
     double turns = std::floor((azimuthDegrees + 22.5) / 45.0);
     auto k = static_cast<long long>(turns) % 8;
     if (k < 0)
