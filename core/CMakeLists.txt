@@ -27,6 +27,9 @@ add_library(kgcore STATIC
   notation/lndfile.cpp
   translate/sectors.cpp
   translate/notator.cpp
+  translate/conversiontemplate.cpp
+  translate/synthesisplan.cpp
+  translate/synthesizer.cpp
 )
 target_include_directories(kgcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kgcore PUBLIC glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE kg_warnings)

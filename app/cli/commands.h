@@ -23,5 +23,7 @@ int runMapping(const Arguments& args);
 int runNotate(const Arguments& args);
 int runSymbols(const Arguments& args);
 int runEdit(const Arguments& args);
+int runSynthesize(const Arguments& args);
+int runRoundtrip(const Arguments& args);
 
 } // namespace kg::cli

@@ -23,6 +23,9 @@ Commands:
                                     notate the motion as a score
   symbols SCORE.lnd                 the score's symbols, one per line
   edit SCORE.lnd -o OUT.lnd OP...   apply --set, --move, --resize, --insert, --delete
+  synthesize SCORE.lnd -o OUT.bvh [--source FILE.bvh] [--template FILE] [--force]
+                                    the score back to motion, as BVH
+  roundtrip FILE.bvh                notate, synthesize unedited, print the largest difference
 
 Every command answers --help. Exit codes: 0 done, 1 wrong usage, 2 bad input.
 )";
@@ -37,6 +40,8 @@ constexpr Command kCommands[] = {
     {"convert", kg::cli::runConvert}, {"mapping", kg::cli::runMapping},
     {"notate", kg::cli::runNotate},   {"symbols", kg::cli::runSymbols},
     {"edit", kg::cli::runEdit},
+    {"synthesize", kg::cli::runSynthesize},
+    {"roundtrip", kg::cli::runRoundtrip},
 };
 
 } // namespace

@@ -80,18 +80,23 @@ Result<ResolvedMapping> resolveMapping(const JointMapping& mapping, const Clip& 
                                 it->second.proximal + "'");
         out.segments.push_back({key, *proximal, *distal});
     }
+    // Without thighs and without hips named there is no facing: the performer is taken to face
+    // the room's front throughout (a partial skeleton such as a torso alone).
+    const bool noHips = mapping.leftHip.empty() && mapping.rightHip.empty() &&
+                        !mapping.columns.count({Side::Left, BodyPart::Thigh}) &&
+                        !mapping.columns.count({Side::Right, BodyPart::Thigh});
+    if (noHips)
+        return out;
     Result<int> left = hipNode(clip, mapping, mapping.leftHip, Side::Left);
+    if (!left)
+        return left.error();
     Result<int> right = hipNode(clip, mapping, mapping.rightHip, Side::Right);
-    if (!left || !right) {
-        // Without hips there is no facing: acceptable only when nothing is mapped.
-        if (!out.segments.empty())
-            return left ? right.error() : left.error();
-    } else {
-        if (*left == *right)
-            return mappingError("the left and right hips are the same joint");
-        out.leftHip = *left;
-        out.rightHip = *right;
-    }
+    if (!right)
+        return right.error();
+    if (*left == *right)
+        return mappingError("the left and right hips are the same joint");
+    out.leftHip = *left;
+    out.rightHip = *right;
     return out;
 }
 

@@ -82,7 +82,9 @@ public:
         spineAndHead(pelvis, out.mapping);
         out.mapping.name = "suggested (" + out.family + ")";
         out.mapping.up = upAxis(out.mapping);
-        if (out.mapping.columns.size() < mappableColumns().size())
+        // The shape of the hierarchy fills in only where names mostly failed: next to limbs found
+        // by name it would take their joints for the missing ones (a lower arm for a hand).
+        if (out.mapping.columns.size() < mappableColumns().size() / 2)
             out.byTopology = mapByTopology(m_clip, out.mapping.up, out.mapping);
         for (auto [side, hip] : {std::pair{Side::Left, &out.mapping.leftHip},
                                  std::pair{Side::Right, &out.mapping.rightHip}})
@@ -159,6 +161,27 @@ private:
         return farthestChild ? farthest : -1;
     }
 
+    // Past joints at the very place of `joint` (CMU's LeftFingerBase sits on LeftHand): the first
+    // descendant that is away from it, following the farthest child each time.
+    int awayFrom(int joint, int end) const {
+        while (end >= 0 && glm::length(m_clip.nodes[static_cast<size_t>(end)].offset) == 0.0) {
+            int next = -1;
+            double length = -1.0;
+            for (int child : children(end)) {
+                const double l = glm::length(m_clip.nodes[static_cast<size_t>(child)].offset);
+                if (m_names[static_cast<size_t>(child)].word.find("thumb") == std::string::npos && l > length) {
+                    length = l;
+                    next = child;
+                }
+            }
+            if (next < 0)
+                break;
+            end = next;
+        }
+        (void)joint;
+        return end;
+    }
+
     // The last joint of the chain of neck joints from `neck` ("Neck", "Neck1"...).
     int lastNeckJoint(int neck) const {
         int last = neck;
@@ -175,8 +198,15 @@ private:
         return last;
     }
 
+    // Maps a column unless its segment has no length at rest (Bandai Namco's hands end in an End
+    // Site at offset 0: such a segment has no direction to notate).
     void put(JointMapping& mapping, ColumnKey key, int proximal, int distal) const {
-        if (proximal >= 0 && distal >= 0 && descends(distal, proximal))
+        if (proximal < 0 || distal < 0 || !descends(distal, proximal))
+            return;
+        glm::dvec3 rest(0.0);
+        for (int n = distal; n != proximal; n = m_clip.nodes[static_cast<size_t>(n)].parent)
+            rest += m_clip.nodes[static_cast<size_t>(n)].offset;
+        if (glm::length(rest) > 0.0)
             mapping.columns[key] = {nameOf(proximal), nameOf(distal)};
     }
 
@@ -187,7 +217,7 @@ private:
         (void)pelvis;
         put(mapping, {side, BodyPart::Thigh}, hip, knee);
         put(mapping, {side, BodyPart::LowerLeg}, knee, ankle);
-        put(mapping, {side, BodyPart::Foot}, ankle, endBelow(ankle, Role::Toe));
+        put(mapping, {side, BodyPart::Foot}, ankle, awayFrom(ankle, endBelow(ankle, Role::Toe)));
     }
 
     void arms(Side side, JointMapping& mapping) const {
@@ -196,7 +226,7 @@ private:
         const int wrist = find(Role::Wrist, side, elbow);
         put(mapping, {side, BodyPart::UpperArm}, shoulder, elbow);
         put(mapping, {side, BodyPart::LowerArm}, elbow, wrist);
-        put(mapping, {side, BodyPart::Hand}, wrist, endBelow(wrist, Role::HandEnd));
+        put(mapping, {side, BodyPart::Hand}, wrist, awayFrom(wrist, endBelow(wrist, Role::HandEnd)));
     }
 
     void spineAndHead(int pelvis, JointMapping& mapping) const {

@@ -1,6 +1,6 @@
 # Benchmarks (Google Benchmark). Not run by ctest: run them by hand as docs/benchmarks.md says.
 find_package(benchmark REQUIRED)
-add_executable(kg_bench bench_main.cpp bench_bvh.cpp bench_notation.cpp)
+add_executable(kg_bench bench_main.cpp bench_bvh.cpp bench_notation.cpp bench_synthesis.cpp)
 target_link_libraries(kg_bench PRIVATE kgcore kg_test_support benchmark::benchmark kg_warnings)
 add_executable(kg_bench_memory bench_memory.cpp)
 target_link_libraries(kg_bench_memory PRIVATE kgcore kg_warnings)

@@ -189,7 +189,7 @@ TEST_CASE("every preset in templates/mappings loads, and saving reads back the s
         INFO(entry.path().string());
         Result<JointMapping> preset = loadMappingFile(entry.path().string());
         REQUIRE(preset.ok());
-        CHECK(preset->columns.size() == 14);
+        CHECK(preset->columns.size() >= 12); // Bandai Namco's hands have no length to map
         CHECK_FALSE(preset->name.empty());
         const std::string copy = kg::test::tempPath(".json");
         REQUIRE(saveMappingFile(*preset, copy).ok());

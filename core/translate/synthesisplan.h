@@ -1,0 +1,56 @@
+#pragma once
+// What the synthesizer does to one column, frame by frame (conventions.md sections 5 and 7):
+// copy the source where the edited score keeps the source's symbol, follow the template where a
+// symbol was changed or inserted, hold the last direction reached in a gap, and blend across
+// each boundary between those. Built from the edited score and the source's notation.
+
+#include "notation/score.h"
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <vector>
+
+namespace kg::core {
+
+class ConversionTemplate;
+
+// A stretch of frames [first, end) of one column that is treated one way.
+struct PlanPiece {
+    enum class Kind { Source, Target, Hold } kind = Kind::Source;
+    std::int64_t first = 0;
+    std::int64_t end = 0;
+    SymbolValue value;             // Target: the symbol's value; Hold: the value held
+    glm::dmat3 turn{1.0};          // Target: turns the source's own movement into the new sector
+    glm::dvec3 direction{0, 0, 1}; // Target: template direction; Hold: the held one (performer frame)
+};
+
+// The per-frame inputs of a column: its source directions in the performer frame (unit vectors).
+struct ColumnSource {
+    ColumnKey key;
+    std::vector<glm::dvec3> performerDirection; // per frame
+    std::vector<SymbolValue> label;             // per frame: the source's label (with hysteresis)
+};
+
+struct ColumnPlan {
+    std::vector<PlanPiece> pieces; // cover every frame, in order
+    std::int64_t blendFrames = 0;  // half-width of the blend at a boundary, at most
+    const ConversionTemplate* conversion = nullptr;
+
+    // The direction wanted at `frame` in the performer frame, or nullopt where the source is
+    // copied. `source` gives the source's directions.
+    std::optional<glm::dvec3> wanted(std::int64_t frame, const ColumnSource& source) const;
+    // Frames [first, end) where wanted() may give a direction (the pieces that are not Source
+    // and the blends around them); empty when none.
+    std::vector<std::pair<std::int64_t, std::int64_t>> touchedRanges() const;
+};
+
+// The plan of one column. `sourceSymbols` are the source notation's symbols of that column,
+// `edited` the edited score's (or null when the column is absent from it: then all Source).
+ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols, const ScoreColumn* edited,
+                      const Score& sourceNotation, const ConversionTemplate& conversion);
+
+// The first frame whose tick is at or after `tick`.
+std::int64_t firstFrameAt(std::int64_t tick, int framesPerBeat);
+
+} // namespace kg::core

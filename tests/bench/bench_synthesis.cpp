@@ -1,0 +1,97 @@
+// Synthesis: regeneration after one edit on a 10-minute 120 fps clip (median and 99th
+// percentile of the update call), and full synthesis in frames per second.
+
+#include "benchfiles.h"
+
+#include "bvh/bvhreader.h"
+#include "bvh/skeleton.h"
+#include "notation/scoreedit.h"
+#include "translate/mappingsuggest.h"
+#include "translate/notator.h"
+#include "translate/synthesizer.h"
+
+#include <algorithm>
+#include <benchmark/benchmark.h>
+#include <chrono>
+#include <random>
+
+using namespace kg;
+
+namespace {
+
+struct TenMinutes {
+    core::Clip clip;
+    core::Skeleton skeleton;
+    core::JointMapping mapping;
+    core::Score notation;
+    std::unique_ptr<core::Synthesizer> synthesizer;
+};
+
+TenMinutes& tenMinutes() {
+    static TenMinutes t = [] {
+        TenMinutes in;
+        in.clip = core::readBvhFile(bench::ladderPath()).value();
+        const std::size_t frames = 10 * 60 * 120, stride = in.clip.channelCount();
+        std::vector<double> source = in.clip.frames;
+        in.clip.frames.resize(frames * stride);
+        for (std::size_t f = 0; f < frames; ++f) // the ladder forwards and backwards, so it joins up
+            std::copy_n(source.data() + (f / in.clip.frameCount % 2 ? in.clip.frameCount - 1 - f % in.clip.frameCount
+                                                                    : f % in.clip.frameCount) * stride,
+                        stride, in.clip.frames.data() + f * stride);
+        in.clip.frameCount = frames;
+        in.skeleton = core::compileSkeleton(in.clip).value();
+        in.mapping = core::suggestMapping(in.clip).mapping;
+        in.notation = core::NotatorJob{&in.clip, &in.skeleton, &in.mapping,
+                                       core::NotationSettings::defaultsFor(in.clip.frameTime), {}, {}}
+                          .run()
+                          .value();
+        in.synthesizer = core::Synthesizer::create({&in.clip, &in.skeleton, &in.notation, &core::ConversionTemplate::standard()}).value();
+        return in;
+    }();
+    return t;
+}
+
+// One edit as the editor makes it: a symbol's value changed, then the update call.
+void BM_RegenerateAfterOneEdit(benchmark::State& state) {
+    TenMinutes& t = tenMinutes();
+    (void)t.synthesizer->synthesize(t.notation);
+    std::mt19937_64 random(7);
+    std::vector<double> micros;
+    for (auto _ : state) {
+        state.PauseTiming();
+        core::Score edited = t.notation;
+        const core::ScoreColumn& column = edited.columns[random() % edited.columns.size()];
+        const core::Symbol& s = column.symbols[random() % column.symbols.size()];
+        const core::Edit edit = core::SetValueEdit{column.key, s.id, {core::Direction::Forward, core::Level::High}};
+        const core::EditSpan span = core::editSpan(edited, edit);
+        (void)core::applyEdit(edited, edit);
+        state.ResumeTiming();
+        const auto start = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(t.synthesizer->update(edited, span.column, span.begin, span.end));
+        micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        state.PauseTiming();
+        (void)t.synthesizer->update(t.notation, span.column, span.begin, span.end); // back to the source
+        state.ResumeTiming();
+    }
+    std::sort(micros.begin(), micros.end());
+    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
+    state.counters["p99_ms"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+}
+
+// Full synthesis with every column's symbols changed (the slowest case), in frames per second.
+void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
+    TenMinutes& t = tenMinutes();
+    core::Score edited = t.notation;
+    for (core::ScoreColumn& column : edited.columns)
+        for (core::Symbol& s : column.symbols)
+            s.value = {core::Direction::Forward, s.value.level == core::Level::High ? core::Level::Low : core::Level::High};
+    for (auto _ : state)
+        benchmark::DoNotOptimize(t.synthesizer->synthesize(edited));
+    state.counters["frames_per_s"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * t.clip.frameCount), benchmark::Counter::kIsRate);
+}
+
+} // namespace
+
+BENCHMARK(BM_RegenerateAfterOneEdit)->Unit(benchmark::kMillisecond)->Iterations(500);
+BENCHMARK(BM_FullSynthesisEverythingEdited)->Unit(benchmark::kMillisecond)->Iterations(2);
