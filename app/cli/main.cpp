@@ -36,11 +36,10 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"info", kg::cli::runInfo},       {"positions", kg::cli::runPositions},
-    {"convert", kg::cli::runConvert}, {"mapping", kg::cli::runMapping},
-    {"notate", kg::cli::runNotate},   {"symbols", kg::cli::runSymbols},
-    {"edit", kg::cli::runEdit},
-    {"synthesize", kg::cli::runSynthesize},
+    {"info", kg::cli::runInfo},           {"positions", kg::cli::runPositions},
+    {"convert", kg::cli::runConvert},     {"mapping", kg::cli::runMapping},
+    {"notate", kg::cli::runNotate},       {"symbols", kg::cli::runSymbols},
+    {"edit", kg::cli::runEdit},           {"synthesize", kg::cli::runSynthesize},
     {"roundtrip", kg::cli::runRoundtrip},
 };
 

@@ -18,7 +18,8 @@
 namespace kg::cli {
 namespace {
 
-constexpr const char* kSynthesizeHelp = R"(usage: kinetograph-cli synthesize SCORE.lnd -o OUT.bvh [--source FILE.bvh] [--template FILE] [--force]
+constexpr const char* kSynthesizeHelp =
+    R"(usage: kinetograph-cli synthesize SCORE.lnd -o OUT.bvh [--source FILE.bvh] [--template FILE] [--force]
 
 Turns the score back into motion and writes it as BVH with the source's hierarchy, names,
 offsets, channel orders, frame count and frame time. The source is the one the score records
@@ -33,20 +34,23 @@ Notates the file with the suggested mapping, synthesizes the unedited score, and
 largest difference between a synthesized and a source channel value (0 when right).
 )";
 
-std::optional<std::string> sourcePath(const Args& args, const core::Score& score, const std::string& scorePath) {
+std::optional<std::string> sourcePath(const Args& args, const core::Score& score,
+                                      const std::string& scorePath) {
     if (auto given = args.value("--source"))
         return *given;
     const std::filesystem::path recorded(score.source.path);
     if (recorded.is_absolute() || std::filesystem::exists(recorded))
         return recorded.string();
-    const std::filesystem::path besideScore = std::filesystem::path(scorePath).parent_path() / recorded;
+    const std::filesystem::path besideScore =
+        std::filesystem::path(scorePath).parent_path() / recorded;
     if (std::filesystem::exists(besideScore))
         return besideScore.string();
     return recorded.string();
 }
 
 // The source notated with the score's own mapping and settings: the reference for "unchanged".
-core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skeleton& skeleton, const core::Score& score) {
+core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skeleton& skeleton,
+                                       const core::Score& score) {
     core::NotatorJob job{&clip, &skeleton, &score.mapping, score.settings, score.source, {}};
     return job.run();
 }
@@ -54,7 +58,8 @@ core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skele
 } // namespace
 
 int runSynthesize(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"-o", "--source", "--template"}, {"--force"}}, "synthesize");
+    std::optional<Args> args =
+        parseArgs(argv, {{"-o", "--source", "--template"}, {"--force"}}, "synthesize");
     if (!args)
         return kUsage;
     if (args->help) {
@@ -79,7 +84,8 @@ int runSynthesize(const Arguments& argv) {
         return kBadInput;
     }
     if (core::contentHash(*bytes) != score->source.hash && !args->has("--force")) {
-        std::cerr << path << ": error: this is not the motion the score was made from (its content hash is "
+        std::cerr << path
+                  << ": error: this is not the motion the score was made from (its content hash is "
                   << core::contentHash(*bytes) << ", the score records " << score->source.hash
                   << "); use --force to synthesize anyway\n";
         return kBadInput;
@@ -101,13 +107,15 @@ int runSynthesize(const Arguments& argv) {
         conversion = *loaded;
     }
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
-    core::Result<core::Score> reference = skeleton ? notateSource(*clip, *skeleton, *score) : core::Result<core::Score>(skeleton.error());
+    core::Result<core::Score> reference = skeleton ? notateSource(*clip, *skeleton, *score)
+                                                   : core::Result<core::Score>(skeleton.error());
     if (!reference) {
         std::cerr << path << ": error: " << reference.error().message << "\n";
         return kBadInput;
     }
     auto synthesizer = core::Synthesizer::create({&*clip, &*skeleton, &*reference, &conversion});
-    core::Status done = synthesizer ? (*synthesizer)->synthesize(*score) : core::Status(synthesizer.error());
+    core::Status done =
+        synthesizer ? (*synthesizer)->synthesize(*score) : core::Status(synthesizer.error());
     if (!done) {
         std::cerr << scorePath << ": error: " << done.error().message << "\n";
         return kBadInput;
@@ -143,11 +151,14 @@ int runRoundtrip(const Arguments& argv) {
         std::cerr << skeleton.error().format("error") << "\n";
         return kBadInput;
     }
-    core::NotatorJob job{&*clip, &*skeleton, &mapping, core::NotationSettings::defaultsFor(clip->frameTime), {}, {}};
+    core::NotatorJob job{
+        &*clip, &*skeleton, &mapping, core::NotationSettings::defaultsFor(clip->frameTime), {}, {}};
     core::Result<core::Score> score = job.run();
-    auto synthesizer = score ? core::Synthesizer::create({&*clip, &*skeleton, &*score, &core::ConversionTemplate::standard()})
+    auto synthesizer = score ? core::Synthesizer::create({&*clip, &*skeleton, &*score,
+                                                          &core::ConversionTemplate::standard()})
                              : core::Result<std::unique_ptr<core::Synthesizer>>(score.error());
-    core::Status done = synthesizer ? (*synthesizer)->synthesize(*score) : core::Status(synthesizer.error());
+    core::Status done =
+        synthesizer ? (*synthesizer)->synthesize(*score) : core::Status(synthesizer.error());
     if (!done) {
         std::cerr << args->positionals[0] << ": error: " << done.error().message << "\n";
         return kBadInput;

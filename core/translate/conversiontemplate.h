@@ -29,7 +29,8 @@ public:
 
 private:
     static std::uint32_t key(const SymbolValue& value) {
-        return static_cast<std::uint32_t>(value.direction) * 3 + static_cast<std::uint32_t>(value.level);
+        return static_cast<std::uint32_t>(value.direction) * 3 +
+               static_cast<std::uint32_t>(value.level);
     }
     std::map<std::uint32_t, glm::dvec3> m_general;
     std::map<std::pair<ColumnKey, std::uint32_t>, glm::dvec3> m_perColumn;

@@ -40,7 +40,7 @@ struct ResolvedMapping {
         int distal = -1;
     };
     std::vector<Segment> segments; // in staff order
-    int leftHip = -1;  // -1 (both): no hips, the performer faces the room's front throughout
+    int leftHip = -1; // -1 (both): no hips, the performer faces the room's front throughout
     int rightHip = -1;
     UpAxis up = UpAxis::Y;
 };

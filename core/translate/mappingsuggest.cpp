@@ -169,7 +169,8 @@ private:
             double length = -1.0;
             for (int child : children(end)) {
                 const double l = glm::length(m_clip.nodes[static_cast<size_t>(child)].offset);
-                if (m_names[static_cast<size_t>(child)].word.find("thumb") == std::string::npos && l > length) {
+                if (m_names[static_cast<size_t>(child)].word.find("thumb") == std::string::npos &&
+                    l > length) {
                     length = l;
                     next = child;
                 }
@@ -226,7 +227,8 @@ private:
         const int wrist = find(Role::Wrist, side, elbow);
         put(mapping, {side, BodyPart::UpperArm}, shoulder, elbow);
         put(mapping, {side, BodyPart::LowerArm}, elbow, wrist);
-        put(mapping, {side, BodyPart::Hand}, wrist, awayFrom(wrist, endBelow(wrist, Role::HandEnd)));
+        put(mapping, {side, BodyPart::Hand}, wrist,
+            awayFrom(wrist, endBelow(wrist, Role::HandEnd)));
     }
 
     void spineAndHead(int pelvis, JointMapping& mapping) const {

@@ -32,7 +32,8 @@ glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double t) {
         axis = glm::cross(a, std::fabs(a.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
     axis = glm::normalize(axis);
     const double turn = angle * t;
-    return a * std::cos(turn) + glm::cross(axis, a) * std::sin(turn) + axis * glm::dot(axis, a) * (1 - std::cos(turn));
+    return a * std::cos(turn) + glm::cross(axis, a) * std::sin(turn) +
+           axis * glm::dot(axis, a) * (1 - std::cos(turn));
 }
 
 bool sameSymbol(const Symbol& a, const Symbol& b) {
@@ -41,14 +42,19 @@ bool sameSymbol(const Symbol& a, const Symbol& b) {
 
 // Whether `d` (performer frame, unit) lies in the sector of `value` with more than `margin`
 // degrees to each of its boundaries, so that hysteresis cannot keep an earlier label there.
-bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSettings& settings, double margin) {
+bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSettings& settings,
+                double margin) {
     constexpr double kDegrees = 180.0 / 3.14159265358979323846;
     const double e = std::asin(std::clamp(d.y, -1.0, 1.0)) * kDegrees;
     const double place = settings.placeBoundaryDegrees, level = settings.levelBoundaryDegrees;
     if (value.direction == Direction::Place)
-        return value.level == Level::High ? e > place + margin : (value.level == Level::Low ? e < -place - margin : false);
-    const double low = value.level == Level::High ? level : (value.level == Level::Low ? -place : -level);
-    const double high = value.level == Level::High ? place : (value.level == Level::Low ? -level : level);
+        return value.level == Level::High
+                   ? e > place + margin
+                   : (value.level == Level::Low ? e < -place - margin : false);
+    const double low =
+        value.level == Level::High ? level : (value.level == Level::Low ? -place : -level);
+    const double high =
+        value.level == Level::High ? place : (value.level == Level::Low ? -level : level);
     if (e < low + margin || e > high - margin)
         return false;
     double off = std::fabs(std::atan2(d.x, d.z) * kDegrees - directionAzimuth(value.direction));
@@ -61,12 +67,14 @@ bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSet
 // moved toward the template direction as far as needed to sit well inside the sector (a held
 // direction on a boundary would let hysteresis keep whatever label came before it).
 glm::dvec3 lastReached(const PlanPiece& before, const ColumnPlan& plan, const ColumnSource& source,
-                       const SymbolValue& value, const ConversionTemplate& conversion, const SectorClassifier& classify,
-                       const NotationSettings& settings) {
+                       const SymbolValue& value, const ConversionTemplate& conversion,
+                       const SectorClassifier& classify, const NotationSettings& settings) {
     const std::optional<glm::dvec3> centre = conversion.direction(source.key, value);
-    glm::dvec3 reached = centre.value_or(source.performerDirection[static_cast<size_t>(before.end - 1)]);
+    glm::dvec3 reached =
+        centre.value_or(source.performerDirection[static_cast<size_t>(before.end - 1)]);
     for (std::int64_t f = before.end - 1; f >= before.first && f >= before.end - 64; --f) {
-        const glm::dvec3 d = plan.wanted(f, source).value_or(source.performerDirection[static_cast<size_t>(f)]);
+        const glm::dvec3 d =
+            plan.wanted(f, source).value_or(source.performerDirection[static_cast<size_t>(f)]);
         if (classify.plain({d.x, d.y, d.z}, 1.0) == value) {
             reached = d;
             break;
@@ -100,16 +108,19 @@ std::optional<glm::dvec3> ColumnPlan::wanted(std::int64_t frame, const ColumnSou
         return std::nullopt;
     const std::size_t i = static_cast<std::size_t>(it - pieces.begin()) - 1;
     auto own = [&](const PlanPiece& piece, std::int64_t f) -> glm::dvec3 {
-        const glm::dvec3& src = source.performerDirection[static_cast<size_t>(std::clamp<std::int64_t>(
-            f, 0, static_cast<std::int64_t>(source.performerDirection.size()) - 1))];
+        const glm::dvec3& src =
+            source.performerDirection[static_cast<size_t>(std::clamp<std::int64_t>(
+                f, 0, static_cast<std::int64_t>(source.performerDirection.size()) - 1))];
         if (piece.kind == PlanPiece::Kind::Source)
             return src;
         if (piece.kind == PlanPiece::Kind::Hold)
             return piece.direction;
         // Target: the source's movement turned into the new sector, kept near its centre.
         const glm::dvec3 turned = piece.turn * src;
-        const double angle = std::acos(std::clamp(glm::dot(turned, piece.direction), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-        return angle <= kLifeDegrees ? turned : slerp(piece.direction, turned, kLifeDegrees / angle);
+        const double angle = std::acos(std::clamp(glm::dot(turned, piece.direction), -1.0, 1.0)) *
+                             180.0 / 3.14159265358979323846;
+        return angle <= kLifeDegrees ? turned
+                                     : slerp(piece.direction, turned, kLifeDegrees / angle);
     };
     // A blend across a boundary between two pieces that are not both Source.
     auto blend = [&](std::size_t before, std::size_t after) -> std::optional<glm::dvec3> {
@@ -117,21 +128,26 @@ std::optional<glm::dvec3> ColumnPlan::wanted(std::int64_t frame, const ColumnSou
         const PlanPiece& q = pieces[after];
         if (p.kind == PlanPiece::Kind::Source && q.kind == PlanPiece::Kind::Source)
             return std::nullopt;
-        const std::int64_t half = std::min({blendFrames, (p.end - p.first) / 2, (q.end - q.first) / 2});
+        const std::int64_t half =
+            std::min({blendFrames, (p.end - p.first) / 2, (q.end - q.first) / 2});
         const std::int64_t boundary = q.first;
         if (half <= 0 || frame < boundary - half || frame >= boundary + half)
             return std::nullopt;
-        const double t = smootherStep((static_cast<double>(frame - (boundary - half)) + 0.5) / static_cast<double>(2 * half));
+        const double t = smootherStep((static_cast<double>(frame - (boundary - half)) + 0.5) /
+                                      static_cast<double>(2 * half));
         if (q.kind != PlanPiece::Kind::Source || !conversion)
             return slerp(own(p, frame), own(q, frame), t);
         // Into the source: by way of the centre of the source's label where the blend ends, then
         // out to the source itself, so the label has changed to the source's when the copy starts
         // (a source direction near a boundary would otherwise keep the label the blend brought).
-        const std::int64_t landing = std::min<std::int64_t>(boundary + half, static_cast<std::int64_t>(source.label.size()) - 1);
-        const std::optional<glm::dvec3> centre = conversion->direction(source.key, source.label[static_cast<size_t>(landing)]);
+        const std::int64_t landing = std::min<std::int64_t>(
+            boundary + half, static_cast<std::int64_t>(source.label.size()) - 1);
+        const std::optional<glm::dvec3> centre =
+            conversion->direction(source.key, source.label[static_cast<size_t>(landing)]);
         if (!centre)
             return slerp(own(p, frame), own(q, frame), t);
-        return t < 0.5 ? slerp(own(p, frame), *centre, smootherStep(2 * t)) : slerp(*centre, own(q, frame), smootherStep(2 * t - 1));
+        return t < 0.5 ? slerp(own(p, frame), *centre, smootherStep(2 * t))
+                       : slerp(*centre, own(q, frame), smootherStep(2 * t - 1));
     };
     if (i > 0)
         if (auto d = blend(i - 1, i))
@@ -159,22 +175,25 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ColumnPlan::touchedRanges() c
     return out;
 }
 
-ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols, const ScoreColumn* edited,
-                      const Score& sourceNotation, const ConversionTemplate& conversion) {
+ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
+                      const ScoreColumn* edited, const Score& sourceNotation,
+                      const ConversionTemplate& conversion) {
     ColumnPlan plan;
     plan.conversion = &conversion;
     const NotationSettings& settings = sourceNotation.settings;
     const auto frames = static_cast<std::int64_t>(source.performerDirection.size());
     // Half a grid step, less a frame, so that whatever happens in a blend snaps to its boundary.
     const double gridFrames = static_cast<double>(settings.framesPerBeat) / settings.subdivision;
-    plan.blendFrames = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((gridFrames - 1.0) / 2.0)));
+    plan.blendFrames =
+        std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((gridFrames - 1.0) / 2.0)));
     const std::vector<Symbol>& symbols = edited ? edited->symbols : sourceSymbols;
     const SectorClassifier classify(settings);
     std::int64_t cursor = 0;
     auto add = [&](PlanPiece piece) {
         if (piece.end <= piece.first)
             return;
-        if (!plan.pieces.empty() && piece.kind == PlanPiece::Kind::Source && plan.pieces.back().kind == PlanPiece::Kind::Source) {
+        if (!plan.pieces.empty() && piece.kind == PlanPiece::Kind::Source &&
+            plan.pieces.back().kind == PlanPiece::Kind::Source) {
             plan.pieces.back().end = piece.end;
             return;
         }
@@ -183,18 +202,22 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
     auto addGap = [&](std::int64_t end) {
         if (end <= cursor)
             return;
-        PlanPiece hold{PlanPiece::Kind::Hold, cursor, end, {}, glm::dmat3(1.0), source.performerDirection[0]};
+        PlanPiece hold{PlanPiece::Kind::Hold,       cursor, end, {}, glm::dmat3(1.0),
+                       source.performerDirection[0]};
         if (!plan.pieces.empty()) {
             const PlanPiece& before = plan.pieces.back();
-            // The value the piece before showed: its symbol's value (the last symbol of a Source run).
+            // The value the piece before showed: its symbol's value (the last symbol of a Source
+            // run).
             const Symbol* last = nullptr;
             for (const Symbol& s : symbols)
                 if (firstFrameAt(s.start, settings.framesPerBeat) < before.end)
                     last = &s;
             hold.value = last ? last->value : before.value;
-            hold.direction = lastReached(before, plan, source, hold.value, conversion, classify, settings);
+            hold.direction =
+                lastReached(before, plan, source, hold.value, conversion, classify, settings);
         } else {
-            hold.value = classify.plain({hold.direction.x, hold.direction.y, hold.direction.z}, 1.0);
+            hold.value =
+                classify.plain({hold.direction.x, hold.direction.y, hold.direction.z}, 1.0);
         }
         add(hold);
         cursor = end;
@@ -212,7 +235,8 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
             glm::dvec3 mean(0.0);
             for (std::int64_t f = first; f < end; ++f)
                 mean += source.performerDirection[static_cast<size_t>(f)];
-            const glm::dmat3 turn = glm::length(mean) > 1e-9 ? rotationBetween(mean, *templ) : glm::dmat3(1.0);
+            const glm::dmat3 turn =
+                glm::length(mean) > 1e-9 ? rotationBetween(mean, *templ) : glm::dmat3(1.0);
             add({PlanPiece::Kind::Target, first, end, s.value, turn, *templ});
         }
         cursor = std::max(cursor, end);

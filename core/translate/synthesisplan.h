@@ -20,9 +20,10 @@ struct PlanPiece {
     enum class Kind { Source, Target, Hold } kind = Kind::Source;
     std::int64_t first = 0;
     std::int64_t end = 0;
-    SymbolValue value;             // Target: the symbol's value; Hold: the value held
-    glm::dmat3 turn{1.0};          // Target: turns the source's own movement into the new sector
-    glm::dvec3 direction{0, 0, 1}; // Target: template direction; Hold: the held one (performer frame)
+    SymbolValue value;    // Target: the symbol's value; Hold: the value held
+    glm::dmat3 turn{1.0}; // Target: turns the source's own movement into the new sector
+    glm::dvec3 direction{0, 0,
+                         1}; // Target: template direction; Hold: the held one (performer frame)
 };
 
 // The per-frame inputs of a column: its source directions in the performer frame (unit vectors).
@@ -47,8 +48,9 @@ struct ColumnPlan {
 
 // The plan of one column. `sourceSymbols` are the source notation's symbols of that column,
 // `edited` the edited score's (or null when the column is absent from it: then all Source).
-ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols, const ScoreColumn* edited,
-                      const Score& sourceNotation, const ConversionTemplate& conversion);
+ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
+                      const ScoreColumn* edited, const Score& sourceNotation,
+                      const ConversionTemplate& conversion);
 
 // The first frame whose tick is at or after `tick`.
 std::int64_t firstFrameAt(std::int64_t tick, int framesPerBeat);

@@ -25,7 +25,9 @@ struct Synthesizer::Column {
 
 namespace {
 
-Error invalid(const std::string& why) { return Error{ErrorCode::Invalid, "synthesis: " + why, {}, 0, 0}; }
+Error invalid(const std::string& why) {
+    return Error{ErrorCode::Invalid, "synthesis: " + why, {}, 0, 0};
+}
 
 // The rotation by a fraction of `r` (same axis, angle times `fraction`).
 glm::dmat3 partOf(const glm::dmat3& r, double fraction) {
@@ -67,9 +69,11 @@ Result<std::unique_ptr<Synthesizer>> Synthesizer::create(const SynthesisInput& i
         return invalid("the source clip, its skeleton, its notation and a template are needed");
     if (input.skeleton->size() != input.source->nodes.size())
         return invalid("the skeleton was not compiled from the source clip");
-    if (input.sourceNotation->source.frames != static_cast<std::int64_t>(input.source->frameCount) ||
+    if (input.sourceNotation->source.frames !=
+            static_cast<std::int64_t>(input.source->frameCount) ||
         input.sourceNotation->facing.size() != input.source->frameCount)
-        return invalid("the notation is of another motion (" + std::to_string(input.sourceNotation->source.frames) +
+        return invalid("the notation is of another motion (" +
+                       std::to_string(input.sourceNotation->source.frames) +
                        " frames, the source has " + std::to_string(input.source->frameCount) + ")");
     std::unique_ptr<Synthesizer> s(new Synthesizer(input));
     if (Status prepared = s->prepare(); !prepared)
@@ -98,8 +102,8 @@ Status Synthesizer::prepare() {
         // torso edit spreads over the spine and the pelvis (and the legs on it) stays put.
         std::vector<int> path;
         if (segment.column.part == BodyPart::Torso)
-            for (int n = skeleton.nodes[static_cast<size_t>(segment.distal)].parent; n >= 0 && n != segment.proximal;
-                 n = skeleton.nodes[static_cast<size_t>(n)].parent)
+            for (int n = skeleton.nodes[static_cast<size_t>(segment.distal)].parent;
+                 n >= 0 && n != segment.proximal; n = skeleton.nodes[static_cast<size_t>(n)].parent)
                 path.insert(path.begin(), n);
         if (path.empty())
             path.push_back(segment.proximal);
@@ -125,19 +129,23 @@ Status Synthesizer::prepare() {
     const SectorClassifier classify(m_in.sourceNotation->settings);
     std::vector<double> reference(m_columns.size(), 1.0);
     for (std::size_t f = 0; f < frames; ++f) {
-        ForwardKinematicsJob fk{&skeleton, {clip.frame(f), clip.channelCount()}, positions, rotations};
+        ForwardKinematicsJob fk{
+            &skeleton, {clip.frame(f), clip.channelCount()}, positions, rotations};
         (void)fk.run();
         const PerformerBasis b = basis(room, m_in.sourceNotation->facing[f]);
         for (Column& c : m_columns) {
-            const glm::dvec3 d = positions[static_cast<size_t>(c.distal)] - positions[static_cast<size_t>(c.proximal)];
+            const glm::dvec3 d = positions[static_cast<size_t>(c.distal)] -
+                                 positions[static_cast<size_t>(c.proximal)];
             const double length = glm::length(d);
-            c.source.performerDirection[f] = length > 0 ? b.toPerformer(d / length) : glm::dvec3(0, 0, 0);
+            c.source.performerDirection[f] =
+                length > 0 ? b.toPerformer(d / length) : glm::dvec3(0, 0, 0);
             const std::size_t i = static_cast<std::size_t>(&c - m_columns.data());
             const glm::dvec3 p = b.toPerformer(d);
             if (f == 0)
                 reference[i] = length > 0 ? length : 1.0;
-            c.source.label[f] = f == 0 ? classify.plain({p.x, p.y, p.z}, reference[i])
-                                       : classify.next(c.source.label[f - 1], {p.x, p.y, p.z}, reference[i]);
+            c.source.label[f] =
+                f == 0 ? classify.plain({p.x, p.y, p.z}, reference[i])
+                       : classify.next(c.source.label[f - 1], {p.x, p.y, p.z}, reference[i]);
         }
     }
     m_frames = clip.frames;
@@ -150,11 +158,14 @@ Status Synthesizer::prepare() {
 }
 
 Status Synthesizer::synthesize(const Score& edited) {
-    if (!(edited.settings == m_in.sourceNotation->settings) || edited.source.frames != m_in.sourceNotation->source.frames)
-        return invalid("the edited score has other settings or another length than the source's notation");
+    if (!(edited.settings == m_in.sourceNotation->settings) ||
+        edited.source.frames != m_in.sourceNotation->source.frames)
+        return invalid(
+            "the edited score has other settings or another length than the source's notation");
     m_frames = m_in.source->frames;
     for (Column& c : m_columns)
-        c.plan = planColumn(c.source, *c.sourceSymbols, edited.column(c.key), *m_in.sourceNotation, *m_in.conversion);
+        c.plan = planColumn(c.source, *c.sourceSymbols, edited.column(c.key), *m_in.sourceNotation,
+                            *m_in.conversion);
     m_touched.clear();
     for (const Column& c : m_columns)
         for (const auto& range : c.plan.touchedRanges())
@@ -173,13 +184,16 @@ Status Synthesizer::synthesize(const Score& edited) {
     return Done{};
 }
 
-Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64_t begin, std::int64_t end) {
-    auto it = std::find_if(m_columns.begin(), m_columns.end(), [&](const Column& c) { return c.key == key; });
+Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64_t begin,
+                           std::int64_t end) {
+    auto it = std::find_if(m_columns.begin(), m_columns.end(),
+                           [&](const Column& c) { return c.key == key; });
     if (it == m_columns.end())
         return invalid("the column " + columnKeyText(key) + " is not mapped");
     const int fpb = m_in.sourceNotation->settings.framesPerBeat;
     const auto frames = static_cast<std::int64_t>(m_in.source->frameCount);
-    std::int64_t first = std::max<std::int64_t>(0, firstFrameAt(begin, fpb) - it->plan.blendFrames - 1);
+    std::int64_t first =
+        std::max<std::int64_t>(0, firstFrameAt(begin, fpb) - it->plan.blendFrames - 1);
     std::int64_t last = std::min(frames, firstFrameAt(end, fpb) + it->plan.blendFrames + 1);
     // A gap that followed the old or follows the new span holds what the span ends with: it
     // changes too.
@@ -189,7 +203,8 @@ Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64
                 last = std::min(frames, p.end + plan.blendFrames + 1);
     };
     extendOverGap(it->plan);
-    it->plan = planColumn(it->source, *it->sourceSymbols, edited.column(key), *m_in.sourceNotation, *m_in.conversion);
+    it->plan = planColumn(it->source, *it->sourceSymbols, edited.column(key), *m_in.sourceNotation,
+                          *m_in.conversion);
     extendOverGap(it->plan);
     m_touched = {{first, last}};
     solveRange(first, last);
@@ -198,8 +213,10 @@ Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64
 
 void Synthesizer::solveRange(std::int64_t first, std::int64_t end) {
     const std::size_t stride = m_in.source->channelCount();
-    for (std::int64_t f = std::max<std::int64_t>(first, 0); f < std::min<std::int64_t>(end, m_in.source->frameCount); ++f) {
-        std::copy_n(m_in.source->frame(static_cast<size_t>(f)), stride, m_frames.data() + static_cast<size_t>(f) * stride);
+    for (std::int64_t f = std::max<std::int64_t>(first, 0);
+         f < std::min<std::int64_t>(end, m_in.source->frameCount); ++f) {
+        std::copy_n(m_in.source->frame(static_cast<size_t>(f)), stride,
+                    m_frames.data() + static_cast<size_t>(f) * stride);
         solveFrame(f);
     }
 }
@@ -208,19 +225,22 @@ void Synthesizer::turnJoint(int joint, const glm::dmat3& worldTurn) {
     const Skeleton& s = *m_in.skeleton;
     const int p = s.nodes[static_cast<size_t>(joint)].parent;
     const glm::dmat3 parent = p < 0 ? glm::dmat3(1.0) : m_world[static_cast<size_t>(p)];
-    m_local[static_cast<size_t>(joint)] = glm::transpose(parent) * (worldTurn * m_world[static_cast<size_t>(joint)]);
+    m_local[static_cast<size_t>(joint)] =
+        glm::transpose(parent) * (worldTurn * m_world[static_cast<size_t>(joint)]);
     m_modified[static_cast<size_t>(joint)] = 1;
     solveFrom(joint);
 }
 
 void Synthesizer::turnToward(const Column& column, const glm::dvec3& target) {
     auto segment = [&] {
-        return m_position[static_cast<size_t>(column.distal)] - m_position[static_cast<size_t>(column.proximal)];
+        return m_position[static_cast<size_t>(column.distal)] -
+               m_position[static_cast<size_t>(column.proximal)];
     };
     if (glm::length(segment()) < 1e-12)
         return;
     if (column.drivers.size() == 1 && column.drivers.front() == column.proximal) {
-        turnJoint(column.proximal, rotationBetween(segment(), target)); // the pivot is the start: exact
+        turnJoint(column.proximal,
+                  rotationBetween(segment(), target)); // the pivot is the start: exact
         return;
     }
     // A chain of pivots (the spine): each takes an equal share of the turn, then a few passes of
@@ -250,7 +270,9 @@ void Synthesizer::solveFrom(int start) {
     for (std::size_t n = static_cast<std::size_t>(start); n < s.size(); ++n) {
         const int p = s.nodes[n].parent;
         m_world[n] = p < 0 ? m_local[n] : m_world[static_cast<size_t>(p)] * m_local[n];
-        m_position[n] = p < 0 ? m_translation[n] : m_position[static_cast<size_t>(p)] + m_world[static_cast<size_t>(p)] * m_translation[n];
+        m_position[n] = p < 0 ? m_translation[n]
+                              : m_position[static_cast<size_t>(p)] +
+                                    m_world[static_cast<size_t>(p)] * m_translation[n];
     }
 }
 

@@ -16,8 +16,8 @@ namespace kg::core {
 
 struct SynthesisInput {
     const Clip* source = nullptr;
-    const Skeleton* skeleton = nullptr;          // compiled from *source
-    const Score* sourceNotation = nullptr;       // the source notated (the reference for "unchanged")
+    const Skeleton* skeleton = nullptr;    // compiled from *source
+    const Score* sourceNotation = nullptr; // the source notated (the reference for "unchanged")
     const ConversionTemplate* conversion = nullptr;
 };
 
@@ -32,7 +32,8 @@ public:
     Status synthesize(const Score& edited);
     // After an edit of `column` that changed ticks [begin, end): recomputes that column's plan
     // and only the frames it can reach (the span, its blends, a gap after it).
-    Status update(const Score& edited, const ColumnKey& column, std::int64_t begin, std::int64_t end);
+    Status update(const Score& edited, const ColumnKey& column, std::int64_t begin,
+                  std::int64_t end);
 
     // The synthesized channel frames, the source's layout.
     const std::vector<double>& frames() const { return m_frames; }
@@ -47,7 +48,7 @@ private:
     Status prepare();
     void solveRange(std::int64_t first, std::int64_t end);
     void solveFrame(std::int64_t frame);
-    void solveFrom(int node);                      // world transforms of node and all after it
+    void solveFrom(int node); // world transforms of node and all after it
     void turnJoint(int joint, const glm::dmat3& worldTurn);
     void turnToward(const Column& column, const glm::dvec3& target);
 

@@ -34,18 +34,25 @@ TenMinutes& tenMinutes() {
         const std::size_t frames = 10 * 60 * 120, stride = in.clip.channelCount();
         std::vector<double> source = in.clip.frames;
         in.clip.frames.resize(frames * stride);
-        for (std::size_t f = 0; f < frames; ++f) // the ladder forwards and backwards, so it joins up
-            std::copy_n(source.data() + (f / in.clip.frameCount % 2 ? in.clip.frameCount - 1 - f % in.clip.frameCount
-                                                                    : f % in.clip.frameCount) * stride,
+        for (std::size_t f = 0; f < frames;
+             ++f) // the ladder forwards and backwards, so it joins up
+            std::copy_n(source.data() + (f / in.clip.frameCount % 2
+                                             ? in.clip.frameCount - 1 - f % in.clip.frameCount
+                                             : f % in.clip.frameCount) *
+                                            stride,
                         stride, in.clip.frames.data() + f * stride);
         in.clip.frameCount = frames;
         in.skeleton = core::compileSkeleton(in.clip).value();
         in.mapping = core::suggestMapping(in.clip).mapping;
-        in.notation = core::NotatorJob{&in.clip, &in.skeleton, &in.mapping,
-                                       core::NotationSettings::defaultsFor(in.clip.frameTime), {}, {}}
-                          .run()
-                          .value();
-        in.synthesizer = core::Synthesizer::create({&in.clip, &in.skeleton, &in.notation, &core::ConversionTemplate::standard()}).value();
+        in.notation =
+            core::NotatorJob{&in.clip,    &in.skeleton,
+                             &in.mapping, core::NotationSettings::defaultsFor(in.clip.frameTime),
+                             {},          {}}
+                .run()
+                .value();
+        in.synthesizer = core::Synthesizer::create({&in.clip, &in.skeleton, &in.notation,
+                                                    &core::ConversionTemplate::standard()})
+                             .value();
         return in;
     }();
     return t;
@@ -62,20 +69,25 @@ void BM_RegenerateAfterOneEdit(benchmark::State& state) {
         core::Score edited = t.notation;
         const core::ScoreColumn& column = edited.columns[random() % edited.columns.size()];
         const core::Symbol& s = column.symbols[random() % column.symbols.size()];
-        const core::Edit edit = core::SetValueEdit{column.key, s.id, {core::Direction::Forward, core::Level::High}};
+        const core::Edit edit =
+            core::SetValueEdit{column.key, s.id, {core::Direction::Forward, core::Level::High}};
         const core::EditSpan span = core::editSpan(edited, edit);
         (void)core::applyEdit(edited, edit);
         state.ResumeTiming();
         const auto start = std::chrono::steady_clock::now();
         benchmark::DoNotOptimize(t.synthesizer->update(edited, span.column, span.begin, span.end));
-        micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        micros.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                .count());
         state.PauseTiming();
-        (void)t.synthesizer->update(t.notation, span.column, span.begin, span.end); // back to the source
+        (void)t.synthesizer->update(t.notation, span.column, span.begin,
+                                    span.end); // back to the source
         state.ResumeTiming();
     }
     std::sort(micros.begin(), micros.end());
     state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
-    state.counters["p99_ms"] = micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+    state.counters["p99_ms"] =
+        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
 }
 
 // Full synthesis with every column's symbols changed (the slowest case), in frames per second.
@@ -84,11 +96,12 @@ void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
     core::Score edited = t.notation;
     for (core::ScoreColumn& column : edited.columns)
         for (core::Symbol& s : column.symbols)
-            s.value = {core::Direction::Forward, s.value.level == core::Level::High ? core::Level::Low : core::Level::High};
+            s.value = {core::Direction::Forward,
+                       s.value.level == core::Level::High ? core::Level::Low : core::Level::High};
     for (auto _ : state)
         benchmark::DoNotOptimize(t.synthesizer->synthesize(edited));
-    state.counters["frames_per_s"] =
-        benchmark::Counter(static_cast<double>(state.iterations() * t.clip.frameCount), benchmark::Counter::kIsRate);
+    state.counters["frames_per_s"] = benchmark::Counter(
+        static_cast<double>(state.iterations() * t.clip.frameCount), benchmark::Counter::kIsRate);
 }
 
 } // namespace
