@@ -1,0 +1,78 @@
+// The command-line contract of synthesize and roundtrip.
+
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+
+using kg::test::runCli;
+
+namespace {
+std::string quote(const std::string& path) {
+    return "'" + path + "'";
+}
+const std::string kSample = std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
+} // namespace
+
+TEST_CASE("synthesize and roundtrip answer --help", "[cli]") {
+    for (const char* command : {"synthesize", "roundtrip"}) {
+        kg::test::CliRun run = runCli(std::string(command) + " --help");
+        CHECK(run.exitCode == 0);
+        CHECK(run.out.find(std::string("usage: kinetograph-cli ") + command) == 0);
+    }
+}
+
+TEST_CASE("roundtrip of the sample prints 0", "[cli]") {
+    kg::test::CliRun run = runCli("roundtrip " + quote(kSample));
+    CHECK(run.exitCode == 0);
+    CHECK(run.out == "0\n");
+}
+
+TEST_CASE("synthesize writes the edited motion and refuses another source", "[cli]") {
+    const std::string score = kg::test::tempPath(".lnd"), edited = kg::test::tempPath(".lnd");
+    const std::string out = kg::test::tempPath(".bvh");
+    REQUIRE(runCli("notate " + quote(kSample) + " -o " + quote(score)).exitCode == 0);
+    REQUIRE(runCli("edit " + quote(score) + " -o " + quote(edited) +
+                   " --set L.upper_arm@3=forward/high")
+                .exitCode == 0);
+    kg::test::CliRun run = runCli("synthesize " + quote(edited) + " -o " + quote(out));
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    const kg::core::Clip source = kg::core::readBvhFile(kSample).value();
+    const kg::core::Clip result = kg::core::readBvhFile(out).value();
+    REQUIRE(result.nodes.size() == source.nodes.size());
+    CHECK(result.frameTimeText == source.frameTimeText);
+    CHECK(result.frameCount == source.frameCount);
+    // Frame 0 (far from beat 3) is the source's; frames inside the edited symbol are not.
+    const std::size_t stride = source.channelCount();
+    CHECK(std::equal(result.frames.begin(), result.frames.begin() + static_cast<long>(stride),
+                     source.frames.begin()));
+    CHECK_FALSE(std::equal(result.frames.begin() + 190 * static_cast<long>(stride),
+                           result.frames.begin() + 191 * static_cast<long>(stride),
+                           source.frames.begin() + 190 * static_cast<long>(stride)));
+    // The unedited score synthesizes to the source exactly.
+    REQUIRE(runCli("synthesize " + quote(score) + " -o " + quote(out)).exitCode == 0);
+    CHECK(kg::core::sameContent(kg::core::readBvhFile(out).value(), source));
+    // Another source is refused unless forced.
+    const std::string other = kg::test::tempPath(".bvh");
+    REQUIRE(runCli("convert " +
+                   quote(kg::test::dataPath("../../resources/sample/kinetograph_sample.bvh")) +
+                   " -o " + quote(other))
+                .exitCode == 0);
+    kg::test::CliRun refused =
+        runCli("synthesize " + quote(score) + " -o " + quote(out) + " --source " + quote(other));
+    if (kg::test::slurp(other) != kg::test::slurp(kSample)) {
+        CHECK(refused.exitCode == 2);
+        CHECK(refused.err.find("is not the motion the score was made from") != std::string::npos);
+        CHECK(runCli("synthesize " + quote(score) + " -o " + quote(out) + " --source " +
+                     quote(other) + " --force")
+                  .exitCode == 0);
+    }
+    CHECK(runCli("synthesize " + quote(score) + " -o " + quote(out) + " --source /nonexistent.bvh")
+              .exitCode == 2);
+    CHECK(runCli("synthesize " + quote(score) + " -o " + quote(out) + " --template " +
+                 quote(kg::test::dataPath("bvh/bad/empty.bvh")))
+              .exitCode == 2);
+    CHECK(runCli("synthesize " + quote(score)).exitCode == 1);
+    for (const std::string& f : {score, edited, out, other})
+        std::filesystem::remove(f);
+}
