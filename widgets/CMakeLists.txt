@@ -5,6 +5,9 @@ add_library(kgwidgets STATIC
   previewcamera.cpp
   transportbar.cpp
   glsupport.cpp
+  symbolpainter.cpp
+  staffscene.cpp
+  staffview.cpp
 )
 target_include_directories(kgwidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kgwidgets PUBLIC kgcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE kg_warnings)

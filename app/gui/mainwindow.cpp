@@ -1,7 +1,12 @@
 #include "mainwindow.h"
 
+#include "translate/mappingsuggest.h"
+#include "translate/notator.h"
+#include "translate/synthesisplan.h"
 #include "widgets/glsupport.h"
 #include "widgets/skeletonpreview.h"
+#include "widgets/staffscene.h"
+#include "widgets/staffview.h"
 #include "widgets/transportbar.h"
 
 #include <QAction>
@@ -12,6 +17,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
@@ -30,17 +36,26 @@ MainWindow::MainWindow(QWidget* parent)
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
+    auto* splitter = new QSplitter(Qt::Horizontal, central);
     if (widgets::openGlAvailable()) {
-        m_preview = new widgets::SkeletonPreview(central);
-        layout->addWidget(m_preview, 1);
+        m_preview = new widgets::SkeletonPreview(splitter);
+        splitter->addWidget(m_preview);
     } else {
         auto* placeholder = new QLabel(
-            tr("The skeleton preview needs OpenGL, which this platform does not offer."), central);
+            tr("The skeleton preview needs OpenGL, which this platform does not offer."), splitter);
         placeholder->setObjectName(QStringLiteral("previewPlaceholder"));
         placeholder->setAlignment(Qt::AlignCenter);
         placeholder->setMinimumSize(320, 240);
-        layout->addWidget(placeholder, 1);
+        splitter->addWidget(placeholder);
     }
+    m_staff = new widgets::StaffScene(this);
+    m_staffView = new widgets::StaffView(m_staff, splitter);
+    m_staffView->setObjectName(QStringLiteral("staffView"));
+    splitter->addWidget(m_staffView);
+    splitter->setStretchFactor(0, 1);
+    splitter->setStretchFactor(1, 0);
+    splitter->setSizes({700, 540});
+    layout->addWidget(splitter, 1);
     layout->addWidget(m_transport);
     setCentralWidget(central);
     m_status = new QLabel(this);
@@ -48,7 +63,11 @@ MainWindow::MainWindow(QWidget* parent)
     createMenus();
     connect(&m_document, &widgets::MotionDocument::clipChanged, this, &MainWindow::showClip);
     connect(m_transport, &widgets::TransportBar::frameChanged, this, &MainWindow::showFrame);
-    resize(1100, 720);
+    connect(m_staff, &widgets::StaffScene::seekRequested, this, [this](std::int64_t tick) {
+        m_transport->setFrame(
+            static_cast<int>(core::firstFrameAt(tick, m_score.settings.framesPerBeat)));
+    });
+    resize(1240, 800);
 }
 
 void MainWindow::createMenus() {
@@ -154,13 +173,33 @@ void MainWindow::showClip() {
         m_preview->setPose(m_document.positionsAt(0));
         m_preview->frameFigure(groundHeight());
     }
+    notateClip();
     m_transport->setClip(m_document.frameCount(), m_document.frameTime());
     showFrame(m_transport->frame());
+    m_staffView->centerOn(m_staff->sceneRect().center().x(), -200);
+}
+
+void MainWindow::notateClip() {
+    // The suggested mapping for now; the joint-mapping dialog (issue 5) will let the user choose.
+    const core::Clip& clip = m_document.clip();
+    const core::JointMapping mapping = core::suggestMapping(clip).mapping;
+    core::NotatorJob job{&clip,
+                         &m_document.skeleton(),
+                         &mapping,
+                         core::NotationSettings::defaultsFor(clip.frameTime),
+                         {m_document.path().toStdString(), {}, 0, {}, 0.0},
+                         {}};
+    core::Result<core::Score> score = job.run();
+    m_score = score ? std::move(score).value() : core::Score{};
+    m_staff->setScore(score ? &m_score : nullptr);
 }
 
 void MainWindow::showFrame(int frame) {
     if (m_preview && m_document.hasClip())
         m_preview->setPose(m_document.positionsAt(frame));
+    m_staff->setPlayheadTick(core::frameTick(frame, m_score.settings.framesPerBeat));
+    if (m_transport->isPlaying())
+        m_staffView->showPlayhead();
 }
 
 } // namespace kg::app

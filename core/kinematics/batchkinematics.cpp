@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__GNUC__) && !defined(__clang__)
-// The vectors below never cross a library boundary; gcc's note that passing them by value would
-// change the ABI without AVX does not apply.
+// The vectors below never cross a library boundary: the compilers' note that passing them by
+// value would change the ABI without AVX does not apply.
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#elif defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
