@@ -6,6 +6,7 @@ add_library(kgwidgets STATIC
   transportbar.cpp
   glsupport.cpp
   symbolpainter.cpp
+  symbolsheet.cpp
   staffscene.cpp
   staffview.cpp
 )

@@ -1,0 +1,59 @@
+// Golden images: the 27 symbols in both mirrorings, rendered offscreen and compared with the
+// reviewed image in tests/data/golden/symbols.png.
+
+#include "testsupport.h"
+#include "widgets/symbolpainter.h"
+#include "widgets/symbolsheet.h"
+
+#include <QImage>
+#include <cstdlib>
+
+namespace {
+
+// Pixels that differ by more than a little in any channel (antialiasing may shift a shade).
+double differingShare(const QImage& a, const QImage& b) {
+    long differing = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(q)) > 40 || std::abs(qGreen(p) - qGreen(q)) > 40 ||
+                std::abs(qBlue(p) - qBlue(q)) > 40)
+                ++differing;
+        }
+    return static_cast<double>(differing) / (a.width() * a.height());
+}
+
+} // namespace
+
+TEST_CASE("the 27 symbols in both mirrorings match the reviewed golden image", "[staff][golden]") {
+    const QImage sheet = kg::widgets::renderSymbolSheet();
+    const QString golden = QString::fromStdString(kg::test::dataPath("golden/symbols.png"));
+    if (std::getenv("KG_WRITE_GOLDEN"))
+        sheet.save(golden);
+    QImage reviewed(golden);
+    REQUIRE_FALSE(reviewed.isNull());
+    reviewed = reviewed.convertToFormat(sheet.format());
+    REQUIRE(reviewed.size() == sheet.size());
+    CHECK(differingShare(sheet, reviewed) < 0.002);
+}
+
+TEST_CASE("symbol outlines follow the shapes of section 9", "[staff]") {
+    using kg::core::Direction;
+    const QRectF r(0, 0, 30, 90);
+    // Forward: the notch W/2 wide and H/3 deep at the top, outer side (right in a right column).
+    const QPolygonF forward = kg::widgets::symbolOutline(r, Direction::Forward, false);
+    CHECK(forward.containsPoint(QPointF(7, 10), Qt::OddEvenFill));
+    CHECK_FALSE(forward.containsPoint(QPointF(22, 10), Qt::OddEvenFill));
+    const QPolygonF mirrored = kg::widgets::symbolOutline(r, Direction::Forward, true);
+    CHECK(mirrored.containsPoint(QPointF(22, 10), Qt::OddEvenFill));
+    CHECK_FALSE(mirrored.containsPoint(QPointF(7, 10), Qt::OddEvenFill));
+    // Right points right in every column; the notch depth never exceeds W for long symbols.
+    CHECK(kg::widgets::symbolOutline(r, Direction::Right, true).boundingRect().width() ==
+          Approx(30));
+    CHECK(kg::widgets::symbolOutline(r, Direction::Right, true)
+              .containsPoint(QPointF(28, 45), Qt::OddEvenFill));
+    const QPolygonF tall =
+        kg::widgets::symbolOutline(QRectF(0, 0, 30, 600), Direction::Backward, false);
+    CHECK(tall.containsPoint(QPointF(22, 600 - 31), Qt::OddEvenFill));
+    CHECK_FALSE(tall.containsPoint(QPointF(22, 600 - 29), Qt::OddEvenFill));
+}
