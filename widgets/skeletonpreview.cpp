@@ -134,15 +134,19 @@ void SkeletonPreview::initializeGL() {
         qWarning("skeleton preview: %s", qPrintable(m_program.log()));
 }
 
-void SkeletonPreview::drawLines(const std::vector<glm::vec3>& vertices, const QColor& color,
-                                float width) {
-    if (vertices.empty())
-        return;
+void SkeletonPreview::upload(const std::vector<glm::vec3>& vertices, const QColor& color) {
     m_buffer.bind();
     m_buffer.allocate(vertices.data(), static_cast<int>(vertices.size() * sizeof(glm::vec3)));
     m_program.setAttributeBuffer(0, GL_FLOAT, 0, 3);
     m_program.enableAttributeArray(0);
     m_program.setUniformValue("color", color);
+}
+
+void SkeletonPreview::drawLines(const std::vector<glm::vec3>& vertices, const QColor& color,
+                                float width) {
+    if (vertices.empty())
+        return;
+    upload(vertices, color);
     glLineWidth(width);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size()));
 }
@@ -151,11 +155,7 @@ void SkeletonPreview::drawPoints(const std::vector<glm::vec3>& vertices, const Q
                                  float size) {
     if (vertices.empty())
         return;
-    m_buffer.bind();
-    m_buffer.allocate(vertices.data(), static_cast<int>(vertices.size() * sizeof(glm::vec3)));
-    m_program.setAttributeBuffer(0, GL_FLOAT, 0, 3);
-    m_program.enableAttributeArray(0);
-    m_program.setUniformValue("color", color);
+    upload(vertices, color);
     m_program.setUniformValue("pointSize", size * static_cast<float>(devicePixelRatioF()));
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertices.size()));
 }

@@ -43,6 +43,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
+    void upload(const std::vector<glm::vec3>& vertices, const QColor& color); // bind, fill, colour
     void drawLines(const std::vector<glm::vec3>& vertices, const QColor& color, float width);
     void drawPoints(const std::vector<glm::vec3>& vertices, const QColor& color, float size);
     std::vector<glm::vec3> toView(const std::vector<glm::dvec3>& positions) const;

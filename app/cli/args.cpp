@@ -41,6 +41,23 @@ std::optional<Args> parseArgs(const std::vector<std::string>& argv, const Option
     return args;
 }
 
+Start startCommand(const std::vector<std::string>& argv, const OptionSpec& spec,
+                   const char* command, const char* help, std::size_t positionals,
+                   bool needsOutput) {
+    std::optional<Args> args = parseArgs(argv, spec, command);
+    if (!args)
+        return {std::nullopt, kUsage};
+    if (args->help) {
+        std::cout << help;
+        return {std::nullopt, kDone};
+    }
+    if (args->positionals.size() != positionals || (needsOutput && !args->value("-o"))) {
+        std::cerr << help;
+        return {std::nullopt, kUsage};
+    }
+    return {std::move(args), kDone};
+}
+
 std::optional<long long> parseCount(const std::string& text, const char* option,
                                     long long minimum) {
     long long value = 0;

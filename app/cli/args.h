@@ -31,6 +31,17 @@ struct OptionSpec {
 std::optional<Args> parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec,
                               const char* command);
 
+// The common start of a subcommand: parses argv, answers --help (exit 0), and checks that there
+// are `positionals` positional arguments and, when `needsOutput`, a -o (else usage, exit 1).
+// Holds the arguments, or the exit code to return at once.
+struct Start {
+    std::optional<Args> args;
+    int exitCode = kDone;
+};
+Start startCommand(const std::vector<std::string>& argv, const OptionSpec& spec,
+                   const char* command, const char* help, std::size_t positionals,
+                   bool needsOutput = false);
+
 // Parses a whole number >= minimum; nullopt (with a message on stderr) otherwise.
 std::optional<long long> parseCount(const std::string& text, const char* option, long long minimum);
 

@@ -84,23 +84,14 @@ void printInfoText(const std::string& path, const core::Clip& clip) {
 } // namespace
 
 int runInfo(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"--position-rule"}, {"--json"}}, "info");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kInfoHelp;
-        return kDone;
-    }
-    if (args->positionals.size() != 1) {
-        std::cerr << kInfoHelp;
-        return kUsage;
-    }
-    std::optional<core::BvhReadOptions> options = readOptions(*args);
-    if (!options)
-        return kUsage;
-    std::optional<core::Clip> clip = loadClip(args->positionals[0], *options);
+    Start start = startCommand(argv, {{"--position-rule"}, {"--json"}}, "info", kInfoHelp, 1);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
+    int exitCode = kDone;
+    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
     if (!clip)
-        return kBadInput;
+        return exitCode;
     if (args->has("--json"))
         printInfoJson(args->positionals[0], *clip);
     else
@@ -109,17 +100,11 @@ int runInfo(const Arguments& argv) {
 }
 
 int runPositions(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"--every", "--position-rule"}, {}}, "positions");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kPositionsHelp;
-        return kDone;
-    }
-    if (args->positionals.size() != 1) {
-        std::cerr << kPositionsHelp;
-        return kUsage;
-    }
+    Start start =
+        startCommand(argv, {{"--every", "--position-rule"}, {}}, "positions", kPositionsHelp, 1);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
     long long every = 1;
     if (auto text = args->value("--every")) {
         std::optional<long long> n = parseCount(*text, "--every", 1);
@@ -127,12 +112,10 @@ int runPositions(const Arguments& argv) {
             return kUsage;
         every = *n;
     }
-    std::optional<core::BvhReadOptions> options = readOptions(*args);
-    if (!options)
-        return kUsage;
-    std::optional<core::Clip> clip = loadClip(args->positionals[0], *options);
+    int exitCode = kDone;
+    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
     if (!clip)
-        return kBadInput;
+        return exitCode;
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
     if (!skeleton) {
         std::cerr << skeleton.error().format("error") << "\n";
@@ -167,24 +150,16 @@ int runPositions(const Arguments& argv) {
 }
 
 int runConvert(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"-o", "--position-rule"}, {}}, "convert");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kConvertHelp;
-        return kDone;
-    }
-    std::optional<std::string> output = args->value("-o");
-    if (args->positionals.size() != 1 || !output) {
-        std::cerr << kConvertHelp;
-        return kUsage;
-    }
-    std::optional<core::BvhReadOptions> options = readOptions(*args);
-    if (!options)
-        return kUsage;
-    std::optional<core::Clip> clip = loadClip(args->positionals[0], *options);
+    Start start =
+        startCommand(argv, {{"-o", "--position-rule"}, {}}, "convert", kConvertHelp, 1, true);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
+    const std::optional<std::string> output = args->value("-o");
+    int exitCode = kDone;
+    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
     if (!clip)
-        return kBadInput;
+        return exitCode;
     if (core::Status s = core::writeBvhFile(*clip, *output); !s) {
         std::cerr << s.error().format("error") << "\n";
         return kBadInput;

@@ -20,6 +20,18 @@ std::optional<core::BvhReadOptions> readOptions(const Args& args) {
     return options;
 }
 
+std::optional<core::Clip> clipFromArgs(const Args& args, int& exitCode) {
+    std::optional<core::BvhReadOptions> options = readOptions(args);
+    if (!options) {
+        exitCode = kUsage;
+        return std::nullopt;
+    }
+    std::optional<core::Clip> clip = loadClip(args.positionals.at(0), *options);
+    if (!clip)
+        exitCode = kBadInput;
+    return clip;
+}
+
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options) {
     core::Result<core::Clip> clip = core::readBvhFile(path, options);
     if (!clip) {

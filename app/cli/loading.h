@@ -13,6 +13,10 @@ namespace kg::cli {
 // The reader options from --position-rule; nullopt (message printed) when the value is wrong.
 std::optional<core::BvhReadOptions> readOptions(const Args& args);
 
+// The BVH file named by the first positional argument, read with --position-rule; on failure
+// prints why and sets `exitCode` (1 for a wrong option, 2 for bad input).
+std::optional<core::Clip> clipFromArgs(const Args& args, int& exitCode);
+
 // Reads a BVH file; on failure prints the error and returns nullopt.
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options);
 

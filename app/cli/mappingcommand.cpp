@@ -49,23 +49,14 @@ void reportUnmapped(const core::MappingSuggestion& suggestion) {
 }
 
 int runMapping(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"-o", "--position-rule"}, {}}, "mapping");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kMappingHelp;
-        return kDone;
-    }
-    if (args->positionals.size() != 1) {
-        std::cerr << kMappingHelp;
-        return kUsage;
-    }
-    std::optional<core::BvhReadOptions> options = readOptions(*args);
-    if (!options)
-        return kUsage;
-    std::optional<core::Clip> clip = loadClip(args->positionals[0], *options);
+    Start start = startCommand(argv, {{"-o", "--position-rule"}, {}}, "mapping", kMappingHelp, 1);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
+    int exitCode = kDone;
+    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
     if (!clip)
-        return kBadInput;
+        return exitCode;
     const core::MappingSuggestion suggestion = core::suggestMapping(*clip);
     const std::string text = suggestionJson(suggestion).dump(2) + "\n";
     reportUnmapped(suggestion);

@@ -84,22 +84,15 @@ std::optional<std::int64_t> beatsToTicks(std::string_view text) {
 } // namespace
 
 int runNotate(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv,
-                                         {{"-o", "--mapping", "--frames-per-beat",
-                                           "--beats-per-bar", "--subdivision", "--position-rule"},
-                                          {}},
-                                         "notate");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kNotateHelp;
-        return kDone;
-    }
-    std::optional<std::string> output = args->value("-o");
-    if (args->positionals.size() != 1 || !output) {
-        std::cerr << kNotateHelp;
-        return kUsage;
-    }
+    Start start = startCommand(argv,
+                               {{"-o", "--mapping", "--frames-per-beat", "--beats-per-bar",
+                                 "--subdivision", "--position-rule"},
+                                {}},
+                               "notate", kNotateHelp, 1, true);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
+    const std::optional<std::string> output = args->value("-o");
     std::optional<core::BvhReadOptions> options = readOptions(*args);
     if (!options)
         return kUsage;
@@ -149,17 +142,10 @@ int runNotate(const Arguments& argv) {
 }
 
 int runSymbols(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{}, {}}, "symbols");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kSymbolsHelp;
-        return kDone;
-    }
-    if (args->positionals.size() != 1) {
-        std::cerr << kSymbolsHelp;
-        return kUsage;
-    }
+    Start start = startCommand(argv, {{}, {}}, "symbols", kSymbolsHelp, 1);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
     core::Result<core::Score> score = core::loadScoreFile(args->positionals[0]);
     if (!score) {
         std::cerr << score.error().format("error") << "\n";

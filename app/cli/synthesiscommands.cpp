@@ -58,19 +58,12 @@ core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skele
 } // namespace
 
 int runSynthesize(const Arguments& argv) {
-    std::optional<Args> args =
-        parseArgs(argv, {{"-o", "--source", "--template"}, {"--force"}}, "synthesize");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kSynthesizeHelp;
-        return kDone;
-    }
-    std::optional<std::string> output = args->value("-o");
-    if (args->positionals.size() != 1 || !output) {
-        std::cerr << kSynthesizeHelp;
-        return kUsage;
-    }
+    Start start = startCommand(argv, {{"-o", "--source", "--template"}, {"--force"}}, "synthesize",
+                               kSynthesizeHelp, 1, true);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
+    const std::optional<std::string> output = args->value("-o");
     const std::string& scorePath = args->positionals[0];
     core::Result<core::Score> score = core::loadScoreFile(scorePath);
     if (!score) {
@@ -128,23 +121,14 @@ int runSynthesize(const Arguments& argv) {
 }
 
 int runRoundtrip(const Arguments& argv) {
-    std::optional<Args> args = parseArgs(argv, {{"--position-rule"}, {}}, "roundtrip");
-    if (!args)
-        return kUsage;
-    if (args->help) {
-        std::cout << kRoundtripHelp;
-        return kDone;
-    }
-    if (args->positionals.size() != 1) {
-        std::cerr << kRoundtripHelp;
-        return kUsage;
-    }
-    std::optional<core::BvhReadOptions> options = readOptions(*args);
-    if (!options)
-        return kUsage;
-    std::optional<core::Clip> clip = loadClip(args->positionals[0], *options);
+    Start start = startCommand(argv, {{"--position-rule"}, {}}, "roundtrip", kRoundtripHelp, 1);
+    if (!start.args)
+        return start.exitCode;
+    const Args* args = &*start.args;
+    int exitCode = kDone;
+    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
     if (!clip)
-        return kBadInput;
+        return exitCode;
     const core::JointMapping mapping = core::suggestMapping(*clip).mapping;
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
     if (!skeleton) {

@@ -10,4 +10,7 @@ namespace kg::core {
 // Quaternion::FromTwoVectors; a half turn about a perpendicular axis when they are opposite).
 glm::dmat3 rotationBetween(const glm::dvec3& from, const glm::dvec3& to);
 
+// The rotation about the same axis as `r` by `fraction` of its angle (0: none, 1: all of it).
+glm::dmat3 partOf(const glm::dmat3& r, double fraction);
+
 } // namespace kg::core

@@ -6,7 +6,6 @@
 #include "kinematics/rotation.h"
 #include "translate/sectors.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -27,22 +26,6 @@ namespace {
 
 Error invalid(const std::string& why) {
     return Error{ErrorCode::Invalid, "synthesis: " + why, {}, 0, 0};
-}
-
-// The rotation by a fraction of `r` (same axis, angle times `fraction`).
-glm::dmat3 partOf(const glm::dmat3& r, double fraction) {
-    Eigen::Matrix3d m;
-    for (int c = 0; c < 3; ++c)
-        for (int row = 0; row < 3; ++row)
-            m(row, c) = r[c][row];
-    Eigen::AngleAxisd aa(m);
-    aa.angle() *= fraction;
-    const Eigen::Matrix3d p = aa.toRotationMatrix();
-    glm::dmat3 out;
-    for (int c = 0; c < 3; ++c)
-        for (int row = 0; row < 3; ++row)
-            out[c][row] = p(row, c);
-    return out;
 }
 
 struct PerformerBasis {

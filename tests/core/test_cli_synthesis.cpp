@@ -6,12 +6,8 @@
 
 using kg::test::runCli;
 
-namespace {
-std::string quote(const std::string& path) {
-    return "'" + path + "'";
-}
-const std::string kSample = std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
-} // namespace
+using kg::test::kSample;
+using kg::test::quote;
 
 TEST_CASE("synthesize and roundtrip answer --help", "[cli]") {
     for (const char* command : {"synthesize", "roundtrip"}) {

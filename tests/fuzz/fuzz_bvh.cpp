@@ -24,7 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (clip->frameCount > 0) {
         std::vector<glm::dvec3> positions(skeleton->size());
         std::vector<glm::dmat3> rotations(skeleton->size());
-        if (!ForwardKinematicsJob{&*skeleton, {clip->frame(0), clip->channelCount()}, positions, rotations}.run())
+        if (!ForwardKinematicsJob{
+                &*skeleton, {clip->frame(0), clip->channelCount()}, positions, rotations}
+                 .run())
             std::abort();
     }
     (void)suggestMapping(*clip);

@@ -6,7 +6,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace kg::core;
-    Result<Score> score = loadScoreText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.lnd");
+    Result<Score> score =
+        loadScoreText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.lnd");
     if (!score)
         return 0;
     Result<Score> again = loadScoreText(scoreText(*score), "again.lnd");

@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace kg::core;
-    Result<nlohmann::json> json = parseJson(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json");
+    Result<nlohmann::json> json =
+        parseJson(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json");
     if (!json)
         return 0;
     Result<JointMapping> mapping = mappingFromJson(*json, "fuzz.json");

@@ -86,3 +86,15 @@ inline CliRun runCli(const std::string& arguments) {
 }
 
 } // namespace kg::test
+
+namespace kg::test {
+
+// A path in single quotes, for runCli's shell command line.
+inline std::string quote(const std::string& path) {
+    return "'" + path + "'";
+}
+// The bundled sample motion.
+inline const std::string kSample =
+    std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
+
+} // namespace kg::test
