@@ -56,15 +56,25 @@ public:
         return trimmed;
     }
     int line() const { return m_lines.lineNumber(); }
+    // The line that stopped the tokenizer for being too long, or 0.
+    int tooLongLine() const { return m_tooLong; }
 
 private:
     std::size_t tokenEnd(const Token& token) const {
         return static_cast<std::size_t>(token.column - 1) + token.text.size();
     }
+    // A hierarchy line longer than this is not BVH (a joint name or a CHANNELS line is short);
+    // refusing it keeps a hostile file from making us tokenise hundreds of megabytes.
+    static constexpr std::size_t kLongestLine = 1 << 20;
+
     bool loadLine() {
         std::string_view raw;
         if (!m_lines.next(raw))
             return false;
+        if (raw.size() > kLongestLine) {
+            m_tooLong = m_lines.lineNumber();
+            return false;
+        }
         m_line.assign(raw);
         m_tokens.clear();
         m_index = 0;
@@ -91,6 +101,7 @@ private:
     std::string m_line;
     std::vector<Token> m_tokens;
     std::size_t m_index = 0;
+    int m_tooLong = 0;
 };
 
 struct OpenNode {
@@ -107,7 +118,7 @@ public:
     Status run() {
         Token token;
         if (!m_tokens.next(token))
-            return error(1, 1, "empty file: expected HIERARCHY");
+            return endOfInput(1, "empty file: expected HIERARCHY");
         if (!equalsIgnoringCase(token.text, "HIERARCHY"))
             return error(token, "expected HIERARCHY at the start of the file, found '" +
                                     std::string(token.text) + "'");
@@ -121,10 +132,10 @@ public:
                 return Done{};
         }
         if (!m_open.empty())
-            return error(m_tokens.line(), 1,
-                         "unexpected end of file inside " + describe(m_open.back().index) +
-                             ": a '}' is missing");
-        return error(m_tokens.line(), 1, "unexpected end of file: MOTION is missing");
+            return endOfInput(m_tokens.line(), "unexpected end of file inside " +
+                                                   describe(m_open.back().index) +
+                                                   ": a '}' is missing");
+        return endOfInput(m_tokens.line(), "unexpected end of file: MOTION is missing");
     }
 
 private:
@@ -282,12 +293,22 @@ private:
         return Done{};
     }
 
+    // One warning per name used more than once, counting the repeats (a hostile file may repeat
+    // one name a hundred thousand times).
     void noteName(const std::string& name, int line) {
-        auto [it, inserted] = m_firstLineOfName.emplace(name, line);
-        if (!inserted)
-            m_clip.warnings.push_back({"duplicate joint name '" + name + "' (first on line " +
-                                           std::to_string(it->second) + ")",
-                                       line});
+        auto [it, inserted] = m_names.emplace(name, NameUse{line, 0, 0});
+        if (inserted)
+            return;
+        NameUse& use = it->second;
+        if (use.repeats++ == 0) {
+            use.warning = m_clip.warnings.size();
+            m_clip.warnings.push_back({{}, line});
+        }
+        m_clip.warnings[use.warning].message =
+            "duplicate joint name '" + name + "' (first on line " + std::to_string(use.firstLine) +
+            ")" +
+            (use.repeats > 1 ? ", used " + std::to_string(use.repeats + 1) + " times"
+                             : std::string());
     }
 
     std::string describe(int index) const {
@@ -295,6 +316,15 @@ private:
         if (node.endSite)
             return "the End Site of '" + m_clip.displayName(node.parent) + "'";
         return "joint '" + node.name + "'";
+    }
+
+    // The error for input that ran out, unless a line too long for the hierarchy stopped it.
+    Error endOfInput(int line, std::string message) const {
+        if (const int tooLong = m_tokens.tooLongLine())
+            return error(tooLong, 1,
+                         "line " + std::to_string(tooLong) +
+                             " is longer than 1 MiB: not a BVH hierarchy line");
+        return error(line, 1, std::move(message));
     }
 
     Error error(const Token& token, std::string message) const {
@@ -308,7 +338,12 @@ private:
     const std::string& m_file;
     Clip& m_clip;
     std::vector<OpenNode> m_open;
-    std::unordered_map<std::string, int> m_firstLineOfName;
+    struct NameUse {
+        int firstLine;
+        std::size_t warning;
+        int repeats;
+    };
+    std::unordered_map<std::string, NameUse> m_names;
     bool m_sawMotion = false;
 };
 

@@ -1,0 +1,89 @@
+// Hostile and huge input (issue 6): a clear error or a correct result, quickly, never a crash.
+
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+#include "bvh/skeleton.h"
+#include "kinematics/forwardkinematics.h"
+
+#include <chrono>
+
+using namespace kg::core;
+
+namespace {
+
+const std::string kHead =
+    "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n}\nMOTION\n";
+
+double seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+} // namespace
+
+TEST_CASE("a frame count of 999999999999 over a few lines is refused without allocating it",
+          "[hostile]") {
+    const auto start = std::chrono::steady_clock::now();
+    Result<Clip> clip =
+        readBvhText(kHead + "Frames: 999999999999\nFrame Time: 0.1\n1 2 3\n4 5 6\n", "huge.bvh");
+    REQUIRE_FALSE(clip.ok());
+    CHECK(clip.error().message == "expected 999999999999 frames, found 2");
+    CHECK(seconds(start) < 1.0);
+}
+
+TEST_CASE("a line of 100 MB is refused with its line", "[hostile]") {
+    std::string line(100u << 20, '7');
+    SECTION("in the hierarchy") {
+        Result<Clip> clip = readBvhText("HIERARCHY\nROOT " + line + "\n", "long.bvh");
+        REQUIRE_FALSE(clip.ok());
+        CHECK(clip.error().format() ==
+              "long.bvh:2:1: line 2 is longer than 1 MiB: not a BVH hierarchy line");
+    }
+    SECTION("as a frame") {
+        for (std::size_t i = 1; i < line.size(); i += 2)
+            line[i] = ' ';
+        Result<Clip> clip =
+            readBvhText(kHead + "Frames: 1\nFrame Time: 0.1\n" + line + "\n", "long.bvh");
+        REQUIRE_FALSE(clip.ok());
+        CHECK(clip.error().line == 10);
+        CHECK(clip.error().message == "frame 0 has 52428800 values, expected 3");
+    }
+}
+
+TEST_CASE("100,000 nested joints read, compile and solve", "[hostile]") {
+    std::string text = "HIERARCHY\nROOT j\n{\nOFFSET 0 0 0\nCHANNELS 1 Zrotation\n";
+    const int depth = 100000;
+    text.reserve(static_cast<std::size_t>(depth) * 48);
+    for (int i = 1; i < depth; ++i)
+        text += "JOINT j\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n";
+    text.append(static_cast<std::size_t>(depth), '}');
+    text += "\nMOTION\nFrames: 1\nFrame Time: 0.1\n";
+    for (int i = 0; i < depth; ++i)
+        text += "0 ";
+    text += "\n";
+    const auto start = std::chrono::steady_clock::now();
+    Result<Clip> clip = readBvhText(text, "deep.bvh");
+    REQUIRE(clip.ok());
+    CHECK(clip->jointCount() == static_cast<std::size_t>(depth));
+    CHECK(clip->warnings.size() == 1); // the duplicate names, reported once per name
+    Skeleton skeleton = compileSkeleton(*clip).value();
+    std::vector<glm::dvec3> positions(skeleton.size());
+    std::vector<glm::dmat3> rotations(skeleton.size());
+    REQUIRE(ForwardKinematicsJob{
+        &skeleton, {clip->frame(0), clip->channelCount()}, positions, rotations}
+                .run()
+                .ok());
+    CHECK(positions.back().y == Approx(depth - 1));
+    CHECK(seconds(start) < 10.0);
+}
+
+TEST_CASE("10,000 channels on one joint are refused at the first axis given twice", "[hostile]") {
+    std::string channels = "CHANNELS 10000";
+    for (int i = 0; i < 10000; ++i)
+        channels += i % 2 ? " Yrotation" : " Xrotation";
+    Result<Clip> clip = readBvhText("HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\n" + channels +
+                                        "\n}\nMOTION\nFrames: 0\nFrame Time: 1\n",
+                                    "c.bvh");
+    REQUIRE_FALSE(clip.ok());
+    CHECK(clip.error().format() == "c.bvh:5:36: the channel Xrotation appears twice in joint 'r'");
+}
