@@ -85,3 +85,28 @@ TEST_CASE("without OpenGL the window shows a placeholder", "[offscreen]") {
     window.transport()->setFrame(600);
     CHECK(window.transport()->frame() == 600);
 }
+
+#include "widgets/staffscene.h"
+
+#include <QGraphicsView>
+
+TEST_CASE("the staff shows the sample's score, follows the playhead and seeks on a click",
+          "[gui][staff]") {
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openSample());
+    kg::widgets::StaffScene* staff = window.staff();
+    REQUIRE(staff);
+    CHECK(window.score().columns.size() == 14);
+    // One item per symbol and per starting-position symbol, at least.
+    CHECK(static_cast<std::size_t>(staff->items().size()) > window.score().symbolCount() + 14);
+    window.transport()->setFrame(600); // 10 beats at 60 frames a beat
+    CHECK(staff->playheadTick() == 4800);
+    // A click at beat 2 on the staff moves the transport there.
+    auto* view = window.findChild<QGraphicsView*>(QStringLiteral("staffView"));
+    REQUIRE(view);
+    view->centerOn(0, staff->yOfTick(960));
+    const QPoint at = view->mapFromScene(QPointF(0, staff->yOfTick(960)));
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at);
+    CHECK(std::abs(window.transport()->frame() - 120) <= 1);
+}
