@@ -9,8 +9,9 @@ add_library(kgwidgets STATIC
   symbolsheet.cpp
   staffscene.cpp
   staffview.cpp
+  staffexport.cpp
 )
 target_include_directories(kgwidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(kgwidgets PUBLIC kgcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets PRIVATE kg_warnings)
+target_link_libraries(kgwidgets PUBLIC kgcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Svg PRIVATE kg_warnings)
 target_compile_definitions(kgwidgets PUBLIC QT_NO_CAST_FROM_ASCII)
 set_target_properties(kgwidgets PROPERTIES AUTOMOC ON)

@@ -25,5 +25,6 @@ int runSymbols(const Arguments& args);
 int runEdit(const Arguments& args);
 int runSynthesize(const Arguments& args);
 int runRoundtrip(const Arguments& args);
+int runRender(const Arguments& args);
 
 } // namespace kg::cli

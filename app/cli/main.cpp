@@ -26,6 +26,8 @@ Commands:
   synthesize SCORE.lnd -o OUT.bvh [--source FILE.bvh] [--template FILE] [--force]
                                     the score back to motion, as BVH
   roundtrip FILE.bvh                notate, synthesize unedited, print the largest difference
+  render SCORE.lnd -o FILE.svg|pdf|png
+                                    the staff, drawn without a window (not in builds without Qt)
 
 Every command answers --help. Exit codes: 0 done, 1 wrong usage, 2 bad input.
 )";
@@ -40,7 +42,7 @@ constexpr Command kCommands[] = {
     {"convert", kg::cli::runConvert},     {"mapping", kg::cli::runMapping},
     {"notate", kg::cli::runNotate},       {"symbols", kg::cli::runSymbols},
     {"edit", kg::cli::runEdit},           {"synthesize", kg::cli::runSynthesize},
-    {"roundtrip", kg::cli::runRoundtrip},
+    {"roundtrip", kg::cli::runRoundtrip}, {"render", kg::cli::runRender},
 };
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "translate/synthesisplan.h"
 #include "widgets/glsupport.h"
 #include "widgets/skeletonpreview.h"
+#include "widgets/staffexport.h"
 #include "widgets/staffscene.h"
 #include "widgets/staffview.h"
 #include "widgets/transportbar.h"
@@ -80,6 +81,15 @@ void MainWindow::createMenus() {
     });
     open->setShortcut(QKeySequence::Open);
     file->addAction(tr("Open &Sample Motion"), this, &MainWindow::openSample);
+    file->addSeparator();
+    file->addAction(tr("Export Score as SVG, PDF or PNG..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export Score"), QString(), tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
+        if (path.isEmpty())
+            return;
+        if (core::Status s = widgets::exportStaff(m_score, path); !s)
+            showError(tr("Cannot export the score"), QString::fromStdString(s.error().format()));
+    });
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);

@@ -18,3 +18,6 @@ target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Cat
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)
 target_compile_definitions(kgcore_tests PRIVATE KG_SAMPLEGEN_PATH="$<TARGET_FILE:kg-make-sample>")
 catch_discover_tests(kgcore_tests PROPERTIES LABELS core)
+if(KG_WITH_QT)
+  target_compile_definitions(kgcore_tests PRIVATE KG_CLI_HAS_RENDER)
+endif()

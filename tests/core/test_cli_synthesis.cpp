@@ -72,3 +72,33 @@ TEST_CASE("synthesize writes the edited motion and refuses another source", "[cl
     for (const std::string& f : {score, edited, out, other})
         std::filesystem::remove(f);
 }
+
+TEST_CASE("render draws the staff as PNG, SVG or PDF (or says it is not built in)", "[cli]") {
+    const std::string score = kg::test::dataPath("golden/kinetograph_sample.lnd");
+#ifdef KG_CLI_HAS_RENDER
+    for (const char* extension : {".png", ".svg", ".pdf"}) {
+        INFO(extension);
+        const std::string out = kg::test::tempPath(extension);
+        kg::test::CliRun run = runCli("render " + quote(score) + " -o " + quote(out));
+        CHECK(run.exitCode == 0);
+        const std::string bytes = kg::test::slurp(out);
+        if (std::string(extension) == ".png")
+            CHECK(bytes.rfind("\x89PNG", 0) == 0);
+        else if (std::string(extension) == ".svg")
+            CHECK(bytes.find("<svg") != std::string::npos);
+        else
+            CHECK(bytes.rfind("%PDF", 0) == 0);
+        CHECK(bytes.size() > 10000);
+        std::filesystem::remove(out);
+    }
+    kg::test::CliRun unknown =
+        runCli("render " + quote(score) + " -o " + quote(kg::test::tempPath(".txt")));
+    CHECK(unknown.exitCode == 2);
+    CHECK(unknown.err.find("unknown format: use .svg, .pdf or .png") != std::string::npos);
+#else
+    kg::test::CliRun run = runCli("render " + quote(score) + " -o out.png");
+    CHECK(run.exitCode == 1);
+    CHECK(run.err ==
+          "kinetograph-cli: render is not built in (this kinetograph-cli was built without Qt)\n");
+#endif
+}
