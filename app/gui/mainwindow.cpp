@@ -8,9 +8,11 @@
 #include "widgets/staffexport.h"
 #include "widgets/staffscene.h"
 #include "widgets/staffview.h"
+#include "widgets/symbolsheet.h"
 #include "widgets/transportbar.h"
 
 #include <QAction>
+#include <QDialog>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -18,6 +20,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
+#include <QPixmap>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -111,11 +115,49 @@ void MainWindow::createMenus() {
     connect(m_zUpAction, &QAction::toggled, this, &MainWindow::showClip);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Legend of Symbols"), this, &MainWindow::showLegend);
     help->addAction(tr("&About Kinetograph"), this, [this] {
         QMessageBox::about(
             this, tr("About Kinetograph"),
             tr("<b>Kinetograph</b><p>Editing motion capture through Labanotation.</p>"));
     });
+}
+
+void MainWindow::showLegend() {
+    // The 27 symbols as the staff draws them, in a right-side and a left-side column, labelled.
+    const int cell = 36, margin = 150, header = 28;
+    const QImage sheet = widgets::renderSymbolSheet(cell);
+    QImage legend(sheet.width() + margin, sheet.height() + header, QImage::Format_RGB32);
+    legend.fill(Qt::white);
+    QPainter painter(&legend);
+    painter.drawImage(margin, header, sheet);
+    const QStringList directions = {
+        tr("place"),          tr("forward"),        tr("backward"),
+        tr("left"),           tr("right"),          tr("left\nforward"),
+        tr("right\nforward"), tr("left\nbackward"), tr("right\nbackward")};
+    const QStringList rows = {tr("right column, high"),  tr("right column, middle"),
+                              tr("right column, low"),   tr("left column, high"),
+                              tr("left column, middle"), tr("left column, low")};
+    for (int d = 0; d < static_cast<int>(directions.size()); ++d)
+        painter.drawText(QRect(margin + d * cell * 2, 0, cell * 2, header), Qt::AlignCenter,
+                         directions[d]);
+    for (int r = 0; r < static_cast<int>(rows.size()); ++r)
+        painter.drawText(QRect(8, header + r * cell * 3, margin - 8, cell * 3),
+                         Qt::AlignVCenter | Qt::AlignLeft, rows[r]);
+    painter.end();
+    auto* dialog = new QDialog(this);
+    dialog->setObjectName(QStringLiteral("legendDialog"));
+    dialog->setWindowTitle(tr("Legend of Symbols"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    auto* layout = new QVBoxLayout(dialog);
+    auto* picture = new QLabel(dialog);
+    picture->setPixmap(QPixmap::fromImage(legend));
+    layout->addWidget(picture);
+    layout->addWidget(
+        new QLabel(tr("Shape: direction. Shading: level (strokes high, dot middle, black low). "
+                      "Length: duration. Column: body part."),
+                   dialog));
+    dialog->show();
 }
 
 bool MainWindow::openBvh(const QString& path) {

@@ -46,6 +46,7 @@ private:
     void showFrame(int frame);
     void showError(const QString& title, const QString& text);
     void notateClip();
+    void showLegend();
     float groundHeight();
 
     widgets::MotionDocument m_document;

@@ -110,3 +110,23 @@ TEST_CASE("the staff shows the sample's score, follows the playhead and seeks on
     QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at);
     CHECK(std::abs(window.transport()->frame() - 120) <= 1);
 }
+
+#include <QDialog>
+
+TEST_CASE("Help shows the legend of all symbols", "[gui]") {
+    MainWindow window;
+    window.show();
+    QAction* legend = nullptr;
+    for (QAction* action : window.findChildren<QAction*>())
+        if (action->text() == QStringLiteral("&Legend of Symbols"))
+            legend = action;
+    REQUIRE(legend);
+    legend->trigger();
+    auto* dialog = window.findChild<QDialog*>(QStringLiteral("legendDialog"));
+    REQUIRE(dialog);
+    CHECK(dialog->isVisible());
+    const QImage shot = dialog->grab().toImage();
+    if (const char* out = std::getenv("KG_LEGEND_SHOT"))
+        shot.save(QString::fromLocal8Bit(out));
+    CHECK(shot.width() > 600);
+}
