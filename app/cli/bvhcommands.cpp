@@ -6,6 +6,7 @@
 
 #include "bvh/bvhwriter.h"
 #include "kinematics/forwardkinematics.h"
+#include "util/json.h"
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -65,7 +66,7 @@ void printInfoJson(const std::string& path, const core::Clip& clip) {
                           {"position_rule", std::string(core::positionRuleName(clip.positionRule))},
                           {"warnings", warnings},
                           {"nodes", nodesJson(clip)}};
-    std::cout << out.dump(2) << "\n";
+    std::cout << core::dumpJson(out, 2) << "\n";
 }
 
 void printInfoText(const std::string& path, const core::Clip& clip) {

@@ -6,6 +6,7 @@
 
 #include "translate/mappingsuggest.h"
 #include "util/atomicfile.h"
+#include "util/json.h"
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -58,7 +59,7 @@ int runMapping(const Arguments& argv) {
     if (!clip)
         return exitCode;
     const core::MappingSuggestion suggestion = core::suggestMapping(*clip);
-    const std::string text = suggestionJson(suggestion).dump(2) + "\n";
+    const std::string text = core::dumpJson(suggestionJson(suggestion), 2) + "\n";
     reportUnmapped(suggestion);
     if (auto out = args->value("-o")) {
         if (core::Status s = core::writeFileAtomically(*out, text); !s) {

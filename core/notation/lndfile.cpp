@@ -319,8 +319,8 @@ std::string scoreText(const Score& score) {
     std::string out = "{\n";
     for (const char* key :
          {"format", "version", "source", "settings", "template", "next_id", "facing"})
-        out += "\t\"" + std::string(key) + "\": " + json[key].dump() + ",\n";
-    std::string mapping = json["mapping"].dump(1, '\t');
+        out += "\t\"" + std::string(key) + "\": " + dumpJson(json[key]) + ",\n";
+    std::string mapping = dumpJson(json["mapping"], 1, '\t');
     for (std::size_t at = mapping.find('\n'); at != std::string::npos;
          at = mapping.find('\n', at + 2))
         mapping.insert(at + 1, "\t");
@@ -328,10 +328,10 @@ std::string scoreText(const Score& score) {
     const nlohmann::json& columns = json["columns"];
     for (std::size_t c = 0; c < columns.size(); ++c) {
         out += (c ? ",\n" : "\n");
-        out += "\t\t{\"column\": " + columns[c]["column"].dump() + ", \"symbols\": [";
+        out += "\t\t{\"column\": " + dumpJson(columns[c]["column"]) + ", \"symbols\": [";
         const nlohmann::json& symbols = columns[c]["symbols"];
         for (std::size_t i = 0; i < symbols.size(); ++i)
-            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + symbols[i].dump();
+            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + dumpJson(symbols[i]);
         out += symbols.empty() ? "]}" : "\n\t\t]}";
     }
     out += columns.empty() ? "]\n}\n" : "\n\t]\n}\n";

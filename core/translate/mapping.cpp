@@ -183,7 +183,7 @@ Result<JointMapping> loadMappingFile(const std::string& path) {
 }
 
 Status saveMappingFile(const JointMapping& mapping, const std::string& path) {
-    return writeFileAtomically(path, mappingToJson(mapping).dump(2) + "\n");
+    return writeFileAtomically(path, dumpJson(mappingToJson(mapping), 2) + "\n");
 }
 
 } // namespace kg::core

@@ -1,28 +1,42 @@
 #include "util/json.h"
 
 namespace kg::core {
+namespace {
+
+// A parse error at byte `byte` of `text`, as file:line:column.
+Error syntaxAt(std::string_view text, const std::string& file, std::size_t byte,
+               const std::string& what) {
+    // Turn the byte offset into a line and column.
+    const std::size_t end = std::min<std::size_t>(byte > 0 ? byte - 1 : 0, text.size());
+    int line = 1;
+    int column = 1;
+    for (std::size_t i = 0; i < end; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    const std::size_t colon = what.find(": ", what.find("parse error"));
+    const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+    return Error{ErrorCode::Syntax, "JSON: " + reason, file, line, column};
+}
+
+} // namespace
 
 Result<nlohmann::json> parseJson(std::string_view text, const std::string& file) {
     try {
         return nlohmann::json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::parse_error& e) {
-        // Turn the byte offset into a line and column.
-        const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-        int line = 1;
-        int column = 1;
-        for (std::size_t i = 0; i < end; ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        std::string what = e.what();
-        const std::size_t colon = what.find(": ", what.find("parse error"));
-        const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-        return Error{ErrorCode::Syntax, "JSON: " + reason, file, line, column};
+        return syntaxAt(text, file, e.byte, e.what());
+    } catch (const nlohmann::json::exception& e) { // e.g. a number too large for a double
+        return Error{ErrorCode::Syntax, std::string("JSON: ") + e.what(), file, 0, 0};
     }
+}
+
+std::string dumpJson(const nlohmann::json& json, int indent, char indentChar) {
+    return json.dump(indent, indentChar, false, nlohmann::json::error_handler_t::replace);
 }
 
 Error jsonError(const std::string& file, const std::string& path, const std::string& message) {

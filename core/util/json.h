@@ -13,6 +13,10 @@ namespace kg::core {
 // Parses JSON text; a syntax error names the file, line and column.
 Result<nlohmann::json> parseJson(std::string_view text, const std::string& file);
 
+// JSON text of `json`; `indent` < 0 for one line. Bytes that are not UTF-8 (a joint name in
+// Latin-1, say) are written as U+FFFD rather than making the dump fail.
+std::string dumpJson(const nlohmann::json& json, int indent = -1, char indentChar = ' ');
+
 // An ErrorCode::Value error about the value at `path` in `file`.
 Error jsonError(const std::string& file, const std::string& path, const std::string& message);
 

@@ -1,0 +1,66 @@
+// Every input the fuzzers ever made fail (tests/data/fuzz/, named after the reader) stays handled:
+// a clear refusal or a correct result, never an exception or a crash.
+
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+#include "notation/lndfile.h"
+#include "translate/conversiontemplate.h"
+#include "translate/mapping.h"
+#include "translate/mappingsuggest.h"
+#include "translate/notator.h"
+#include "util/atomicfile.h"
+
+using namespace kg::core;
+
+TEST_CASE("inputs that once failed a fuzzer are refused cleanly", "[fuzz]") {
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(kg::test::dataPath("fuzz"))) {
+        const std::string name = entry.path().filename().string();
+        INFO(name);
+        const std::string text = kg::test::slurp(entry.path().string());
+        if (name.rfind("lnd-", 0) == 0) {
+            Result<Score> score = loadScoreText(text, name);
+            if (score)
+                CHECK(loadScoreText(scoreText(*score), name).value() == *score);
+            else
+                CHECK_FALSE(score.error().message.empty());
+        } else if (name.rfind("bvh-", 0) == 0) {
+            Result<Clip> clip = readBvhText(text, name);
+            CHECK((clip.ok() || !clip.error().message.empty()));
+        } else if (name.rfind("template-", 0) == 0) {
+            Result<ConversionTemplate> t = ConversionTemplate::parse(text, name);
+            CHECK((t.ok() || !t.error().message.empty()));
+        } else if (name.rfind("mapping-", 0) == 0) {
+            Result<JointMapping> mapping = loadMappingFile(entry.path().string());
+            CHECK((mapping.ok() || !mapping.error().message.empty()));
+        }
+        ++files;
+    }
+    CHECK(files >= 1);
+    // The one found so far: a number too large for a double in the JSON.
+    CHECK(loadScoreFile(kg::test::dataPath("fuzz/lnd-regression-number-overflow.lnd"))
+              .error()
+              .message ==
+          "JSON: [json.exception.out_of_range.406] number overflow parsing '8333e880'");
+}
+
+TEST_CASE("a score of joints named in Latin-1 saves and loads", "[fuzz][lnd]") {
+    // "Hüfte" in Latin-1: not UTF-8. The score writes U+FFFD for the byte instead of failing.
+    const std::string text =
+        "HIERARCHY\nROOT H\xfc"
+        "fte\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+        "End Site\n{\nOFFSET 0 1 0\n}\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n0 0 0\n10 0 0\n";
+    Clip clip = readBvhText(text, "latin1.bvh").value();
+    Skeleton skeleton = compileSkeleton(clip).value();
+    JointMapping mapping;
+    mapping.columns[{Side::Centre, BodyPart::Torso}] = {clip.nodes[0].name, clip.displayName(1)};
+    Score score = NotatorJob{&clip, &skeleton, &mapping, NotationSettings::defaultsFor(0.1), {}, {}}
+                      .run()
+                      .value();
+    const std::string saved = scoreText(score);
+    Result<Score> back = loadScoreText(saved, "latin1.lnd");
+    REQUIRE(back.ok());
+    CHECK(back->mapping.columns.at({Side::Centre, BodyPart::Torso}).proximal == "H\xef\xbf\xbd"
+                                                                                "fte");
+}
