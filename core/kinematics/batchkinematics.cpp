@@ -36,15 +36,8 @@ using Int4 = std::int64_t __attribute__((vector_size(32)));
     Int4 q;
     std::memcpy(&q, &shifted, sizeof q); // the low mantissa bits hold the integer
     const Vec4 x = (degrees - quarters * 90.0) * kDegreesToRadians;
-    const Vec4 z = x * x, z2 = z * z, z4 = z2 * z2;
-    const Vec4 sinPoly = (-1.66666666666666307295E-1 + z * 8.33333333332211858878E-3) +
-                         z2 * (-1.98412698295895385996E-4 + z * 2.75573136213857245213E-6) +
-                         z4 * (-2.50507477628578072866E-8 + z * 1.58962301576546568060E-10);
-    const Vec4 cosPoly = (4.16666666666665929218E-2 + z * -1.38888888888730564116E-3) +
-                         z2 * (2.48015872888517045348E-5 + z * -2.75573141792967388112E-7) +
-                         z4 * (2.08757008419747316778E-9 + z * -1.13585365213876817300E-11);
-    const Vec4 s = x + x * z * sinPoly;
-    const Vec4 c = 1.0 - 0.5 * z + z2 * cosPoly;
+    Vec4 s, c;
+    sinCosPolynomials(x, s, c);
     const Int4 swap = (q & 1) != 0;
     const Vec4 sv = swap ? c : s;
     const Vec4 cv = swap ? s : c;

@@ -10,6 +10,22 @@ namespace kg::core {
 
 inline constexpr double kDegreesToRadians = 3.14159265358979323846 / 180.0;
 
+// sin(x) and cos(x) for |x| <= pi/4 radians: Cephes' polynomials, in Estrin's scheme (three
+// short independent chains instead of one long Horner chain). T: double, or a vector of doubles.
+template <class T> inline void sinCosPolynomials(const T& x, T& sine, T& cosine) {
+    const T z = x * x;
+    const T z2 = z * z;
+    const T z4 = z2 * z2;
+    const T sinPoly = (-1.66666666666666307295E-1 + z * 8.33333333332211858878E-3) +
+                      z2 * (-1.98412698295895385996E-4 + z * 2.75573136213857245213E-6) +
+                      z4 * (-2.50507477628578072866E-8 + z * 1.58962301576546568060E-10);
+    const T cosPoly = (4.16666666666665929218E-2 + z * -1.38888888888730564116E-3) +
+                      z2 * (2.48015872888517045348E-5 + z * -2.75573141792967388112E-7) +
+                      z4 * (2.08757008419747316778E-9 + z * -1.13585365213876817300E-11);
+    sine = x + x * z * sinPoly;
+    cosine = 1.0 - 0.5 * z + z2 * cosPoly;
+}
+
 // sin and cos of an angle in degrees, within 2 ulp of the exact values. Why not std::sin and
 // std::cos: glibc's sincos took half of the forward-kinematics time, and an angle in degrees
 // reduces exactly to a quarter turn, leaving two short polynomials (Cephes' coefficients for
@@ -20,18 +36,8 @@ inline void sinCosDegrees(double degrees, double& sine, double& cosine) {
     constexpr double kRoundShift = 6755399441055744.0; // 1.5 * 2^52: adding it rounds to an integer
     const double quarters = (degrees * (1.0 / 90.0) + kRoundShift) - kRoundShift;
     const double x = (degrees - quarters * 90.0) * kDegreesToRadians; // |x| <= pi/4
-    const double z = x * x;
-    const double z2 = z * z;
-    const double z4 = z2 * z2;
-    // Estrin's scheme: three short independent chains instead of one long Horner chain.
-    const double sinPoly = (-1.66666666666666307295E-1 + z * 8.33333333332211858878E-3) +
-                           z2 * (-1.98412698295895385996E-4 + z * 2.75573136213857245213E-6) +
-                           z4 * (-2.50507477628578072866E-8 + z * 1.58962301576546568060E-10);
-    const double cosPoly = (4.16666666666665929218E-2 + z * -1.38888888888730564116E-3) +
-                           z2 * (2.48015872888517045348E-5 + z * -2.75573141792967388112E-7) +
-                           z4 * (2.08757008419747316778E-9 + z * -1.13585365213876817300E-11);
-    const double s = x + x * z * sinPoly;
-    const double c = 1.0 - 0.5 * z + z2 * cosPoly;
+    double s = 0.0, c = 0.0;
+    sinCosPolynomials(x, s, c);
     // q quarter turns plus x: sin = (s, c, -s, -c)[q mod 4], cos = (c, -s, -c, s)[q mod 4],
     // written as selects that compile without branches (the quadrant is unpredictable).
     const long long q = static_cast<long long>(quarters);

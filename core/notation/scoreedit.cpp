@@ -50,52 +50,61 @@ void keepSorted(ScoreColumn& column) {
               [](const Symbol& a, const Symbol& b) { return a.start < b.start; });
 }
 
+// A symbol of a column, found by id.
+struct Place {
+    ScoreColumn* column;
+    std::size_t index;
+};
+
+Result<Place> locate(Score& score, const ColumnKey& key, std::uint64_t id) {
+    Result<ScoreColumn*> column = columnOf(score, key);
+    if (!column)
+        return column.error();
+    Result<std::size_t> i = indexOf(**column, id);
+    if (!i)
+        return i.error();
+    return Place{*column, *i};
+}
+
 struct Applier {
     Score& score;
 
     Result<Edit> operator()(const SetValueEdit& e) {
-        Result<ScoreColumn*> column = columnOf(score, e.column);
-        if (!column)
-            return column.error();
-        Result<std::size_t> i = indexOf(**column, e.id);
-        if (!i)
-            return i.error();
-        Symbol& symbol = (*column)->symbols[*i];
+        Result<Place> at = locate(score, e.column, e.id);
+        if (!at)
+            return at.error();
+        ScoreColumn& column = *at->column;
+        Symbol& symbol = column.symbols[at->index];
         SetValueEdit inverse{e.column, e.id, symbol.value};
         symbol.value = e.value;
         return Edit{inverse};
     }
 
     Result<Edit> operator()(const MoveEdit& e) {
-        Result<ScoreColumn*> column = columnOf(score, e.column);
-        if (!column)
-            return column.error();
-        Result<std::size_t> i = indexOf(**column, e.id);
-        if (!i)
-            return i.error();
-        Symbol& symbol = (*column)->symbols[*i];
-        if (Status s = checkPlace(score, **column, symbol.start + e.delta, symbol.duration, e.id);
-            !s)
+        Result<Place> at = locate(score, e.column, e.id);
+        if (!at)
+            return at.error();
+        ScoreColumn& column = *at->column;
+        Symbol& symbol = column.symbols[at->index];
+        if (Status s = checkPlace(score, column, symbol.start + e.delta, symbol.duration, e.id); !s)
             return s.error();
         symbol.start += e.delta;
-        keepSorted(**column);
+        keepSorted(column);
         return Edit{MoveEdit{e.column, e.id, -e.delta}};
     }
 
     Result<Edit> operator()(const ResizeEdit& e) {
-        Result<ScoreColumn*> column = columnOf(score, e.column);
-        if (!column)
-            return column.error();
-        Result<std::size_t> i = indexOf(**column, e.id);
-        if (!i)
-            return i.error();
-        Symbol& symbol = (*column)->symbols[*i];
-        if (Status s = checkPlace(score, **column, e.start, e.duration, e.id); !s)
+        Result<Place> at = locate(score, e.column, e.id);
+        if (!at)
+            return at.error();
+        ScoreColumn& column = *at->column;
+        Symbol& symbol = column.symbols[at->index];
+        if (Status s = checkPlace(score, column, e.start, e.duration, e.id); !s)
             return s.error();
         ResizeEdit inverse{e.column, e.id, symbol.start, symbol.duration};
         symbol.start = e.start;
         symbol.duration = e.duration;
-        keepSorted(**column);
+        keepSorted(column);
         return Edit{inverse};
     }
 
@@ -117,14 +126,12 @@ struct Applier {
     }
 
     Result<Edit> operator()(const DeleteEdit& e) {
-        Result<ScoreColumn*> column = columnOf(score, e.column);
-        if (!column)
-            return column.error();
-        Result<std::size_t> i = indexOf(**column, e.id);
-        if (!i)
-            return i.error();
-        InsertEdit inverse{e.column, (*column)->symbols[*i]};
-        (*column)->symbols.erase((*column)->symbols.begin() + static_cast<std::ptrdiff_t>(*i));
+        Result<Place> at = locate(score, e.column, e.id);
+        if (!at)
+            return at.error();
+        std::vector<Symbol>& symbols = at->column->symbols;
+        InsertEdit inverse{e.column, symbols[at->index]};
+        symbols.erase(symbols.begin() + static_cast<std::ptrdiff_t>(at->index));
         return Edit{inverse};
     }
 };
