@@ -85,14 +85,11 @@ void printInfoText(const std::string& path, const core::Clip& clip) {
 } // namespace
 
 int runInfo(const Arguments& argv) {
-    Start start = startCommand(argv, {{"--position-rule"}, {"--json"}}, "info", kInfoHelp, 1);
-    if (!start.args)
+    ClipStart start = startWithClip(argv, {{"--position-rule"}, {"--json"}}, "info", kInfoHelp);
+    if (!start.clip)
         return start.exitCode;
     const Args* args = &*start.args;
-    int exitCode = kDone;
-    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
-    if (!clip)
-        return exitCode;
+    std::optional<core::Clip>& clip = start.clip;
     if (args->has("--json"))
         printInfoJson(args->positionals[0], *clip);
     else

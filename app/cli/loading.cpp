@@ -32,6 +32,15 @@ std::optional<core::Clip> clipFromArgs(const Args& args, int& exitCode) {
     return clip;
 }
 
+ClipStart startWithClip(const std::vector<std::string>& argv, const OptionSpec& spec,
+                        const char* command, const char* help, bool needsOutput) {
+    Start start = startCommand(argv, spec, command, help, 1, needsOutput);
+    ClipStart out{std::move(start.args), std::nullopt, start.exitCode};
+    if (out.args)
+        out.clip = clipFromArgs(*out.args, out.exitCode);
+    return out;
+}
+
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options) {
     core::Result<core::Clip> clip = core::readBvhFile(path, options);
     if (!clip) {

@@ -17,6 +17,16 @@ std::optional<core::BvhReadOptions> readOptions(const Args& args);
 // prints why and sets `exitCode` (1 for a wrong option, 2 for bad input).
 std::optional<core::Clip> clipFromArgs(const Args& args, int& exitCode);
 
+// startCommand, then the clip of its first positional argument: the start of the subcommands that
+// read one BVH file. `clip` is empty when the command must end with `exitCode`.
+struct ClipStart {
+    std::optional<Args> args;
+    std::optional<core::Clip> clip;
+    int exitCode = kDone;
+};
+ClipStart startWithClip(const std::vector<std::string>& argv, const OptionSpec& spec,
+                        const char* command, const char* help, bool needsOutput = false);
+
 // Reads a BVH file; on failure prints the error and returns nullopt.
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options);
 

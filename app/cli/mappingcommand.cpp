@@ -50,14 +50,11 @@ void reportUnmapped(const core::MappingSuggestion& suggestion) {
 }
 
 int runMapping(const Arguments& argv) {
-    Start start = startCommand(argv, {{"-o", "--position-rule"}, {}}, "mapping", kMappingHelp, 1);
-    if (!start.args)
+    ClipStart start = startWithClip(argv, {{"-o", "--position-rule"}, {}}, "mapping", kMappingHelp);
+    if (!start.clip)
         return start.exitCode;
     const Args* args = &*start.args;
-    int exitCode = kDone;
-    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
-    if (!clip)
-        return exitCode;
+    std::optional<core::Clip>& clip = start.clip;
     const core::MappingSuggestion suggestion = core::suggestMapping(*clip);
     const std::string text = core::dumpJson(suggestionJson(suggestion), 2) + "\n";
     reportUnmapped(suggestion);

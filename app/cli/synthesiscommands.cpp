@@ -58,8 +58,8 @@ core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skele
 } // namespace
 
 int runSynthesize(const Arguments& argv) {
-    Start start = startCommand(argv, {{"-o", "--source", "--template"}, {"--force"}}, "synthesize",
-                               kSynthesizeHelp, 1, true);
+    ClipStart start = startWithClip(argv, {{"-o", "--source", "--template"}, {"--force"}},
+                                    "synthesize", kSynthesizeHelp, 1, true);
     if (!start.args)
         return start.exitCode;
     const Args* args = &*start.args;
@@ -121,14 +121,11 @@ int runSynthesize(const Arguments& argv) {
 }
 
 int runRoundtrip(const Arguments& argv) {
-    Start start = startCommand(argv, {{"--position-rule"}, {}}, "roundtrip", kRoundtripHelp, 1);
-    if (!start.args)
+    Start start = startCommand(argv, {{"--position-rule"}, {}}, "roundtrip", kRoundtripHelp);
+    if (!start.clip)
         return start.exitCode;
     const Args* args = &*start.args;
-    int exitCode = kDone;
-    std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
-    if (!clip)
-        return exitCode;
+    std::optional<core::Clip>& clip = start.clip;
     const core::JointMapping mapping = core::suggestMapping(*clip).mapping;
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
     if (!skeleton) {
