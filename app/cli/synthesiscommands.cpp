@@ -58,8 +58,8 @@ core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skele
 } // namespace
 
 int runSynthesize(const Arguments& argv) {
-    ClipStart start = startWithClip(argv, {{"-o", "--source", "--template"}, {"--force"}},
-                                    "synthesize", kSynthesizeHelp, 1, true);
+    Start start = startCommand(argv, {{"-o", "--source", "--template"}, {"--force"}}, "synthesize",
+                               kSynthesizeHelp, 1, true);
     if (!start.args)
         return start.exitCode;
     const Args* args = &*start.args;
@@ -121,7 +121,7 @@ int runSynthesize(const Arguments& argv) {
 }
 
 int runRoundtrip(const Arguments& argv) {
-    Start start = startCommand(argv, {{"--position-rule"}, {}}, "roundtrip", kRoundtripHelp);
+    ClipStart start = startWithClip(argv, {{"--position-rule"}, {}}, "roundtrip", kRoundtripHelp);
     if (!start.clip)
         return start.exitCode;
     const Args* args = &*start.args;
