@@ -24,6 +24,7 @@ add_library(kgcore STATIC
   notation/settings.cpp
   notation/score.cpp
   notation/scoreedit.cpp
+  notation/scoreclipboard.cpp
   notation/lndfile.cpp
   translate/sectors.cpp
   translate/notator.cpp

@@ -1,6 +1,8 @@
 # Qt widgets: the document, the skeleton preview and the transport.
 add_library(kgwidgets STATIC
   motiondocument.cpp
+  scoredocument.cpp
+  editcommand.cpp
   skeletonpreview.cpp
   previewcamera.cpp
   transportbar.cpp
@@ -8,6 +10,11 @@ add_library(kgwidgets STATIC
   symbolpainter.cpp
   symbolsheet.cpp
   staffscene.cpp
+  staffediting.cpp
+  symbolitem.cpp
+  symbolpalette.cpp
+  mappingdialog.cpp
+  settingsdialog.cpp
   staffview.cpp
   staffexport.cpp
 )
@@ -15,3 +22,7 @@ target_include_directories(kgwidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kgwidgets PUBLIC kgcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Svg PRIVATE kg_warnings)
 target_compile_definitions(kgwidgets PUBLIC QT_NO_CAST_FROM_ASCII)
 set_target_properties(kgwidgets PROPERTIES AUTOMOC ON)
+# The mapping presets, built in so the dialog offers them wherever the editor runs.
+file(GLOB KG_MAPPING_PRESETS CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/templates/mappings/*.json")
+qt_add_resources(kgwidgets kg_mapping_presets PREFIX "/mappings" BASE "${CMAKE_SOURCE_DIR}/templates/mappings"
+                 FILES ${KG_MAPPING_PRESETS})

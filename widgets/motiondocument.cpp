@@ -2,6 +2,8 @@
 
 #include "bvh/bvhreader.h"
 #include "kinematics/forwardkinematics.h"
+#include "notation/score.h"
+#include "util/atomicfile.h"
 
 #include <algorithm>
 
@@ -10,17 +12,20 @@ namespace kg::widgets {
 MotionDocument::MotionDocument(QObject* parent) : QObject(parent) {}
 
 core::Status MotionDocument::openBvh(const QString& path) {
-    return adopt(core::readBvhFile(path.toStdString()), path);
+    // Read the bytes once: the reader parses them and the score records their hash.
+    core::Result<std::string> bytes = core::readWholeFile(path.toStdString());
+    if (!bytes)
+        return bytes.error();
+    return adopt(core::readBvhText(*bytes, path.toStdString()), path, core::contentHash(*bytes));
 }
 
 core::Status MotionDocument::openBvhText(const QByteArray& text, const QString& name) {
-    return adopt(
-        core::readBvhText(std::string_view(text.constData(), static_cast<size_t>(text.size())),
-                          name.toStdString()),
-        name);
+    const std::string_view bytes(text.constData(), static_cast<size_t>(text.size()));
+    return adopt(core::readBvhText(bytes, name.toStdString()), name, core::contentHash(bytes));
 }
 
-core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString& path) {
+core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString& path,
+                                   std::string hash) {
     if (!clip)
         return clip.error();
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
@@ -33,21 +38,41 @@ core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString&
     m_clip = std::move(clip).value();
     m_skeleton = std::move(skeleton).value();
     m_path = path;
+    m_hash = std::move(hash);
     m_hasClip = true;
+    m_edited = nullptr;
     m_positions.assign(m_skeleton.size(), glm::dvec3(0.0));
     m_rotations.assign(m_skeleton.size(), glm::dmat3(1.0));
     emit clipChanged();
     return core::Done{};
 }
 
+void MotionDocument::setPositionRule(core::PositionRule rule) {
+    if (!m_hasClip || m_clip.positionRule == rule)
+        return;
+    m_clip.positionRule = rule;
+    m_skeleton = core::compileSkeleton(m_clip).value(); // compiled before: the rule cannot fail
+    m_edited = nullptr;
+    emit clipChanged();
+}
+
 const std::vector<glm::dvec3>& MotionDocument::positionsAt(int frame) {
+    return positionsIn(m_edited ? m_edited->data() : m_clip.frames.data(), frame);
+}
+
+const std::vector<glm::dvec3>& MotionDocument::sourcePositionsAt(int frame) {
+    return positionsIn(m_clip.frames.data(), frame);
+}
+
+const std::vector<glm::dvec3>& MotionDocument::positionsIn(const double* frames, int frame) {
     if (!m_hasClip || m_clip.frameCount == 0) {
         std::fill(m_positions.begin(), m_positions.end(), glm::dvec3(0.0));
         return m_positions;
     }
     const auto f = static_cast<std::size_t>(std::clamp(frame, 0, frameCount() - 1));
+    const std::size_t stride = m_clip.channelCount();
     core::ForwardKinematicsJob job{
-        &m_skeleton, {m_clip.frame(f), m_clip.channelCount()}, m_positions, m_rotations};
+        &m_skeleton, {frames + f * stride, stride}, m_positions, m_rotations};
     (void)job.run(); // the sizes are ours and always right
     return m_positions;
 }

@@ -10,6 +10,7 @@
 #include <QString>
 
 #include <glm/mat3x3.hpp>
+#include <string>
 #include <vector>
 
 namespace kg::widgets {
@@ -32,18 +33,33 @@ public:
     // Seconds per frame (the file's Frame Time).
     double frameTime() const { return m_clip.frameTime; }
 
-    // World positions of every node at `frame` (clamped to the clip), in declaration order.
+    // Reads the position channels by `rule` from now on (the mapping dialog's choice); the
+    // clip counts as changed.
+    void setPositionRule(core::PositionRule rule);
+    // The content hash of the file's bytes (as a score records it).
+    const std::string& contentHash() const { return m_hash; }
+
+    // World positions of every node at `frame` (clamped to the clip), in declaration order: of
+    // the edited motion where there is one, else of the source.
     const std::vector<glm::dvec3>& positionsAt(int frame);
+    // The same of the source motion as read.
+    const std::vector<glm::dvec3>& sourcePositionsAt(int frame);
+    // Channel frames in the clip's layout that replace the source's in positionsAt (the
+    // synthesized motion; not owned, must live until the next call); null: the source.
+    void setEditedFrames(const std::vector<double>* frames) { m_edited = frames; }
 
 signals:
     void clipChanged();
 
 private:
-    core::Status adopt(core::Result<core::Clip> clip, const QString& path);
+    core::Status adopt(core::Result<core::Clip> clip, const QString& path, std::string hash);
+    const std::vector<glm::dvec3>& positionsIn(const double* frames, int frame);
 
     core::Clip m_clip;
     core::Skeleton m_skeleton;
     QString m_path;
+    std::string m_hash;
+    const std::vector<double>* m_edited = nullptr;
     bool m_hasClip = false;
     std::vector<glm::dvec3> m_positions;
     std::vector<glm::dmat3> m_rotations;

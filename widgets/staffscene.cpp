@@ -1,5 +1,7 @@
 #include "widgets/staffscene.h"
 
+#include "widgets/scoredocument.h"
+#include "widgets/symbolitem.h"
 #include "widgets/symbolpainter.h"
 
 #include <QGraphicsItem>
@@ -12,27 +14,10 @@
 namespace kg::widgets {
 namespace {
 
-const QColor kInk(20, 20, 20);
 const QColor kStaffLine(40, 40, 40);
 const QColor kBarLine(120, 120, 120);
 constexpr double kStartHeight = 24.0; // the starting position's symbols, below the double bar
 constexpr double kLabelHeight = 40.0;
-
-// One direction symbol; it paints itself with the shared painter.
-class SymbolItem : public QGraphicsItem {
-public:
-    SymbolItem(const QRectF& rect, const core::SymbolValue& value, bool leftColumn)
-        : m_rect(rect), m_value(value), m_left(leftColumn) {}
-    QRectF boundingRect() const override { return m_rect.adjusted(-1, -1, 1, 1); }
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
-        paintSymbol(*painter, m_rect, m_value, m_left, kInk);
-    }
-
-private:
-    QRectF m_rect;
-    core::SymbolValue m_value;
-    bool m_left;
-};
 
 QString beats(std::int64_t ticks) {
     return QString::number(static_cast<double>(ticks) / static_cast<double>(core::kTicksPerBeat),
@@ -49,11 +34,29 @@ QString partLabel(const core::ColumnKey& key) {
 
 StaffScene::StaffScene(QObject* parent) : QGraphicsScene(parent) {
     setBackgroundBrush(Qt::white);
+    connect(this, &QGraphicsScene::selectionChanged, this, &StaffScene::syncSelection);
+}
+
+StaffScene::~StaffScene() {
+    // The base class deletes the items, which announces selection changes: not to us any more.
+    disconnect(this, &QGraphicsScene::selectionChanged, this, &StaffScene::syncSelection);
 }
 
 void StaffScene::setScore(const core::Score* score) {
     m_score = score;
+    m_selected.clear();
     rebuild();
+}
+
+void StaffScene::setDocument(ScoreDocument* document) {
+    if (m_document)
+        disconnect(m_document, nullptr, this, nullptr);
+    m_document = document;
+    auto reset = [this] { setScore(m_document->hasScore() ? &m_document->score() : nullptr); };
+    connect(document, &ScoreDocument::scoreReset, this, reset);
+    connect(document, &ScoreDocument::scoreEdited, this,
+            [this](const core::ColumnKey& key, std::int64_t, std::int64_t) { refreshColumn(key); });
+    reset();
 }
 
 void StaffScene::setPixelsPerBeat(double pixels) {
@@ -82,7 +85,11 @@ void StaffScene::setPlayheadTick(std::int64_t tick) {
 }
 
 void StaffScene::rebuild() {
+    m_drag.reset();
+    m_restoringSelection = true; // clear() deselects: keep the selection for the new items
     clear();
+    m_restoringSelection = false;
+    m_columnItems.clear();
     m_playheadItem = nullptr;
     if (!m_score)
         return;
@@ -131,25 +138,10 @@ void StaffScene::addStaffLines(double left, double right, double top) {
 }
 
 void StaffScene::addColumn(const core::ScoreColumn& column) {
-    const bool left = column.key.side == core::Side::Left;
-    const double centre = columnCentre(column.key);
-    const double w = 0.75 * kColumnWidth;
-    for (const core::Symbol& s : column.symbols) {
-        const double y0 = yOfTick(s.end()), y1 = yOfTick(s.start);
-        auto* item = new SymbolItem(QRectF(centre - w / 2, y0 + 1, w, std::max(2.0, y1 - y0 - 2)),
-                                    s.value, left);
-        item->setToolTip(tr("%1: %2 from beat %3 for %4 beats")
-                             .arg(QString::fromStdString(core::columnKeyText(column.key)),
-                                  QString::fromStdString(core::valueText(s.value)), beats(s.start),
-                                  beats(s.duration)));
-        item->setData(0, QVariant::fromValue<qulonglong>(s.id));
-        addItem(item);
-    }
-    if (!column.symbols.empty()) // the starting position: the value at frame 0
-        addItem(new SymbolItem(QRectF(centre - w / 2, 10, w, kStartHeight - 4),
-                               column.symbols.front().value, left));
+    addColumnSymbols(column);
     QFont small;
     small.setPointSizeF(7);
+    const double centre = columnCentre(column.key);
     QGraphicsTextItem* label = addText(partLabel(column.key), small);
     label->setTextWidth(kColumnWidth * 1.6);
     label->setPos(centre - kColumnWidth * 0.8, kStartHeight + 12);
@@ -158,11 +150,108 @@ void StaffScene::addColumn(const core::ScoreColumn& column) {
             .arg(partLabel(column.key).replace(QLatin1Char('\n'), QStringLiteral("<br>"))));
 }
 
-void StaffScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
-    const QPointF p = event->scenePos();
-    if (m_score && p.y() <= 0 && p.x() >= m_left - 40 && p.x() <= m_right + 40)
-        emit seekRequested(std::clamp<std::int64_t>(tickAtY(p.y()), 0, m_score->endTick()));
-    QGraphicsScene::mousePressEvent(event);
+void StaffScene::addColumnSymbols(const core::ScoreColumn& column) {
+    const bool left = column.key.side == core::Side::Left;
+    const double centre = columnCentre(column.key);
+    const double w = 0.75 * kColumnWidth;
+    std::vector<QGraphicsItem*>& items = m_columnItems[column.key];
+    m_restoringSelection = true;
+    for (const core::Symbol& s : column.symbols) {
+        const double y0 = yOfTick(s.end()), y1 = yOfTick(s.start);
+        const core::SymbolRef ref{column.key, s.id};
+        const bool edited = m_document && m_document->isEdited(column.key, s);
+        auto* item = new SymbolItem(QRectF(centre - w / 2, y0 + 1, w, std::max(2.0, y1 - y0 - 2)),
+                                    ref, s.value, left, edited);
+        item->setToolTip(tr("%1: %2 from beat %3 for %4 beats%5")
+                             .arg(QString::fromStdString(core::columnKeyText(column.key)),
+                                  QString::fromStdString(core::valueText(s.value)), beats(s.start),
+                                  beats(s.duration), edited ? tr(" (edited)") : QString()));
+        addItem(item);
+        item->setSelected(m_selected.count(ref) > 0);
+        items.push_back(item);
+    }
+    m_restoringSelection = false;
+    if (!column.symbols.empty()) { // the starting position: the value at frame 0
+        auto* start = new SymbolItem(QRectF(centre - w / 2, 10, w, kStartHeight - 4), {},
+                                     column.symbols.front().value, left, false);
+        start->setFlag(QGraphicsItem::ItemIsSelectable, false);
+        start->setAcceptHoverEvents(false);
+        addItem(start);
+        items.push_back(start);
+    }
+}
+
+void StaffScene::refreshColumn(const core::ColumnKey& key) {
+    const core::ScoreColumn* column = m_score ? m_score->column(key) : nullptr;
+    if (!column)
+        return;
+    m_restoringSelection = true;
+    for (QGraphicsItem* item : m_columnItems[key])
+        delete item;
+    m_restoringSelection = false;
+    m_columnItems[key].clear();
+    // Symbols that were deleted leave the selection.
+    for (auto it = m_selected.begin(); it != m_selected.end();)
+        it = it->column == key && !core::findSymbol(*column, it->id) ? m_selected.erase(it)
+                                                                     : std::next(it);
+    addColumnSymbols(*column);
+}
+
+void StaffScene::syncSelection() {
+    if (m_restoringSelection)
+        return;
+    m_selected.clear();
+    for (QGraphicsItem* item : selectedItems())
+        if (item->type() == SymbolItem::Type)
+            m_selected.insert(static_cast<SymbolItem*>(item)->ref());
+}
+
+std::vector<core::SymbolRef> StaffScene::selection() const {
+    return {m_selected.begin(), m_selected.end()};
+}
+
+void StaffScene::select(const std::vector<core::SymbolRef>& refs) {
+    m_selected = {refs.begin(), refs.end()};
+    m_restoringSelection = true;
+    for (const auto& [key, items] : m_columnItems)
+        for (QGraphicsItem* item : items)
+            if (item->flags() & QGraphicsItem::ItemIsSelectable)
+                item->setSelected(m_selected.count(static_cast<SymbolItem*>(item)->ref()) > 0);
+    m_restoringSelection = false;
+}
+
+void StaffScene::selectAll() {
+    std::vector<core::SymbolRef> all;
+    if (m_score)
+        for (const core::ScoreColumn& column : m_score->columns)
+            for (const core::Symbol& s : column.symbols)
+                all.push_back({column.key, s.id});
+    select(all);
+}
+
+std::optional<core::ColumnKey> StaffScene::columnAtX(double x) const {
+    if (m_score)
+        for (const core::ScoreColumn& column : m_score->columns)
+            if (std::abs(x - columnCentre(column.key)) <= kColumnWidth / 2)
+                return column.key;
+    return std::nullopt;
+}
+
+QRectF StaffScene::symbolRect(const core::SymbolRef& ref) const {
+    auto it = m_columnItems.find(ref.column);
+    if (it != m_columnItems.end())
+        for (QGraphicsItem* item : it->second)
+            if ((item->flags() & QGraphicsItem::ItemIsSelectable) &&
+                static_cast<SymbolItem*>(item)->ref() == ref)
+                return static_cast<SymbolItem*>(item)->rect();
+    return {};
+}
+
+SymbolItem* StaffScene::symbolItemAt(const QPointF& scenePos) const {
+    for (QGraphicsItem* item : items(scenePos))
+        if (item->type() == SymbolItem::Type && (item->flags() & QGraphicsItem::ItemIsSelectable))
+            return static_cast<SymbolItem*>(item);
+    return nullptr;
 }
 
 } // namespace kg::widgets

@@ -3,22 +3,41 @@
 // to top, time 0 above the double bar with the starting position below it, the centre line and
 // the two outer lines, bar lines with numbers, beat ticks, columns in section 2's order with
 // their labels, one item per symbol (drawn by symbolpainter), and a playhead.
+//
+// Given a ScoreDocument it is also the editor of the score: select (click, Shift+click, rubber
+// band in the view), drag to move, drag an end to stretch (snapping to the grid; Ctrl places
+// freely on the frame grid), keys, context menu, palette drops, copy and paste. Every change is
+// an undoable edit of the document (staffediting.cpp). A dragged symbol wins: what its new span
+// covers is cut back, and the span it leaves becomes a hold (a gap in the column).
 
-#include "notation/score.h"
+#include "notation/scoreclipboard.h"
 
 #include <QGraphicsScene>
 
+#include <map>
+#include <optional>
+#include <set>
+
 class QGraphicsLineItem;
+class QMenu;
 
 namespace kg::widgets {
+
+class ScoreDocument;
+class SymbolItem;
 
 class StaffScene : public QGraphicsScene {
     Q_OBJECT
 public:
     explicit StaffScene(QObject* parent = nullptr);
+    ~StaffScene() override;
 
-    // Draws `score` (not owned; must stay alive until the next call). Null clears the staff.
+    // Draws `score` (not owned; must stay alive until the next call), read only. Null clears.
     void setScore(const core::Score* score);
+    // Draws and edits the document's score, following its changes.
+    void setDocument(ScoreDocument* document);
+    const core::Score* score() const { return m_score; }
+
     // Vertical scale: pixels per beat (zoom in time).
     void setPixelsPerBeat(double pixels);
     double pixelsPerBeat() const { return m_pixelsPerBeat; }
@@ -31,24 +50,78 @@ public:
     // The x of the centre of a column (negative: left of the centre line).
     static double columnCentre(const core::ColumnKey& key);
     static constexpr double kColumnWidth = 24.0;
+    // The score's column under scene x, if any.
+    std::optional<core::ColumnKey> columnAtX(double x) const;
+    // The rectangle a symbol is drawn in (empty when it is not on the staff).
+    QRectF symbolRect(const core::SymbolRef& ref) const;
+
+    // Selection and the editing commands of the Edit menu (no-ops without a document).
+    std::vector<core::SymbolRef> selection() const;
+    void select(const std::vector<core::SymbolRef>& refs);
+    void selectAll();
+    void deleteSelection();
+    void copySelection();
+    void cutSelection();
+    // Pastes the clipboard at the playhead, into the column last clicked when it is on the
+    // copied symbols' side, else into the columns they came from.
+    void paste();
+    // Gives the selected symbols this value (the palette's click).
+    void setSelectionValue(const core::SymbolValue& value);
+    // The MIME type of a palette symbol dragged onto the staff (its value text as data).
+    static const QString kValueMimeType;
 
 signals:
     // The user clicked the staff at `tick`.
     void seekRequested(std::int64_t tick);
+    // An edit was refused; `why` says what is wrong (for the status bar).
+    void editRefused(const QString& why);
 
 protected:
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QGraphicsSceneContextMenuEvent* event) override;
+    void dragEnterEvent(QGraphicsSceneDragDropEvent* event) override;
+    void dragMoveEvent(QGraphicsSceneDragDropEvent* event) override;
+    void dropEvent(QGraphicsSceneDragDropEvent* event) override;
 
 private:
+    struct Drag {
+        int grip = 0; // SymbolItem::Grip
+        core::SymbolRef grabbed;
+        std::int64_t pressTick = 0;
+        std::int64_t start = 0, end = 0; // the grabbed symbol's span at the press
+        core::Score before;              // the score at the press: each step starts from it
+        std::map<core::SymbolRef, core::Symbol> lifted; // the dragged symbols at the press
+        int gesture = 0;
+    };
+
     void rebuild();
     void addStaffLines(double left, double right, double top);
     void addColumn(const core::ScoreColumn& column);
+    void addColumnSymbols(const core::ScoreColumn& column);
+    void refreshColumn(const core::ColumnKey& key);
+    void syncSelection();
+    SymbolItem* symbolItemAt(const QPointF& scenePos) const;
+    std::int64_t snapped(std::int64_t tick, bool free) const;
+    void dragTo(const QPointF& scenePos, bool free);
+    bool editDocument(std::vector<core::Edit> edits, const QString& text);
+    std::vector<core::Edit> valueEdits(const std::function<core::SymbolValue(core::SymbolValue)>&);
+    void insertAt(const core::ColumnKey& key, std::int64_t tick, const core::SymbolValue& value);
+    void fillValueMenu(QMenu& menu);
 
     const core::Score* m_score = nullptr;
+    ScoreDocument* m_document = nullptr;
     double m_pixelsPerBeat = 48.0;
     std::int64_t m_playhead = 0;
     QGraphicsLineItem* m_playheadItem = nullptr;
     double m_left = 0, m_right = 0;
+    std::map<core::ColumnKey, std::vector<QGraphicsItem*>> m_columnItems;
+    std::set<core::SymbolRef> m_selected;
+    bool m_restoringSelection = false;
+    std::optional<Drag> m_drag;
+    std::optional<core::ColumnKey> m_targetColumn;
 };
 
 } // namespace kg::widgets

@@ -10,7 +10,7 @@ namespace kg::widgets {
 StaffView::StaffView(StaffScene* scene, QWidget* parent)
     : QGraphicsView(scene, parent), m_staff(scene) {
     setRenderHint(QPainter::Antialiasing, true);
-    setDragMode(QGraphicsView::NoDrag);
+    setDragMode(QGraphicsView::RubberBandDrag);
     setMinimumWidth(500);
     setToolTip(QString());
 }

@@ -34,18 +34,10 @@ Notates the file with the suggested mapping, synthesizes the unedited score, and
 largest difference between a synthesized and a source channel value (0 when right).
 )";
 
-std::optional<std::string> sourcePath(const Args& args, const core::Score& score,
-                                      const std::string& scorePath) {
+std::string sourcePath(const Args& args, const core::Score& score, const std::string& scorePath) {
     if (auto given = args.value("--source"))
         return *given;
-    const std::filesystem::path recorded(score.source.path);
-    if (recorded.is_absolute() || std::filesystem::exists(recorded))
-        return recorded.string();
-    const std::filesystem::path besideScore =
-        std::filesystem::path(scorePath).parent_path() / recorded;
-    if (std::filesystem::exists(besideScore))
-        return besideScore.string();
-    return recorded.string();
+    return core::locateSource(score, scorePath);
 }
 
 // The source notated with the score's own mapping and settings: the reference for "unchanged".
@@ -70,7 +62,7 @@ int runSynthesize(const Arguments& argv) {
         std::cerr << score.error().format("error") << "\n";
         return kBadInput;
     }
-    const std::string path = *sourcePath(*args, *score, scorePath);
+    const std::string path = sourcePath(*args, *score, scorePath);
     core::Result<std::string> bytes = core::readWholeFile(path);
     if (!bytes) {
         std::cerr << bytes.error().format("error") << "\n";

@@ -1,20 +1,24 @@
 #pragma once
-// The main window: the skeleton preview (or a placeholder where there is no OpenGL), the
-// transport, and the menus. It wires the document to the views; the logic lives in widgets/.
+// The main window: the skeleton preview (or a placeholder where there is no OpenGL) beside the
+// staff and the palette, the transport, and the menus. It wires the documents to the views;
+// the logic lives in widgets/ and core/. Menus are in mainmenus.cpp, files in mainfiles.cpp.
 
-#include "notation/score.h"
 #include "widgets/motiondocument.h"
+#include "widgets/scoredocument.h"
 
 #include <QMainWindow>
 
 class QAction;
 class QLabel;
+class QMenu;
 class QMessageBox;
+class QSplitter;
 
 namespace kg::widgets {
 class SkeletonPreview;
 class StaffScene;
 class StaffView;
+class SymbolPalette;
 class TransportBar;
 } // namespace kg::widgets
 
@@ -24,40 +28,82 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
 
     // Opens a BVH file; on failure shows an error dialog (non-blocking) and keeps the open clip.
     bool openBvh(const QString& path);
     // Opens the bundled sample motion.
     bool openSample();
+    // Opens a score and the motion it was made from (found as its source path says, from the
+    // working folder or beside the score); on failure shows an error and keeps what was open.
+    bool openScore(const QString& path);
+    // Saves the score; false (with an error shown) when it cannot be written.
+    bool saveScore(const QString& path);
+    // Writes the edited motion as BVH.
+    bool exportBvh(const QString& path);
+    // Opens a .bvh or .lnd file by its extension (drops, recent files, the command line).
+    bool openFile(const QString& path);
 
     widgets::MotionDocument& document() { return m_document; }
+    widgets::ScoreDocument& scoreDocument() { return m_scoreDocument; }
     widgets::TransportBar* transport() const { return m_transport; }
     // Null where the platform has no OpenGL (then a placeholder stands in its place).
     widgets::SkeletonPreview* preview() const { return m_preview; }
+    widgets::StaffScene* staff() const { return m_staff; }
+    widgets::StaffView* staffView() const { return m_staffView; }
+    widgets::SymbolPalette* palette() const { return m_palette; }
     // The error dialog shown last (null when none was shown).
     QMessageBox* lastErrorDialog() const { return m_errorDialog; }
-    // The score of the open clip (notated with the suggested mapping) and the staff showing it.
-    const core::Score& score() const { return m_score; }
-    widgets::StaffScene* staff() const { return m_staff; }
+    // The score being edited.
+    const core::Score& score() const { return m_scoreDocument.score(); }
+    QStringList recentFiles() const;
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void createMenus();
+    void createFileMenu();
+    void createEditMenu();
+    void createMotionMenu();
+    void createViewMenu();
     void showClip();
     void showFrame(int frame);
+    void showScore();
     void showError(const QString& title, const QString& text);
-    void notateClip();
     void showLegend();
+    void notateClip(const core::JointMapping& mapping, const core::NotationSettings& settings);
+    // Notates the open clip with the suggested mapping; asks for a mapping when it is not sure.
+    void notateSuggested();
+    void openMappingDialog();
+    void openSettingsDialog();
+    void openPreferences();
+    void loadConversionTemplate();
+    // Asks whether to save unsaved edits; false when the user cancels.
+    bool confirmDiscard();
+    void rememberFile(const QString& path);
+    void updateRecentMenu();
+    void updateTitle();
+    widgets::ScoreDocument::Progress progressFor(const QString& what);
     float groundHeight();
 
     widgets::MotionDocument m_document;
+    widgets::ScoreDocument m_scoreDocument{m_document};
     widgets::SkeletonPreview* m_preview = nullptr;
     widgets::TransportBar* m_transport = nullptr;
     widgets::StaffScene* m_staff = nullptr;
     widgets::StaffView* m_staffView = nullptr;
-    core::Score m_score;
+    widgets::SymbolPalette* m_palette = nullptr;
+    QSplitter* m_splitter = nullptr;
     QLabel* m_status = nullptr;
     QAction* m_zUpAction = nullptr;
+    QAction* m_ghostAction = nullptr;
+    QAction* m_followAction = nullptr;
+    QMenu* m_recentMenu = nullptr;
     QMessageBox* m_errorDialog = nullptr;
+    bool m_askMappingWhenUnsure = true;
 };
 
 } // namespace kg::app

@@ -4,6 +4,7 @@
 #include "util/json.h"
 
 #include <charconv>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -354,6 +355,15 @@ Result<Score> loadScoreFile(const std::string& path) {
 
 Status saveScoreFile(const Score& score, const std::string& path) {
     return writeFileAtomically(path, scoreText(score));
+}
+
+std::string locateSource(const Score& score, const std::string& scorePath) {
+    const std::filesystem::path recorded(score.source.path);
+    if (recorded.is_absolute() || std::filesystem::exists(recorded))
+        return recorded.string();
+    const std::filesystem::path besideScore =
+        std::filesystem::path(scorePath).parent_path() / recorded;
+    return std::filesystem::exists(besideScore) ? besideScore.string() : recorded.string();
 }
 
 } // namespace kg::core

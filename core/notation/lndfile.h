@@ -19,6 +19,10 @@ Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file)
 std::string scoreText(const Score& score);
 Result<Score> loadScoreText(std::string_view text, const std::string& file);
 Result<Score> loadScoreFile(const std::string& path);
+// Where the motion a score was made from is: its recorded path when absolute or found from the
+// working folder, else that path taken from the score's folder (returned even when missing).
+std::string locateSource(const Score& score, const std::string& scorePath);
+
 // Writes a temporary file beside `path`, flushes it and renames it over the old one.
 Status saveScoreFile(const Score& score, const std::string& path);
 

@@ -72,7 +72,8 @@ TEST_CASE("a real file from the shared folder opens", "[gui][shared]") {
     MainWindow window;
     REQUIRE(window.openBvh(QString::fromStdString(path)));
     CHECK(window.transport()->frameCount() == 2752);
-    CHECK(window.windowTitle() == QStringLiteral("cmu31_01_01_hops_zyx.bvh - Kinetograph"));
+    CHECK(window.windowTitle().remove(QStringLiteral("[*]")) ==
+          QStringLiteral("cmu31_01_01_hops_zyx.bvh - Kinetograph"));
 }
 
 TEST_CASE("without OpenGL the window shows a placeholder", "[offscreen]") {

@@ -1,0 +1,177 @@
+// The main window's menus: File, Edit, Motion, View and Help.
+
+#include "mainwindow.h"
+
+#include "widgets/staffexport.h"
+#include "widgets/staffscene.h"
+#include "widgets/staffview.h"
+#include "widgets/transportbar.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QKeySequence>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+
+namespace kg::app {
+
+void MainWindow::createMenus() {
+    createFileMenu();
+    createEditMenu();
+    createMotionMenu();
+    createViewMenu();
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Legend of Symbols"), this, &MainWindow::showLegend);
+    help->addAction(tr("&About Kinetograph"), this, [this] {
+        QMessageBox::about(
+            this, tr("About Kinetograph"),
+            tr("<b>Kinetograph</b><p>Editing motion capture through Labanotation: the motion "
+               "is notated on a staff, and dragging its symbols changes the dance.</p>"));
+    });
+}
+
+void MainWindow::createFileMenu() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open BVH..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open BVH"), QString(),
+                                                          tr("BVH motion (*.bvh);;All files (*)"));
+        if (!path.isEmpty() && confirmDiscard())
+            openBvh(path);
+    });
+    open->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Open Score..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open Score"), QString(),
+                                                          tr("Scores (*.lnd);;All files (*)"));
+        if (!path.isEmpty() && confirmDiscard())
+            openScore(path);
+    });
+    file->addAction(tr("Open &Sample Motion"), this, [this] {
+        if (confirmDiscard())
+            openSample();
+    });
+    m_recentMenu = file->addMenu(tr("Recent Files"));
+    updateRecentMenu();
+    file->addSeparator();
+    QAction* save = file->addAction(tr("&Save Score"), this, [this] {
+        if (m_scoreDocument.path().isEmpty()) {
+            const QString path = QFileDialog::getSaveFileName(this, tr("Save Score"), QString(),
+                                                              tr("Scores (*.lnd)"));
+            if (!path.isEmpty())
+                saveScore(path);
+        } else {
+            saveScore(m_scoreDocument.path());
+        }
+    });
+    save->setShortcut(QKeySequence::Save);
+    QAction* saveAs = file->addAction(tr("Save Score &As..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save Score As"), QString(),
+                                                          tr("Scores (*.lnd)"));
+        if (!path.isEmpty())
+            saveScore(path);
+    });
+    saveAs->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* exportMotion = file->addAction(tr("&Export BVH..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export BVH"), QString(),
+                                                          tr("BVH motion (*.bvh)"));
+        if (!path.isEmpty())
+            exportBvh(path);
+    });
+    exportMotion->setObjectName(QStringLiteral("exportBvhAction"));
+    file->addAction(tr("Export Score as SVG, PDF or PNG..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export Score"), QString(), tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
+        if (path.isEmpty())
+            return;
+        if (core::Status s = widgets::exportStaff(score(), path); !s)
+            showError(tr("Cannot export the score"), QString::fromStdString(s.error().format()));
+    });
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+}
+
+void MainWindow::createEditMenu() {
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = m_scoreDocument.undoStack().createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = m_scoreDocument.undoStack().createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    edit->addAction(tr("Cu&t"), m_staff, &widgets::StaffScene::cutSelection)
+        ->setShortcut(QKeySequence::Cut);
+    edit->addAction(tr("&Copy"), m_staff, &widgets::StaffScene::copySelection)
+        ->setShortcut(QKeySequence::Copy);
+    edit->addAction(tr("&Paste at Playhead"), m_staff, &widgets::StaffScene::paste)
+        ->setShortcut(QKeySequence::Paste);
+    edit->addAction(tr("&Delete"), m_staff, &widgets::StaffScene::deleteSelection)
+        ->setShortcut(QKeySequence::Delete);
+    edit->addAction(tr("Select &All"), m_staff, &widgets::StaffScene::selectAll)
+        ->setShortcut(QKeySequence::SelectAll);
+    edit->addSeparator();
+    edit->addAction(tr("Pr&eferences..."), this, &MainWindow::openPreferences)
+        ->setShortcut(QKeySequence::Preferences);
+}
+
+void MainWindow::createMotionMenu() {
+    QMenu* motion = menuBar()->addMenu(tr("&Motion"));
+    motion->addAction(tr("&Joint Mapping..."), this, &MainWindow::openMappingDialog);
+    motion->addAction(tr("&Notation Settings..."), this, &MainWindow::openSettingsDialog);
+    QMenu* conversion = motion->addMenu(tr("&Conversion Template"));
+    conversion->addAction(tr("&Load Template..."), this, &MainWindow::loadConversionTemplate);
+    conversion->addAction(tr("Use the &Built-in Template"), this, [this] {
+        (void)m_scoreDocument.setConversion(core::ConversionTemplate::standard(),
+                                            QStringLiteral("default"));
+    });
+    motion->addAction(tr("&Re-notate"), this, [this] {
+        if (m_document.hasClip() && confirmDiscard())
+            notateClip(score().mapping, score().settings);
+    });
+}
+
+void MainWindow::createViewMenu() {
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* play =
+        view->addAction(tr("&Play / Pause"), m_transport, &widgets::TransportBar::togglePlay);
+    play->setShortcut(Qt::Key_Space);
+    QAction* next = view->addAction(tr("&Next Frame"), this,
+                                    [this] { m_transport->setFrame(m_transport->frame() + 1); });
+    next->setShortcut(Qt::Key_Right);
+    QAction* previous = view->addAction(
+        tr("P&revious Frame"), this, [this] { m_transport->setFrame(m_transport->frame() - 1); });
+    previous->setShortcut(Qt::Key_Left);
+    view->addSeparator();
+    view->addAction(tr("Zoom &In (Time)"), this,
+                    [this] { m_staff->setPixelsPerBeat(m_staff->pixelsPerBeat() * 1.25); })
+        ->setShortcut(QKeySequence::ZoomIn);
+    view->addAction(tr("Zoom &Out (Time)"), this,
+                    [this] { m_staff->setPixelsPerBeat(m_staff->pixelsPerBeat() * 0.8); })
+        ->setShortcut(QKeySequence::ZoomOut);
+    QSettings settings;
+    m_followAction = view->addAction(tr("&Follow Playback"));
+    m_followAction->setCheckable(true);
+    m_followAction->setChecked(settings.value(QStringLiteral("view/follow"), true).toBool());
+    m_staffView->setFollowPlayback(m_followAction->isChecked());
+    connect(m_followAction, &QAction::toggled, this, [this](bool on) {
+        m_staffView->setFollowPlayback(on);
+        QSettings().setValue(QStringLiteral("view/follow"), on);
+    });
+    m_ghostAction = view->addAction(tr("Show Source as &Ghost"));
+    m_ghostAction->setObjectName(QStringLiteral("ghostAction"));
+    m_ghostAction->setCheckable(true);
+    m_ghostAction->setChecked(settings.value(QStringLiteral("view/ghost"), false).toBool());
+    connect(m_ghostAction, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue(QStringLiteral("view/ghost"), on);
+        showFrame(m_transport->frame());
+    });
+    view->addSeparator();
+    m_zUpAction = view->addAction(tr("File's Up Axis Is &Z"));
+    m_zUpAction->setCheckable(true);
+    m_zUpAction->setToolTip(tr("Stand up a file whose up axis is Z"));
+    connect(m_zUpAction, &QAction::toggled, this, &MainWindow::showClip);
+}
+
+} // namespace kg::app

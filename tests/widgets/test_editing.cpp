@@ -1,0 +1,216 @@
+// Editing on the staff with the mouse, the palette, the keyboard and the clipboard: each time
+// the score, the motion and the undo stack change as they must, and undo gives back the
+// original exactly.
+
+#include "glskip.h"
+#include "mainwindow.h"
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+#include "widgets/staffscene.h"
+#include "widgets/staffview.h"
+#include "widgets/symbolpalette.h"
+#include "widgets/transportbar.h"
+
+#include <QApplication>
+#include <QGraphicsSceneDragDropEvent>
+#include <QMimeData>
+#include <QTest>
+
+using kg::app::MainWindow;
+using namespace kg::core;
+
+namespace {
+
+const ColumnKey kLeftArm{Side::Left, BodyPart::UpperArm};
+
+// The left upper arm's symbol starting at `start` in the sample's score.
+Symbol symbolStartingAt(const Score& score, std::int64_t start) {
+    for (const Symbol& s : score.column(kLeftArm)->symbols)
+        if (s.start == start)
+            return s;
+    FAIL("no symbol starts at " << start);
+    return {};
+}
+
+const Symbol* byId(const Score& score, std::uint64_t id) {
+    return findSymbol(*score.column(kLeftArm), id);
+}
+
+struct Editor {
+    MainWindow window;
+    QWidget* viewport = nullptr;
+    Score original;
+    std::vector<double> originalFrames;
+
+    Editor() {
+        window.show();
+        REQUIRE(QTest::qWaitForWindowExposed(&window));
+        REQUIRE(window.openSample());
+        viewport = window.staffView()->viewport();
+        original = window.score();
+        originalFrames = window.scoreDocument().frames();
+        REQUIRE(original.column(kLeftArm));
+    }
+    // The viewport point of a scene point, scrolling it into view first.
+    QPoint at(const QPointF& scenePoint) {
+        window.staffView()->centerOn(scenePoint);
+        return window.staffView()->mapFromScene(scenePoint);
+    }
+    // Drags with the left button from `from` by `dy` viewport pixels, in small steps.
+    void drag(QPoint from, int dy, Qt::KeyboardModifiers modifiers = {}) {
+        QTest::mousePress(viewport, Qt::LeftButton, modifiers, from);
+        for (int step = 1; step <= 6; ++step)
+            QTest::mouseMove(viewport, from + QPoint(0, dy * step / 6));
+        QTest::mouseRelease(viewport, Qt::LeftButton, modifiers, from + QPoint(0, dy));
+    }
+    const Score& score() { return window.score(); }
+    const std::vector<double>& frames() { return window.scoreDocument().frames(); }
+    QUndoStack& undo() { return window.scoreDocument().undoStack(); }
+    void checkUndoRestores() {
+        undo().undo();
+        CHECK(score() == original);
+        CHECK(frames() == originalFrames);
+    }
+};
+
+// Frames whose channels differ between two motions.
+int framesThatDiffer(const std::vector<double>& a, const std::vector<double>& b,
+                     std::size_t stride) {
+    int differ = 0;
+    for (std::size_t f = 0; f * stride < a.size(); ++f)
+        differ += !std::equal(a.begin() + f * stride, a.begin() + (f + 1) * stride,
+                              b.begin() + f * stride);
+    return differ;
+}
+
+} // namespace
+
+TEST_CASE("dragging a symbol moves it in time as one undo step", "[gui][editing]") {
+    Editor e;
+    const Symbol moved = symbolStartingAt(e.original, 840);
+    const QRectF rect = e.window.staff()->symbolRect({kLeftArm, moved.id});
+    REQUIRE_FALSE(rect.isEmpty());
+    // Up by half a beat (time runs upward; 48 pixels per beat).
+    e.drag(e.at(rect.center()), -24);
+    const Symbol* now = byId(e.score(), moved.id);
+    REQUIRE(now);
+    CHECK(now->start == moved.start + 240);
+    CHECK(now->duration == moved.duration);
+    CHECK(now->value == moved.value);
+    // The symbol before it now reaches only to its old start: a hold fills the gap.
+    CHECK(symbolAt(*e.score().column(kLeftArm), moved.start + 100) == nullptr);
+    CHECK(e.undo().count() == 1);
+    CHECK(e.undo().undoText() == QStringLiteral("Move symbol"));
+    // The motion changed in some frames and not in others.
+    const int differ =
+        framesThatDiffer(e.frames(), e.originalFrames, e.window.document().clip().channelCount());
+    CHECK(differ > 0);
+    CHECK(differ < 1200);
+    // The preview shows the edited motion: at a frame inside the shifted span the pose differs.
+    e.window.transport()->setFrame(static_cast<int>(moved.start / 4 + 40));
+    const std::vector<glm::dvec3> edited =
+        e.window.document().positionsAt(e.window.transport()->frame());
+    const std::vector<glm::dvec3> source =
+        e.window.document().sourcePositionsAt(e.window.transport()->frame());
+    CHECK(edited != source);
+    e.checkUndoRestores();
+    e.undo().redo();
+    CHECK(byId(e.score(), moved.id)->start == moved.start + 240);
+}
+
+TEST_CASE("dragging a symbol's end stretches it over its neighbour", "[gui][editing]") {
+    Editor e;
+    const Symbol stretched = symbolStartingAt(e.original, 840);
+    const Symbol next = symbolStartingAt(e.original, stretched.end());
+    const QRectF rect = e.window.staff()->symbolRect({kLeftArm, stretched.id});
+    e.drag(e.at(QPointF(rect.center().x(), rect.top() + 1)), -24); // the top edge: the end
+    const Symbol* now = byId(e.score(), stretched.id);
+    REQUIRE(now);
+    CHECK(now->start == stretched.start);
+    CHECK(now->duration == stretched.duration + 240);
+    const Symbol* neighbour = byId(e.score(), next.id);
+    REQUIRE(neighbour);
+    CHECK(neighbour->start == next.start + 240);
+    CHECK(neighbour->end() == next.end());
+    CHECK(e.undo().count() == 1);
+    e.checkUndoRestores();
+}
+
+TEST_CASE("the palette sets a symbol's value and inserts into a gap", "[gui][editing]") {
+    Editor e;
+    const Symbol target = symbolStartingAt(e.original, 840);
+    const QRectF rect = e.window.staff()->symbolRect({kLeftArm, target.id});
+    QTest::mouseClick(e.viewport, Qt::LeftButton, {}, e.at(rect.center()));
+    REQUIRE(e.window.staff()->selection() == std::vector<SymbolRef>{{kLeftArm, target.id}});
+    // A click on the palette's "right / low" entry (row 2, column 5).
+    kg::widgets::SymbolPalette* palette = e.window.palette();
+    const int row = 2 * 9 + static_cast<int>(Direction::Right);
+    REQUIRE(kg::widgets::SymbolPalette::valueOfRow(row) ==
+            SymbolValue{Direction::Right, Level::Low});
+    const QRect entry = palette->visualItemRect(palette->item(row));
+    QTest::mouseClick(palette->viewport(), Qt::LeftButton, {}, entry.center());
+    CHECK(byId(e.score(), target.id)->value == SymbolValue{Direction::Right, Level::Low});
+    CHECK(e.frames() != e.originalFrames);
+    e.checkUndoRestores();
+
+    // Dropping a palette symbol onto a symbol sets it; into a gap inserts one.
+    auto drop = [&](QPointF scenePos, const char* value) {
+        QMimeData mime;
+        mime.setData(kg::widgets::StaffScene::kValueMimeType, value);
+        QGraphicsSceneDragDropEvent event(QEvent::GraphicsSceneDrop);
+        event.setScenePos(scenePos);
+        event.setMimeData(&mime);
+        event.setProposedAction(Qt::CopyAction);
+        QApplication::sendEvent(e.window.staff(), &event);
+    };
+    drop(rect.center(), "backward/high");
+    CHECK(byId(e.score(), target.id)->value == SymbolValue{Direction::Backward, Level::High});
+    e.checkUndoRestores();
+    // Delete the symbol to open a gap, then drop into it.
+    e.window.staff()->select({{kLeftArm, target.id}});
+    e.window.staff()->deleteSelection();
+    REQUIRE(byId(e.score(), target.id) == nullptr);
+    drop(QPointF(rect.center().x(), e.window.staff()->yOfTick(900)), "left/high");
+    const Symbol* inserted = symbolAt(*e.score().column(kLeftArm), 900);
+    REQUIRE(inserted);
+    CHECK(inserted->start == 840);
+    CHECK(inserted->duration == 480); // a beat, which the gap holds
+    CHECK(inserted->value == SymbolValue{Direction::Left, Level::High});
+    CHECK_FALSE(inserted->source.has_value());
+    CHECK(e.undo().count() == 2);
+    e.undo().undo();
+    e.checkUndoRestores();
+}
+
+TEST_CASE("keys change direction and level, Delete removes, paste copies at the playhead",
+          "[gui][editing]") {
+    Editor e;
+    const Symbol target = symbolStartingAt(e.original, 840);
+    const QRectF rect = e.window.staff()->symbolRect({kLeftArm, target.id});
+    QTest::mouseClick(e.viewport, Qt::LeftButton, {}, e.at(rect.center()));
+    QTest::keyClick(e.viewport, Qt::Key_8, Qt::KeypadModifier);
+    CHECK(byId(e.score(), target.id)->value.direction == Direction::Forward);
+    QTest::keyClick(e.viewport, Qt::Key_Minus);
+    CHECK(byId(e.score(), target.id)->value ==
+          SymbolValue{Direction::Forward,
+                      target.value.level == Level::High ? Level::Middle : Level::Low});
+    CHECK(e.undo().count() == 2);
+    e.undo().undo();
+    e.checkUndoRestores();
+
+    // Copy, move the playhead to beat 10, paste: the same value lands there.
+    e.window.staff()->copySelection();
+    e.window.transport()->setFrame(600); // 60 frames per beat: tick 4800
+    e.window.staff()->paste();
+    const Symbol* pasted = symbolAt(*e.score().column(kLeftArm), 4800);
+    REQUIRE(pasted);
+    CHECK(pasted->start == 4800);
+    CHECK(pasted->duration == target.duration);
+    CHECK(pasted->value == target.value);
+    e.checkUndoRestores();
+
+    QTest::keyClick(e.viewport, Qt::Key_Delete);
+    CHECK(byId(e.score(), target.id) == nullptr);
+    e.checkUndoRestores();
+}

@@ -1,0 +1,33 @@
+#pragma once
+// One undoable change of the score: a list of core edits applied in order (a palette drop is
+// one, a paste, a drag or a delete of a selection several). Undo applies their inverses in
+// reverse and gives back the score exactly, its id counter included.
+
+#include "notation/scoreedit.h"
+
+#include <QUndoCommand>
+
+#include <optional>
+#include <vector>
+
+namespace kg::widgets {
+
+class ScoreDocument;
+
+class EditCommand : public QUndoCommand {
+public:
+    // The edits must already be known to apply (see ScoreDocument::edit), since
+    // QUndoCommand::redo cannot report a refusal.
+    EditCommand(ScoreDocument& document, std::vector<core::Edit> edits, const QString& text);
+
+    void redo() override;
+    void undo() override;
+
+private:
+    ScoreDocument& m_document;
+    std::vector<core::Edit> m_edits;
+    std::vector<core::Edit> m_inverses; // of m_edits, same order
+    std::optional<std::uint64_t> m_nextIdBefore;
+};
+
+} // namespace kg::widgets

@@ -1,0 +1,189 @@
+#include "widgets/scoredocument.h"
+
+#include "notation/lndfile.h"
+#include "translate/notator.h"
+#include "widgets/editcommand.h"
+#include "widgets/motiondocument.h"
+
+namespace kg::widgets {
+
+ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
+    : QObject(parent), m_motion(motion) {
+    // A new clip makes the score (and the synthesizer reading the old clip) meaningless.
+    connect(&motion, &MotionDocument::clipChanged, this, &ScoreDocument::clear);
+}
+
+ScoreDocument::~ScoreDocument() {
+    m_motion.setEditedFrames(nullptr);
+}
+
+core::Status ScoreDocument::notate(const core::JointMapping& mapping,
+                                   const core::NotationSettings& settings,
+                                   const Progress& progress) {
+    core::NotatorJob job{&m_motion.clip(),
+                         &m_motion.skeleton(),
+                         &mapping,
+                         settings,
+                         {m_motion.path().toStdString(), m_motion.contentHash(), 0, {}, 0.0},
+                         progress};
+    core::Result<core::Score> source = job.run();
+    if (!source)
+        return source.error();
+    core::Score edited = *source;
+    if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
+        return s;
+    m_path.clear();
+    return core::Done{};
+}
+
+core::Status ScoreDocument::adopt(core::Score edited, const QString& path,
+                                  const Progress& progress) {
+    core::NotatorJob job{&m_motion.clip(), &m_motion.skeleton(), &edited.mapping,
+                         edited.settings,  edited.source,        progress};
+    core::Result<core::Score> source = job.run();
+    if (!source)
+        return source.error();
+    if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
+        return s;
+    m_path = path;
+    return core::Done{};
+}
+
+core::Status ScoreDocument::start(core::Score source, core::Score edited) {
+    // Build the new synthesizer on the new scores before anything that is open is replaced.
+    auto previousSource = std::move(m_source);
+    auto previousScore = std::move(m_score);
+    m_source = std::move(source);
+    m_score = std::move(edited);
+    auto synth = core::Synthesizer::create(
+        {&m_motion.clip(), &m_motion.skeleton(), &m_source, &m_conversion});
+    core::Status done = synth ? (*synth)->synthesize(m_score) : core::Status(synth.error());
+    if (!done) {
+        m_source = std::move(previousSource);
+        m_score = std::move(previousScore);
+        return done;
+    }
+    m_synth = std::move(synth).value();
+    m_motion.setEditedFrames(&m_synth->frames());
+    m_undo.clear();
+    emit scoreReset();
+    emit motionChanged();
+    return core::Done{};
+}
+
+void ScoreDocument::clear() {
+    m_motion.setEditedFrames(nullptr);
+    m_synth.reset();
+    m_undo.clear();
+    m_source = {};
+    m_score = {};
+    m_path.clear();
+    emit scoreReset();
+}
+
+core::Status ScoreDocument::setConversion(const core::ConversionTemplate& conversion,
+                                          const QString& name) {
+    m_conversion = conversion;
+    m_score.conversionTemplate = name.toStdString();
+    if (!m_synth)
+        return core::Done{};
+    if (core::Status s = m_synth->synthesize(m_score); !s)
+        return s;
+    emit motionChanged();
+    return core::Done{};
+}
+
+core::Status ScoreDocument::save(const QString& path) {
+    if (core::Status s = core::saveScoreFile(m_score, path.toStdString()); !s)
+        return s;
+    m_path = path;
+    m_undo.setClean();
+    return core::Done{};
+}
+
+bool ScoreDocument::edit(std::vector<core::Edit> edits, const QString& text) {
+    if (!m_synth || edits.empty())
+        return false;
+    // Try them first (and take them back): QUndoCommand::redo cannot refuse.
+    const std::uint64_t nextId = m_score.nextId;
+    std::vector<core::Edit> inverses;
+    for (const core::Edit& e : edits) {
+        core::Result<core::Edit> inverse = core::applyEdit(m_score, e);
+        if (!inverse) {
+            m_refusal = QString::fromStdString(inverse.error().message);
+            break;
+        }
+        inverses.push_back(std::move(inverse).value());
+    }
+    const bool refused = inverses.size() != edits.size();
+    for (auto it = inverses.rbegin(); it != inverses.rend(); ++it)
+        (void)core::applyEdit(m_score, *it);
+    m_score.nextId = nextId;
+    if (refused)
+        return false;
+    m_undo.push(new EditCommand(*this, std::move(edits), text));
+    return true;
+}
+
+int ScoreDocument::beginGesture() {
+    m_gestureBase = m_undo.index();
+    return ++m_gesture;
+}
+
+bool ScoreDocument::gestureEdit(int gesture, std::vector<core::Edit> edits, const QString& text) {
+    if (gesture != m_gesture)
+        return false;
+    const bool stepped = m_undo.index() > m_gestureBase;
+    if (edits.empty()) {
+        if (stepped) // the last step stays behind as a redo
+            m_undo.undo();
+        return true;
+    }
+    if (stepped)
+        m_undo.undo(); // back to the gesture's start; the push below drops the old step
+    if (edit(std::move(edits), text))
+        return true;
+    if (stepped)
+        m_undo.redo();
+    return false;
+}
+
+core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<core::Edit>& edits) {
+    std::vector<core::Edit> inverses;
+    std::vector<core::EditSpan> spans;
+    for (const core::Edit& e : edits) {
+        const core::EditSpan span = core::editSpan(m_score, e);
+        core::Result<core::Edit> inverse = core::applyEdit(m_score, e);
+        if (!inverse) {
+            for (auto it = inverses.rbegin(); it != inverses.rend(); ++it)
+                (void)core::applyEdit(m_score, *it);
+            return inverse.error();
+        }
+        inverses.push_back(std::move(inverse).value());
+        spans.push_back(span);
+    }
+    for (const core::EditSpan& span : spans) {
+        (void)m_synth->update(m_score, span.column, span.begin, span.end);
+        emit scoreEdited(span.column, span.begin, span.end);
+    }
+    emit motionChanged();
+    return inverses;
+}
+
+bool ScoreDocument::isEdited(const core::ColumnKey& column, const core::Symbol& symbol) const {
+    const core::ScoreColumn* source = m_source.column(column);
+    const core::Symbol* original = source ? core::findSymbol(*source, symbol.id) : nullptr;
+    return !original || original->start != symbol.start || original->duration != symbol.duration ||
+           !(original->value == symbol.value);
+}
+
+const std::vector<double>& ScoreDocument::frames() const {
+    static const std::vector<double> none;
+    return m_synth ? m_synth->frames() : none;
+}
+
+core::Clip ScoreDocument::editedClip() const {
+    return m_synth ? m_synth->clip() : m_motion.clip();
+}
+
+} // namespace kg::widgets

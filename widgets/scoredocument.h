@@ -1,0 +1,96 @@
+#pragma once
+// The open score and what it drives: the source notation (the reference for "unchanged"), the
+// edited score, the undo history and the synthesizer that turns edits into motion at once
+// (architecture.md practice 5: a QObject wraps the passive core types and announces changes).
+
+#include "notation/scoreedit.h"
+#include "translate/conversiontemplate.h"
+#include "translate/synthesizer.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <functional>
+#include <memory>
+
+namespace kg::widgets {
+
+class MotionDocument;
+
+class ScoreDocument : public QObject {
+    Q_OBJECT
+public:
+    using Progress = std::function<bool(double)>; // share done; false cancels
+
+    explicit ScoreDocument(MotionDocument& motion, QObject* parent = nullptr);
+    ~ScoreDocument() override;
+
+    // Notates the open clip afresh; the edits and the undo history are dropped.
+    core::Status notate(const core::JointMapping& mapping, const core::NotationSettings& settings,
+                        const Progress& progress = {});
+    // Takes a score made from the open clip (e.g. read from a file) as the edited score; the
+    // source is re-notated with its mapping and settings as the reference.
+    core::Status adopt(core::Score edited, const QString& path, const Progress& progress = {});
+    // The template synthesis follows; the motion is synthesized again.
+    core::Status setConversion(const core::ConversionTemplate& conversion, const QString& name);
+    // Forgets the score (a new clip without a score yet).
+    void clear();
+
+    bool hasScore() const { return m_synth != nullptr; }
+    const core::Score& score() const { return m_score; }
+    const core::Score& sourceScore() const { return m_source; }
+    QUndoStack& undoStack() { return m_undo; }
+    // Where the score was read from or saved to last; empty when never saved.
+    QString path() const { return m_path; }
+    bool isModified() const { return !m_undo.isClean(); }
+    core::Status save(const QString& path);
+
+    // Applies `edits` as one undo step named `text`. Returns false, changing nothing, when one
+    // of them is refused; lastRefusal() says why.
+    bool edit(std::vector<core::Edit> edits, const QString& text);
+    QString lastRefusal() const { return m_refusal; }
+
+    // A gesture (a drag) is one undo step however many times it moves: beginGesture() marks
+    // the state it starts from, and each gestureEdit() replaces the gesture's edits with new
+    // ones computed from that state (no edits: back to the start). A refused step keeps the
+    // last one.
+    int beginGesture();
+    bool gestureEdit(int gesture, std::vector<core::Edit> edits, const QString& text);
+
+    // For EditCommand: applies the edits in order and returns their inverses, or puts the score
+    // back as it was and returns the refusal.
+    core::Result<std::vector<core::Edit>> apply(const std::vector<core::Edit>& edits);
+    void restoreNextId(std::uint64_t nextId) { m_score.nextId = nextId; }
+
+    // True when `symbol` of `column` differs from the source's (inserted, moved, resized or
+    // given another value).
+    bool isEdited(const core::ColumnKey& column, const core::Symbol& symbol) const;
+    // The synthesized motion: channel frames in the source's layout, and as a clip.
+    const std::vector<double>& frames() const;
+    core::Clip editedClip() const;
+
+signals:
+    // A new score (notated or adopted) or none.
+    void scoreReset();
+    // An edit, an undo or a redo changed `column` between ticks [begin, end).
+    void scoreEdited(const core::ColumnKey& column, std::int64_t begin, std::int64_t end);
+    // The synthesized motion changed (after scoreReset or scoreEdited).
+    void motionChanged();
+
+private:
+    core::Status start(core::Score source, core::Score edited);
+
+    MotionDocument& m_motion;
+    core::Score m_source;
+    core::Score m_score;
+    core::ConversionTemplate m_conversion = core::ConversionTemplate::standard();
+    std::unique_ptr<core::Synthesizer> m_synth;
+    QUndoStack m_undo;
+    QString m_path;
+    QString m_refusal;
+    int m_gesture = 0;
+    int m_gestureBase = 0; // the undo index the gesture started from
+};
+
+} // namespace kg::widgets

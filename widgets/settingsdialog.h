@@ -1,0 +1,40 @@
+#pragma once
+// The notation settings dialog: frames per beat, beats per bar, subdivision, the sector and
+// facing hysteresis and the level boundaries. A value out of range is named in place and OK
+// waits until the settings validate.
+
+#include "notation/settings.h"
+
+#include <QDialog>
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace kg::widgets {
+
+class SettingsDialog : public QDialog {
+    Q_OBJECT
+public:
+    SettingsDialog(const core::NotationSettings& settings, bool hasEdits,
+                   QWidget* parent = nullptr);
+    core::NotationSettings settings() const;
+    void setSettings(const core::NotationSettings& settings);
+    QString problem() const;
+
+private:
+    void check();
+
+    QSpinBox* m_framesPerBeat = nullptr;
+    QSpinBox* m_beatsPerBar = nullptr;
+    QSpinBox* m_subdivision = nullptr;
+    QDoubleSpinBox* m_hysteresis = nullptr;
+    QDoubleSpinBox* m_facingHysteresis = nullptr;
+    QDoubleSpinBox* m_levelBoundary = nullptr;
+    QDoubleSpinBox* m_placeBoundary = nullptr;
+    QLabel* m_problem = nullptr;
+    QPushButton* m_ok = nullptr;
+};
+
+} // namespace kg::widgets

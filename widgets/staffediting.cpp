@@ -1,0 +1,391 @@
+// The editing half of StaffScene: the mouse (select, drag, stretch), the keyboard, the context
+// menu, palette drops and the clipboard. Every change goes through ScoreDocument::edit.
+
+#include "widgets/scoredocument.h"
+#include "widgets/staffscene.h"
+#include "widgets/symbolitem.h"
+#include "widgets/symbolpainter.h"
+
+#include "translate/synthesisplan.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QGraphicsSceneContextMenuEvent>
+#include <QGraphicsSceneDragDropEvent>
+#include <QGraphicsSceneMouseEvent>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QMimeData>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+
+namespace kg::widgets {
+
+const QString StaffScene::kValueMimeType = QStringLiteral("application/x-kinetograph-value");
+
+namespace {
+
+const QString kSymbolsMimeType = QStringLiteral("application/x-kinetograph-symbols");
+constexpr std::int64_t kInsertTicks = core::kTicksPerBeat; // a dropped symbol lasts a beat
+
+// The numeric keypad as a compass seen from above, the performer facing up (8 forward).
+std::optional<core::Direction> directionOfKey(int key) {
+    using core::Direction;
+    switch (key) {
+    case Qt::Key_1:
+        return Direction::LeftBackward;
+    case Qt::Key_2:
+        return Direction::Backward;
+    case Qt::Key_3:
+        return Direction::RightBackward;
+    case Qt::Key_4:
+        return Direction::Left;
+    case Qt::Key_5:
+        return Direction::Place;
+    case Qt::Key_6:
+        return Direction::Right;
+    case Qt::Key_7:
+        return Direction::LeftForward;
+    case Qt::Key_8:
+        return Direction::Forward;
+    case Qt::Key_9:
+        return Direction::RightForward;
+    default:
+        return std::nullopt;
+    }
+}
+
+core::Level raised(core::Level level, int steps) {
+    const int l = std::clamp(static_cast<int>(level) - steps, 0, 2); // High = 0
+    return static_cast<core::Level>(l);
+}
+
+QIcon symbolIcon(const core::SymbolValue& value) {
+    QPixmap pixmap(20, 28);
+    pixmap.fill(Qt::white);
+    QPainter painter(&pixmap);
+    painter.setRenderHint(QPainter::Antialiasing);
+    paintSymbol(painter, QRectF(3, 2, 14, 24), value, false, Qt::black);
+    return QIcon(pixmap);
+}
+
+} // namespace
+
+std::int64_t StaffScene::snapped(std::int64_t tick, bool free) const {
+    const core::NotationSettings& s = m_score->settings;
+    if (free) { // the nearest frame
+        const auto frame =
+            static_cast<std::int64_t>(std::llround(static_cast<double>(tick) * s.framesPerBeat /
+                                                   static_cast<double>(core::kTicksPerBeat)));
+        return core::frameTick(frame, s.framesPerBeat);
+    }
+    const std::int64_t grid = s.gridTicks();
+    return static_cast<std::int64_t>(
+               std::llround(static_cast<double>(tick) / static_cast<double>(grid))) *
+           grid;
+}
+
+bool StaffScene::editDocument(std::vector<core::Edit> edits, const QString& text) {
+    if (!m_document || edits.empty())
+        return false;
+    if (m_document->edit(std::move(edits), text))
+        return true;
+    emit editRefused(m_document->lastRefusal());
+    return false;
+}
+
+void StaffScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+    const QPointF p = event->scenePos();
+    if (std::optional<core::ColumnKey> column = columnAtX(p.x()))
+        m_targetColumn = column;
+    SymbolItem* item = m_document ? symbolItemAt(p) : nullptr;
+    if (!item || event->button() != Qt::LeftButton) {
+        if (m_score && event->button() == Qt::LeftButton && p.y() <= 0 && p.x() >= m_left - 40 &&
+            p.x() <= m_right + 40)
+            emit seekRequested(std::clamp<std::int64_t>(tickAtY(p.y()), 0, m_score->endTick()));
+        QGraphicsScene::mousePressEvent(event); // clears the selection; the view's rubber band
+        return;
+    }
+    const core::SymbolRef ref = item->ref();
+    if (event->modifiers() & Qt::ShiftModifier) {
+        item->setSelected(!item->isSelected());
+        event->accept();
+        return;
+    }
+    if (!item->isSelected())
+        select({ref});
+    const core::Symbol* symbol = core::findSymbol(*m_score->column(ref.column), ref.id);
+    Drag drag;
+    drag.grip = static_cast<int>(item->gripAt(p));
+    drag.grabbed = ref;
+    drag.pressTick = tickAtY(p.y());
+    drag.start = symbol->start;
+    drag.end = symbol->end();
+    drag.before = *m_score;
+    // A move takes the whole selection along; a stretch only the grabbed symbol.
+    if (drag.grip == static_cast<int>(SymbolItem::Grip::Body)) {
+        for (const core::SymbolRef& moving : m_selected)
+            if (const core::Symbol* s =
+                    core::findSymbol(*m_score->column(moving.column), moving.id))
+                drag.lifted[moving] = *s;
+    } else {
+        drag.lifted[ref] = *symbol;
+    }
+    drag.gesture = m_document->beginGesture();
+    m_drag = drag;
+    event->accept();
+}
+
+void StaffScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
+    if (!m_drag) {
+        QGraphicsScene::mouseMoveEvent(event);
+        return;
+    }
+    dragTo(event->scenePos(), event->modifiers() & Qt::ControlModifier);
+    event->accept();
+}
+
+void StaffScene::dragTo(const QPointF& scenePos, bool free) {
+    const Drag& d = *m_drag;
+    const std::int64_t delta = tickAtY(scenePos.y()) - d.pressTick;
+    const std::int64_t least =
+        free ? core::frameTick(1, m_score->settings.framesPerBeat) : m_score->settings.gridTicks();
+    const std::int64_t endTick = d.before.endTick();
+    // The new span of every dragged symbol, from the state at the press.
+    std::vector<std::pair<core::SymbolRef, core::Symbol>> placed;
+    if (d.grip == static_cast<int>(SymbolItem::Grip::Body)) {
+        std::int64_t first = endTick, last = 0; // the selection's span, kept inside the motion
+        for (const auto& [ref, symbol] : d.lifted) {
+            first = std::min(first, symbol.start);
+            last = std::max(last, symbol.end());
+        }
+        const std::int64_t shift =
+            std::clamp(snapped(d.start + delta, free) - d.start, -first, endTick - last);
+        for (auto [ref, symbol] : d.lifted) {
+            symbol.start += shift;
+            placed.emplace_back(ref, symbol);
+        }
+    } else {
+        core::Symbol symbol = d.lifted.at(d.grabbed);
+        const bool endEdge = d.grip == static_cast<int>(SymbolItem::Grip::EndEdge);
+        const std::int64_t start =
+            endEdge ? d.start
+                    : std::clamp(snapped(d.start + delta, free), std::int64_t{0}, d.end - least);
+        const std::int64_t end =
+            endEdge ? std::clamp(snapped(d.end + delta, free), d.start + least, endTick) : d.end;
+        symbol.start = start;
+        symbol.duration = end - start;
+        placed.emplace_back(d.grabbed, symbol);
+    }
+    // Lift the dragged symbols, cut back what their new spans cover, put them down.
+    core::Score work = d.before;
+    std::vector<core::Edit> edits;
+    auto add = [&](core::Edit e) {
+        if (core::applyEdit(work, e))
+            edits.push_back(std::move(e));
+    };
+    bool changed = false;
+    for (const auto& [ref, symbol] : placed) {
+        const core::Symbol& was = d.lifted.at(ref);
+        changed = changed || symbol.start != was.start || symbol.duration != was.duration;
+        add(core::DeleteEdit{ref.column, ref.id});
+    }
+    if (changed)
+        for (const auto& [ref, symbol] : placed) {
+            for (core::Edit& e : core::clearEdits(work, ref.column, symbol.start, symbol.end()))
+                add(std::move(e));
+            add(core::InsertEdit{ref.column, symbol});
+        }
+    if (!changed)
+        edits.clear(); // back where it started: no step at all
+    const QString text = d.grip == static_cast<int>(SymbolItem::Grip::Body) ? tr("Move symbol")
+                                                                            : tr("Stretch symbol");
+    if (!m_document->gestureEdit(d.gesture, std::move(edits), text))
+        emit editRefused(m_document->lastRefusal());
+}
+
+void StaffScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
+    if (m_drag) {
+        m_drag.reset();
+        event->accept();
+        return;
+    }
+    QGraphicsScene::mouseReleaseEvent(event);
+}
+
+std::vector<core::Edit>
+StaffScene::valueEdits(const std::function<core::SymbolValue(core::SymbolValue)>& change) {
+    std::vector<core::Edit> edits;
+    for (const core::SymbolRef& ref : m_selected)
+        if (const core::Symbol* s = core::findSymbol(*m_score->column(ref.column), ref.id))
+            if (const core::SymbolValue value = change(s->value); !(value == s->value))
+                edits.push_back(core::SetValueEdit{ref.column, ref.id, value});
+    return edits;
+}
+
+void StaffScene::setSelectionValue(const core::SymbolValue& value) {
+    editDocument(valueEdits([&](core::SymbolValue) { return value; }), tr("Set symbol"));
+}
+
+void StaffScene::keyPressEvent(QKeyEvent* event) {
+    if (!m_document || !m_score) {
+        QGraphicsScene::keyPressEvent(event);
+        return;
+    }
+    if (std::optional<core::Direction> direction = directionOfKey(event->key())) {
+        editDocument(valueEdits([&](core::SymbolValue v) {
+                         return core::SymbolValue{*direction, v.level};
+                     }),
+                     tr("Set direction"));
+    } else if (event->key() == Qt::Key_Plus || event->key() == Qt::Key_Equal ||
+               event->key() == Qt::Key_Minus) {
+        const int steps = event->key() == Qt::Key_Minus ? -1 : 1;
+        editDocument(valueEdits([&](core::SymbolValue v) {
+                         return core::SymbolValue{v.direction, raised(v.level, steps)};
+                     }),
+                     tr("Change level"));
+    } else if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
+        deleteSelection();
+    } else {
+        QGraphicsScene::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+void StaffScene::deleteSelection() {
+    std::vector<core::Edit> edits;
+    for (const core::SymbolRef& ref : m_selected)
+        edits.push_back(core::DeleteEdit{ref.column, ref.id});
+    editDocument(std::move(edits), tr("Delete symbols"));
+}
+
+void StaffScene::copySelection() {
+    if (!m_score || m_selected.empty())
+        return;
+    const std::string text = core::copiedText(core::copySymbols(*m_score, selection()));
+    auto* mime = new QMimeData;
+    mime->setData(kSymbolsMimeType, QByteArray::fromStdString(text));
+    mime->setText(QString::fromStdString(text));
+    QApplication::clipboard()->setMimeData(mime);
+}
+
+void StaffScene::cutSelection() {
+    copySelection();
+    deleteSelection();
+}
+
+void StaffScene::paste() {
+    const QMimeData* mime = QApplication::clipboard()->mimeData();
+    if (!m_document || !m_score || !mime)
+        return;
+    const QByteArray data =
+        mime->hasFormat(kSymbolsMimeType) ? mime->data(kSymbolsMimeType) : mime->text().toUtf8();
+    std::optional<std::vector<core::CopiedSymbol>> copied =
+        core::parseCopiedText(std::string_view(data.constData(), static_cast<size_t>(data.size())));
+    if (!copied) {
+        emit editRefused(tr("The clipboard holds no symbols."));
+        return;
+    }
+    core::Result<std::vector<core::Edit>> edits =
+        core::pasteEdits(*m_score, *copied, snapped(m_playhead, false), m_targetColumn);
+    if (!edits) {
+        emit editRefused(QString::fromStdString(edits.error().message));
+        return;
+    }
+    editDocument(std::move(edits).value(), tr("Paste symbols"));
+}
+
+void StaffScene::insertAt(const core::ColumnKey& key, std::int64_t tick,
+                          const core::SymbolValue& value) {
+    // A beat from the grid point at or before `tick`, shortened to the gap it falls in.
+    const std::int64_t grid = m_score->settings.gridTicks();
+    const std::int64_t start = std::clamp<std::int64_t>(tick / grid * grid, 0, m_score->endTick());
+    std::int64_t end = std::min(start + kInsertTicks, m_score->endTick());
+    for (const core::Symbol& s : m_score->column(key)->symbols)
+        if (s.start >= start)
+            end = std::min(end, s.start);
+    editDocument({core::InsertEdit{key, core::Symbol{0, start, end - start, value, std::nullopt}}},
+                 tr("Insert symbol"));
+}
+
+void StaffScene::fillValueMenu(QMenu& menu) {
+    QMenu* directions = menu.addMenu(tr("Direction"));
+    for (int d = 0; d < 9; ++d) {
+        const auto direction = static_cast<core::Direction>(d);
+        directions->addAction(symbolIcon({direction, core::Level::Middle}),
+                              QString::fromUtf8(core::directionName(direction).data()), this,
+                              [this, direction] {
+                                  editDocument(valueEdits([&](core::SymbolValue v) {
+                                                   return core::SymbolValue{direction, v.level};
+                                               }),
+                                               tr("Set direction"));
+                              });
+    }
+    QMenu* levels = menu.addMenu(tr("Level"));
+    for (int l = 0; l < 3; ++l) {
+        const auto level = static_cast<core::Level>(l);
+        levels->addAction(symbolIcon({core::Direction::Forward, level}),
+                          QString::fromUtf8(core::levelName(level).data()), this, [this, level] {
+                              editDocument(valueEdits([&](core::SymbolValue v) {
+                                               return core::SymbolValue{v.direction, level};
+                                           }),
+                                           tr("Set level"));
+                          });
+    }
+}
+
+void StaffScene::contextMenuEvent(QGraphicsSceneContextMenuEvent* event) {
+    if (!m_document || !m_score)
+        return;
+    const QPointF p = event->scenePos();
+    QMenu menu;
+    if (SymbolItem* item = symbolItemAt(p)) {
+        if (!item->isSelected())
+            select({item->ref()});
+        fillValueMenu(menu);
+        menu.addSeparator();
+        menu.addAction(tr("Cut"), this, &StaffScene::cutSelection);
+        menu.addAction(tr("Copy"), this, &StaffScene::copySelection);
+        menu.addAction(tr("Delete"), this, &StaffScene::deleteSelection);
+    } else if (std::optional<core::ColumnKey> key = columnAtX(p.x()); key && p.y() <= 0) {
+        m_targetColumn = key;
+        const std::int64_t tick = tickAtY(p.y());
+        menu.addAction(tr("Insert Place Here"), this,
+                       [this, key = *key, tick] { insertAt(key, tick, core::SymbolValue{}); });
+        menu.addAction(tr("Paste"), this, &StaffScene::paste);
+    } else {
+        return;
+    }
+    menu.exec(event->screenPos());
+    event->accept();
+}
+
+void StaffScene::dragEnterEvent(QGraphicsSceneDragDropEvent* event) {
+    event->setAccepted(m_document && event->mimeData()->hasFormat(kValueMimeType));
+}
+
+void StaffScene::dragMoveEvent(QGraphicsSceneDragDropEvent* event) {
+    const QPointF p = event->scenePos();
+    event->setAccepted(m_document && event->mimeData()->hasFormat(kValueMimeType) &&
+                       (symbolItemAt(p) || (columnAtX(p.x()) && p.y() <= 0)));
+}
+
+void StaffScene::dropEvent(QGraphicsSceneDragDropEvent* event) {
+    const QByteArray data = event->mimeData()->data(kValueMimeType);
+    const std::optional<core::SymbolValue> value = core::parseValue(data.toStdString());
+    if (!m_document || !m_score || !value)
+        return;
+    const QPointF p = event->scenePos();
+    if (SymbolItem* item = symbolItemAt(p)) { // onto a symbol: it takes the value
+        select({item->ref()});
+        setSelectionValue(*value);
+    } else if (std::optional<core::ColumnKey> key = columnAtX(p.x()); key && p.y() <= 0) {
+        insertAt(*key, tickAtY(p.y()), *value);
+    }
+    event->acceptProposedAction();
+}
+
+} // namespace kg::widgets

@@ -1,0 +1,40 @@
+#pragma once
+// One direction symbol on the staff. It paints itself with the shared painter, shows whether it
+// is selected and whether it differs from the source (the edited segments), and changes the
+// cursor over its ends, which stretch it.
+
+#include "notation/scoreclipboard.h"
+
+#include <QGraphicsItem>
+
+namespace kg::widgets {
+
+class SymbolItem : public QGraphicsItem {
+public:
+    enum { Type = UserType + 1 };
+    // Where a press on the item grabs it.
+    enum class Grip { Body, StartEdge, EndEdge };
+
+    SymbolItem(const QRectF& rect, const core::SymbolRef& ref, const core::SymbolValue& value,
+               bool leftColumn, bool edited);
+    int type() const override { return Type; }
+    QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
+
+    const core::SymbolRef& ref() const { return m_ref; }
+    const QRectF& rect() const { return m_rect; }
+    // Near the top (the end, later in time) or the bottom (the start) edge, or the body.
+    Grip gripAt(const QPointF& scenePos) const;
+
+protected:
+    void hoverMoveEvent(QGraphicsSceneHoverEvent* event) override;
+
+private:
+    QRectF m_rect;
+    core::SymbolRef m_ref;
+    core::SymbolValue m_value;
+    bool m_left;
+    bool m_edited;
+};
+
+} // namespace kg::widgets
