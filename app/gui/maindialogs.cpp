@@ -27,7 +27,6 @@ void MainWindow::openMappingDialog() {
         return;
     auto* dialog = new widgets::MappingDialog(m_document.clip(),
                                               core::suggestMapping(m_document.clip()), this);
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
     if (m_scoreDocument.hasScore())
         dialog->setMapping(score().mapping);
     if (m_preview) {
@@ -47,6 +46,9 @@ void MainWindow::openMappingDialog() {
             m_document.setPositionRule(*mapping.positionRule);
         notateClip(mapping, settings);
     });
+    // Not WA_DeleteOnClose: that deletes the dialog while its accepted() handler notates (the
+    // progress dialog processes events); delete it once everything has seen it finish.
+    connect(dialog, &QDialog::finished, dialog, &QObject::deleteLater);
     dialog->open(); // window-modal, does not block
 }
 
@@ -55,11 +57,11 @@ void MainWindow::openSettingsDialog() {
         return;
     auto* dialog = new widgets::SettingsDialog(score().settings,
                                                m_scoreDocument.undoStack().count() > 0, this);
-    dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &QDialog::accepted, this, [this, dialog] {
         if (dialog->settings() != score().settings)
             notateClip(score().mapping, dialog->settings());
     });
+    connect(dialog, &QDialog::finished, dialog, &QObject::deleteLater); // as above
     dialog->open();
 }
 

@@ -118,8 +118,10 @@ void MainWindow::createEditMenu() {
 
 void MainWindow::createMotionMenu() {
     QMenu* motion = menuBar()->addMenu(tr("&Motion"));
-    motion->addAction(tr("&Joint Mapping..."), this, &MainWindow::openMappingDialog);
-    motion->addAction(tr("&Notation Settings..."), this, &MainWindow::openSettingsDialog);
+    motion->addAction(tr("&Joint Mapping..."), this, &MainWindow::openMappingDialog)
+        ->setObjectName(QStringLiteral("mappingAction"));
+    motion->addAction(tr("&Notation Settings..."), this, &MainWindow::openSettingsDialog)
+        ->setObjectName(QStringLiteral("settingsAction"));
     QMenu* conversion = motion->addMenu(tr("&Conversion Template"));
     conversion->addAction(tr("&Load Template..."), this, &MainWindow::loadConversionTemplate);
     conversion->addAction(tr("Use the &Built-in Template"), this, [this] {

@@ -1,0 +1,193 @@
+// The editor's dialogs and files: the joint-mapping dialog's choices reach the score (and it
+// opens by itself when a suggestion is not sure), notation settings re-notate, Export BVH from
+// the menu writes a file that reads back, a saved score opens again as it was.
+
+#include "glskip.h"
+#include "mainwindow.h"
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+#include "notation/lndfile.h"
+#include "widgets/mappingdialog.h"
+#include "widgets/settingsdialog.h"
+#include "widgets/staffscene.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTest>
+#include <QTimer>
+
+using kg::app::MainWindow;
+using namespace kg::core;
+
+namespace {
+
+QAction* action(MainWindow& window, const char* name) {
+    auto* found = window.findChild<QAction*>(QString::fromLatin1(name));
+    REQUIRE(found);
+    return found;
+}
+
+// Answers the next file dialog with `path` (the dialogs are Qt's own under Xvfb): polls until
+// one is up, since the static QFileDialog functions block in their own event loop.
+void answerFileDialog(const QString& path) {
+    auto* poll = new QTimer;
+    QObject::connect(poll, &QTimer::timeout, poll, [poll, path] {
+        for (QWidget* top : QApplication::topLevelWidgets()) {
+            if (auto* dialog = qobject_cast<QFileDialog*>(top); dialog && dialog->isVisible()) {
+                // The name field, typed in (selectFile() waits for the folder listing too).
+                if (auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit")))
+                    name->setText(path);
+                QMetaObject::invokeMethod(dialog, "done", Qt::QueuedConnection,
+                                          Q_ARG(int, QDialog::Accepted));
+                poll->deleteLater();
+                return;
+            }
+        }
+    });
+    poll->start(50);
+}
+
+} // namespace
+
+TEST_CASE("the mapping dialog explains wrong choices and its choices reach the score",
+          "[gui][mapping]") {
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openSample());
+    REQUIRE(window.score().column({Side::Centre, BodyPart::Head}));
+    action(window, "mappingAction")->trigger();
+    auto* dialog = window.findChild<kg::widgets::MappingDialog*>();
+    REQUIRE(dialog);
+    CHECK(dialog->isVisible());
+    CHECK(dialog->mapping() == window.score().mapping);
+    const int head = dialog->rowOf({Side::Centre, BodyPart::Head});
+    QComboBox* proximal = dialog->proximalChooser(head);
+    QComboBox* distal = dialog->distalChooser(head);
+    auto* ok = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    // A distal joint above the proximal one is explained on its row; OK waits.
+    const QString headJoint = distal->currentText(), neckJoint = proximal->currentText();
+    proximal->setCurrentText(headJoint);
+    distal->setCurrentText(neckJoint);
+    CHECK(dialog->rowProblem(head).contains(QStringLiteral("below the proximal")));
+    CHECK_FALSE(ok->isEnabled());
+    // Only one of the two chosen: explained too.
+    distal->setCurrentIndex(0);
+    CHECK(dialog->rowProblem(head).contains(QStringLiteral("both joints")));
+    CHECK_FALSE(ok->isEnabled());
+    // Neither: the head is left out, which is fine.
+    proximal->setCurrentIndex(0);
+    CHECK(dialog->rowProblem(head).isEmpty());
+    CHECK(ok->isEnabled());
+    QTest::mouseClick(ok, Qt::LeftButton);
+    CHECK(window.score().column({Side::Centre, BodyPart::Head}) == nullptr);
+    CHECK(window.score().mapping.columns.count({Side::Centre, BodyPart::Head}) == 0);
+    CHECK(window.score().column({Side::Left, BodyPart::UpperArm}));
+}
+
+TEST_CASE("the mapping dialog loads built-in presets and saves them", "[gui][mapping]") {
+    MainWindow window;
+    REQUIRE(window.openSample());
+    action(window, "mappingAction")->trigger();
+    auto* dialog = window.findChild<kg::widgets::MappingDialog*>();
+    REQUIRE(dialog);
+    const QStringList presets = kg::widgets::MappingDialog::builtInPresets();
+    CHECK(presets.size() == 8);
+    REQUIRE(presets.contains(QStringLiteral(":/mappings/cmu-cgspeed.json")));
+    REQUIRE(dialog->loadPreset(QStringLiteral(":/mappings/cmu-cgspeed.json")));
+    CHECK(dialog->mapping().name == "CMU / cgspeed");
+    const QString saved = QString::fromStdString(kg::test::tempPath("preset.json"));
+    REQUIRE(dialog->savePreset(saved));
+    CHECK(loadMappingFile(saved.toStdString()).value() == dialog->mapping());
+    CHECK_FALSE(dialog->loadPreset(QStringLiteral("/nonexistent/preset.json")));
+    CHECK(dialog->problem().contains(QStringLiteral("/nonexistent/preset.json")));
+}
+
+TEST_CASE("a file whose suggested mapping is not sure opens the mapping dialog",
+          "[gui][mapping][shared]") {
+    const std::string path = kg::test::sharedPath("bvh/secondlife_stiffneck_partial.bvh");
+    if (path.empty())
+        return;
+    MainWindow window;
+    REQUIRE(window.openBvh(QString::fromStdString(path)));
+    auto* dialog = window.findChild<kg::widgets::MappingDialog*>();
+    REQUIRE(dialog);
+    CHECK(dialog->isVisible());
+    CHECK(dialog->findChild<QLabel*>(QStringLiteral("mappingSureness"))
+              ->text()
+              .contains(QStringLiteral("Not sure")));
+}
+
+TEST_CASE("changing the notation settings re-notates", "[gui][settings]") {
+    MainWindow window;
+    REQUIRE(window.openSample());
+    const Score before = window.score();
+    action(window, "settingsAction")->trigger();
+    auto* dialog = window.findChild<kg::widgets::SettingsDialog*>();
+    REQUIRE(dialog);
+    NotationSettings settings = dialog->settings();
+    CHECK(settings == before.settings);
+    settings.subdivision = 7; // does not divide 480
+    dialog->setSettings(settings);
+    CHECK(dialog->problem().contains(QStringLiteral("subdivision")));
+    settings.subdivision = 2;
+    settings.beatsPerBar = 3;
+    dialog->setSettings(settings);
+    CHECK(dialog->problem().isEmpty());
+    dialog->accept();
+    CHECK(window.score().settings == settings);
+    CHECK(window.score().columns != before.columns); // a coarser grid moves boundaries
+    for (const ScoreColumn& column : window.score().columns)
+        for (const Symbol& s : column.symbols)
+            CHECK(s.start % 240 == 0);
+}
+
+TEST_CASE("Export BVH from the menu writes the edited motion, and a saved score reopens",
+          "[gui][files]") {
+    MainWindow window;
+    window.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    REQUIRE(window.openSample());
+    const ColumnKey arm{Side::Left, BodyPart::UpperArm};
+    const Symbol first = window.score().column(arm)->symbols.at(1);
+    REQUIRE(window.scoreDocument().edit(
+        {SetValueEdit{arm, first.id, {Direction::Backward, Level::High}}}, QStringLiteral("set")));
+    CHECK(window.isWindowModified());
+
+    const QString bvh = QString::fromStdString(kg::test::tempPath("exported.bvh"));
+    answerFileDialog(bvh);
+    action(window, "exportBvhAction")->trigger();
+    Result<Clip> exported = readBvhFile(bvh.toStdString());
+    INFO((exported ? std::string() : exported.error().format()));
+    REQUIRE(exported);
+    const Clip edited = window.scoreDocument().editedClip();
+    REQUIRE(exported->frames.size() == edited.frames.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < edited.frames.size(); ++i)
+        largest = std::max(largest, std::abs(exported->frames[i] - edited.frames[i]));
+    CHECK(largest < 1e-4); // the writer's six decimals
+    CHECK(exported->frames != window.document().clip().frames);
+
+    // Saved beside a copy of the sample, the score opens in a new window with the same motion.
+    const std::string folder = kg::test::tempPath("scorefolder");
+    std::filesystem::create_directories(folder);
+    std::filesystem::copy_file(
+        std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh",
+        folder + "/kinetograph_sample.bvh", std::filesystem::copy_options::overwrite_existing);
+    const QString lnd = QString::fromStdString(folder + "/edited.lnd");
+    REQUIRE(window.saveScore(lnd));
+    CHECK_FALSE(window.isWindowModified());
+    MainWindow reopened;
+    REQUIRE(reopened.openScore(lnd));
+    CHECK(reopened.score() == window.score());
+    CHECK(reopened.scoreDocument().frames() == window.scoreDocument().frames());
+    CHECK(reopened.scoreDocument().undoStack().count() == 0);
+    CHECK(reopened.recentFiles().contains(QFileInfo(lnd).absoluteFilePath()));
+}
