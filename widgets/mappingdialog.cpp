@@ -87,6 +87,9 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
     m_table->setHorizontalHeaderLabels(
         {tr("Column"), tr("Proximal joint"), tr("Distal joint"), tr("Check")});
     m_table->horizontalHeader()->setSectionResizeMode(kProblem, QHeaderView::Stretch);
+    m_table->setColumnWidth(kPart, 100);
+    m_table->setColumnWidth(kProximal, 190);
+    m_table->setColumnWidth(kDistal, 190);
     m_table->verticalHeader()->hide();
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -136,7 +139,7 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     setMapping(suggestion.mapping);
-    resize(640, 720);
+    resize(820, 720);
 }
 
 QComboBox* MappingDialog::jointChooser(bool allowNone) {

@@ -140,11 +140,11 @@ void StaffScene::addStaffLines(double left, double right, double top) {
 void StaffScene::addColumn(const core::ScoreColumn& column) {
     addColumnSymbols(column);
     QFont small;
-    small.setPointSizeF(7);
+    small.setPointSizeF(5.5);
     const double centre = columnCentre(column.key);
     QGraphicsTextItem* label = addText(partLabel(column.key), small);
-    label->setTextWidth(kColumnWidth * 1.6);
-    label->setPos(centre - kColumnWidth * 0.8, kStartHeight + 12);
+    label->setTextWidth(kColumnWidth * 1.2);
+    label->setPos(centre - kColumnWidth * 0.6, kStartHeight + 12);
     label->setHtml(
         QStringLiteral("<div align='center'>%1</div>")
             .arg(partLabel(column.key).replace(QLatin1Char('\n'), QStringLiteral("<br>"))));

@@ -4,6 +4,8 @@
 #include "testsupport.h"
 #include "widgets/symbolpainter.h"
 #include "widgets/symbolsheet.h"
+#include "notation/lndfile.h"
+#include "widgets/staffexport.h"
 
 #include <QImage>
 #include <cstdlib>
@@ -56,4 +58,22 @@ TEST_CASE("symbol outlines follow the shapes of section 9", "[staff]") {
         kg::widgets::symbolOutline(QRectF(0, 0, 30, 600), Direction::Backward, false);
     CHECK(tall.containsPoint(QPointF(22, 600 - 31), Qt::OddEvenFill));
     CHECK_FALSE(tall.containsPoint(QPointF(22, 600 - 29), Qt::OddEvenFill));
+}
+
+TEST_CASE("the sample's staff matches the reviewed reference image", "[staff][golden]") {
+    // The golden score of the sample, exported as PNG exactly as File > Export and the
+    // command-line tool's render do.
+    const kg::core::Score score =
+        kg::core::loadScoreFile(kg::test::dataPath("golden/kinetograph_sample.lnd")).value();
+    const QString rendered = QString::fromStdString(kg::test::tempPath("staff.png"));
+    REQUIRE(kg::widgets::exportStaff(score, rendered));
+    const QImage staff = QImage(rendered).convertToFormat(QImage::Format_RGB32);
+    const QString golden = QString::fromStdString(kg::test::dataPath("golden/staff-sample.png"));
+    if (std::getenv("KG_WRITE_GOLDEN"))
+        staff.save(golden);
+    QImage reviewed(golden);
+    REQUIRE_FALSE(reviewed.isNull());
+    reviewed = reviewed.convertToFormat(staff.format());
+    REQUIRE(reviewed.size() == staff.size());
+    CHECK(differingShare(staff, reviewed) < 0.005);
 }
