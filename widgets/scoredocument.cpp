@@ -5,6 +5,8 @@
 #include "widgets/editcommand.h"
 #include "widgets/motiondocument.h"
 
+#include <map>
+
 namespace kg::widgets {
 
 ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
@@ -133,6 +135,24 @@ int ScoreDocument::beginGesture() {
 bool ScoreDocument::gestureEdit(int gesture, std::vector<core::Edit> edits, const QString& text) {
     if (gesture != m_gesture)
         return false;
+    // A step undoes the last one and applies the new: the views hear of it once, per column.
+    m_pending.emplace();
+    const bool done = replaceGestureStep(std::move(edits), text);
+    std::map<core::ColumnKey, std::pair<std::int64_t, std::int64_t>> changed;
+    for (const core::EditSpan& span : *m_pending) {
+        auto [it, fresh] = changed.try_emplace(span.column, span.begin, span.end);
+        it->second = {std::min(it->second.first, span.begin),
+                      std::max(it->second.second, span.end)};
+    }
+    m_pending.reset();
+    for (const auto& [column, span] : changed)
+        emit scoreEdited(column, span.first, span.second);
+    if (!changed.empty())
+        emit motionChanged();
+    return done;
+}
+
+bool ScoreDocument::replaceGestureStep(std::vector<core::Edit> edits, const QString& text) {
     const bool stepped = m_undo.index() > m_gestureBase;
     if (edits.empty()) {
         if (stepped) // the last step stays behind as a redo
@@ -162,10 +182,25 @@ core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<cor
         inverses.push_back(std::move(inverse).value());
         spans.push_back(span);
     }
+    // One synthesizer update per column over the union of its spans: a drag step is several
+    // edits of one column, and each update re-plans the whole column.
+    std::map<core::ColumnKey, core::EditSpan> byColumn;
     for (const core::EditSpan& span : spans) {
-        (void)m_synth->update(m_score, span.column, span.begin, span.end);
-        emit scoreEdited(span.column, span.begin, span.end);
+        auto [it, fresh] = byColumn.try_emplace(span.column, span);
+        it->second.begin = std::min(it->second.begin, span.begin);
+        it->second.end = std::max(it->second.end, span.end);
     }
+    spans.clear();
+    for (const auto& [column, span] : byColumn) {
+        (void)m_synth->update(m_score, span.column, span.begin, span.end);
+        spans.push_back(span);
+    }
+    if (m_pending) { // inside a gesture step: announced once at its end
+        m_pending->insert(m_pending->end(), spans.begin(), spans.end());
+        return inverses;
+    }
+    for (const core::EditSpan& span : spans)
+        emit scoreEdited(span.column, span.begin, span.end);
     emit motionChanged();
     return inverses;
 }

@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace kg::widgets {
 
@@ -80,6 +81,7 @@ signals:
 
 private:
     core::Status start(core::Score source, core::Score edited);
+    bool replaceGestureStep(std::vector<core::Edit> edits, const QString& text);
 
     MotionDocument& m_motion;
     core::Score m_source;
@@ -90,7 +92,8 @@ private:
     QString m_path;
     QString m_refusal;
     int m_gesture = 0;
-    int m_gestureBase = 0; // the undo index the gesture started from
+    int m_gestureBase = 0;                                // the undo index the gesture started from
+    std::optional<std::vector<core::EditSpan>> m_pending; // spans a gesture step changed
 };
 
 } // namespace kg::widgets

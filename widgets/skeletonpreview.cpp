@@ -2,6 +2,7 @@
 
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <QWidget>
 
 #include <algorithm>
 #include <cmath>
@@ -35,9 +36,11 @@ const QColor kGhostColor(140, 150, 170, 90);
 
 } // namespace
 
-SkeletonPreview::SkeletonPreview(QWidget* parent) : QOpenGLWidget(parent) {
-    setMinimumSize(320, 240);
-    setToolTip(
+SkeletonPreview::SkeletonPreview(QWidget* parent)
+    : m_container(QWidget::createWindowContainer(this, parent)) {
+    m_container->setObjectName(QStringLiteral("skeletonPreview"));
+    m_container->setMinimumSize(320, 240);
+    m_container->setToolTip(
         tr("Drag to orbit, right-drag or Shift+drag to pan, wheel to zoom, double-click to frame"));
 }
 
@@ -156,7 +159,7 @@ void SkeletonPreview::drawPoints(const std::vector<glm::vec3>& vertices, const Q
     if (vertices.empty())
         return;
     upload(vertices, color);
-    m_program.setUniformValue("pointSize", size * static_cast<float>(devicePixelRatioF()));
+    m_program.setUniformValue("pointSize", size * static_cast<float>(devicePixelRatio()));
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertices.size()));
 }
 

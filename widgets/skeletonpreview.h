@@ -2,24 +2,32 @@
 // The OpenGL skeleton preview: bones as lines, joints as points, a ground grid; orbit (left
 // drag), pan (right or middle drag, or Shift+left) and zoom (wheel) with the mouse.
 // Create it only where openGlAvailable() is true.
+//
+// A QOpenGLWindow put in the layout with QWidget::createWindowContainer (widget()), not a
+// QOpenGLWidget: a QOpenGLWidget makes Qt compose the whole main window with OpenGL on every
+// frame, which on software GL (llvmpipe, as on the CI machines) cost about 15 ms a frame; a
+// window of its own swaps only its own pixels. For the same reason the surface asks for no
+// multisampling, which doubled the start-up on software GL.
 
 #include "widgets/previewcamera.h"
 
 #include <QOpenGLBuffer>
 #include <QOpenGLFunctions>
 #include <QOpenGLShaderProgram>
-#include <QOpenGLWidget>
+#include <QOpenGLWindow>
 
 #include <glm/vec3.hpp>
 #include <vector>
 
 namespace kg::widgets {
 
-class SkeletonPreview : public QOpenGLWidget, protected QOpenGLFunctions {
+class SkeletonPreview : public QOpenGLWindow, protected QOpenGLFunctions {
     Q_OBJECT
 public:
+    // Makes the preview and the widget that holds it in a layout (a child of `parent`).
     explicit SkeletonPreview(QWidget* parent = nullptr);
     ~SkeletonPreview() override;
+    QWidget* widget() const { return m_container; }
 
     // The bones to draw: parents[i] is node i's parent (-1 for roots). zUp: the file's up axis is
     // Z, so the view turns it to stand upright.
@@ -63,6 +71,7 @@ private:
     float m_ground = 0.0f;
     float m_figureSize = 2.0f;
     QPoint m_lastMouse;
+    QWidget* m_container = nullptr;
 };
 
 } // namespace kg::widgets

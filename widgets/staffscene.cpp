@@ -5,11 +5,14 @@
 #include "widgets/symbolpainter.h"
 
 #include <QGraphicsItem>
+#include <QGraphicsSceneHelpEvent>
 #include <QGraphicsSceneMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace kg::widgets {
 namespace {
@@ -150,51 +153,91 @@ void StaffScene::addColumn(const core::ScoreColumn& column) {
             .arg(partLabel(column.key).replace(QLatin1Char('\n'), QStringLiteral("<br>"))));
 }
 
-void StaffScene::addColumnSymbols(const core::ScoreColumn& column) {
-    const bool left = column.key.side == core::Side::Left;
+SymbolItem* StaffScene::newSymbolItem(const core::ScoreColumn& column, const core::Symbol& s,
+                                      bool edited) {
     const double centre = columnCentre(column.key);
     const double w = 0.75 * kColumnWidth;
+    const double y0 = yOfTick(s.end()), y1 = yOfTick(s.start);
+    const core::SymbolRef ref{column.key, s.id};
+    auto* item = new SymbolItem(QRectF(centre - w / 2, y0 + 1, w, std::max(2.0, y1 - y0 - 2)), ref,
+                                s, column.key.side == core::Side::Left, edited);
+    addItem(item);
+    item->setSelected(m_selected.count(ref) > 0);
+    return item;
+}
+
+void StaffScene::addColumnSymbols(const core::ScoreColumn& column) {
+    // Items that still show their symbol as it is are kept: an edit touches a few symbols,
+    // and replacing a whole column of items costs milliseconds per drag step.
     std::vector<QGraphicsItem*>& items = m_columnItems[column.key];
+    std::unordered_map<std::uint64_t, SymbolItem*> kept;
     m_restoringSelection = true;
-    for (const core::Symbol& s : column.symbols) {
-        const double y0 = yOfTick(s.end()), y1 = yOfTick(s.start);
-        const core::SymbolRef ref{column.key, s.id};
-        const bool edited = m_document && m_document->isEdited(column.key, s);
-        auto* item = new SymbolItem(QRectF(centre - w / 2, y0 + 1, w, std::max(2.0, y1 - y0 - 2)),
-                                    ref, s.value, left, edited);
-        item->setToolTip(tr("%1: %2 from beat %3 for %4 beats%5")
-                             .arg(QString::fromStdString(core::columnKeyText(column.key)),
-                                  QString::fromStdString(core::valueText(s.value)), beats(s.start),
-                                  beats(s.duration), edited ? tr(" (edited)") : QString()));
-        addItem(item);
-        item->setSelected(m_selected.count(ref) > 0);
-        items.push_back(item);
+    for (QGraphicsItem* item : items) {
+        auto* symbolItem = static_cast<SymbolItem*>(item);
+        if (symbolItem->ref().id != 0)
+            kept[symbolItem->ref().id] = symbolItem;
+        else
+            delete item; // the starting position, redrawn below
     }
+    std::vector<QGraphicsItem*> shown;
+    shown.reserve(column.symbols.size() + 1);
+    for (const core::Symbol& s : column.symbols) {
+        const bool edited = m_document && m_document->isEdited(column.key, s);
+        auto it = kept.find(s.id);
+        if (it != kept.end() && it->second->shows(s, edited)) {
+            shown.push_back(it->second);
+            kept.erase(it);
+        } else {
+            shown.push_back(newSymbolItem(column, s, edited));
+        }
+    }
+    for (auto& [id, item] : kept)
+        delete item;
     m_restoringSelection = false;
     if (!column.symbols.empty()) { // the starting position: the value at frame 0
-        auto* start = new SymbolItem(QRectF(centre - w / 2, 10, w, kStartHeight - 4), {},
-                                     column.symbols.front().value, left, false);
+        const double centre = columnCentre(column.key);
+        const double w = 0.75 * kColumnWidth;
+        auto* start =
+            new SymbolItem(QRectF(centre - w / 2, 10, w, kStartHeight - 4), {},
+                           column.symbols.front(), column.key.side == core::Side::Left, false);
         start->setFlag(QGraphicsItem::ItemIsSelectable, false);
         start->setAcceptHoverEvents(false);
         addItem(start);
-        items.push_back(start);
+        shown.push_back(start);
     }
+    items = std::move(shown);
 }
 
 void StaffScene::refreshColumn(const core::ColumnKey& key) {
     const core::ScoreColumn* column = m_score ? m_score->column(key) : nullptr;
     if (!column)
         return;
-    m_restoringSelection = true;
-    for (QGraphicsItem* item : m_columnItems[key])
-        delete item;
-    m_restoringSelection = false;
-    m_columnItems[key].clear();
     // Symbols that were deleted leave the selection.
     for (auto it = m_selected.begin(); it != m_selected.end();)
         it = it->column == key && !core::findSymbol(*column, it->id) ? m_selected.erase(it)
                                                                      : std::next(it);
     addColumnSymbols(*column);
+}
+
+QString StaffScene::toolTipAt(const QPointF& scenePos) const {
+    const SymbolItem* item = symbolItemAt(scenePos);
+    if (!item)
+        return {};
+    const core::Symbol& s = item->symbol();
+    return tr("%1: %2 from beat %3 for %4 beats%5")
+        .arg(QString::fromStdString(core::columnKeyText(item->ref().column)),
+             QString::fromStdString(core::valueText(s.value)), beats(s.start), beats(s.duration),
+             item->edited() ? tr(" (edited)") : QString());
+}
+
+void StaffScene::helpEvent(QGraphicsSceneHelpEvent* event) {
+    // Tooltips are made when asked for, not stored in thousands of items.
+    const QString text = toolTipAt(event->scenePos());
+    if (text.isEmpty())
+        QToolTip::hideText();
+    else
+        QToolTip::showText(event->screenPos(), text);
+    event->setAccepted(!text.isEmpty());
 }
 
 void StaffScene::syncSelection() {

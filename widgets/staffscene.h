@@ -52,6 +52,8 @@ public:
     static constexpr double kColumnWidth = 24.0;
     // The score's column under scene x, if any.
     std::optional<core::ColumnKey> columnAtX(double x) const;
+    // The hover text of the symbol at a scene point: column, value, start beat, duration.
+    QString toolTipAt(const QPointF& scenePos) const;
     // The rectangle a symbol is drawn in (empty when it is not on the staff).
     QRectF symbolRect(const core::SymbolRef& ref) const;
 
@@ -85,6 +87,7 @@ protected:
     void dragEnterEvent(QGraphicsSceneDragDropEvent* event) override;
     void dragMoveEvent(QGraphicsSceneDragDropEvent* event) override;
     void dropEvent(QGraphicsSceneDragDropEvent* event) override;
+    void helpEvent(QGraphicsSceneHelpEvent* event) override;
 
 private:
     struct Drag {
@@ -101,6 +104,8 @@ private:
     void addStaffLines(double left, double right, double top);
     void addColumn(const core::ScoreColumn& column);
     void addColumnSymbols(const core::ScoreColumn& column);
+    SymbolItem* newSymbolItem(const core::ScoreColumn& column, const core::Symbol& symbol,
+                              bool edited);
     void refreshColumn(const core::ColumnKey& key);
     void syncSelection();
     SymbolItem* symbolItemAt(const QPointF& scenePos) const;

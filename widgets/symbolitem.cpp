@@ -15,9 +15,9 @@ const QColor kSelected(30, 110, 230);
 const QColor kEditedWash(255, 196, 120, 120);
 } // namespace
 
-SymbolItem::SymbolItem(const QRectF& rect, const core::SymbolRef& ref,
-                       const core::SymbolValue& value, bool leftColumn, bool edited)
-    : m_rect(rect), m_ref(ref), m_value(value), m_left(leftColumn), m_edited(edited) {
+SymbolItem::SymbolItem(const QRectF& rect, const core::SymbolRef& ref, const core::Symbol& symbol,
+                       bool leftColumn, bool edited)
+    : m_rect(rect), m_ref(ref), m_symbol(symbol), m_left(leftColumn), m_edited(edited) {
     setFlag(ItemIsSelectable);
     setAcceptHoverEvents(true);
 }
@@ -30,7 +30,7 @@ void SymbolItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
     if (m_edited)
         painter->fillRect(m_rect.adjusted(-3, -1, 3, 1), kEditedWash);
     const bool selected = isSelected();
-    paintSymbol(*painter, m_rect, m_value, m_left, selected ? kSelected : kInk);
+    paintSymbol(*painter, m_rect, m_symbol.value, m_left, selected ? kSelected : kInk);
     if (selected) {
         QPen frame(kSelected, 1.5, Qt::DashLine);
         frame.setCosmetic(true);

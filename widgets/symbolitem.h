@@ -15,13 +15,20 @@ public:
     // Where a press on the item grabs it.
     enum class Grip { Body, StartEdge, EndEdge };
 
-    SymbolItem(const QRectF& rect, const core::SymbolRef& ref, const core::SymbolValue& value,
+    SymbolItem(const QRectF& rect, const core::SymbolRef& ref, const core::Symbol& symbol,
                bool leftColumn, bool edited);
     int type() const override { return Type; }
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
 
     const core::SymbolRef& ref() const { return m_ref; }
+    const core::Symbol& symbol() const { return m_symbol; }
+    bool edited() const { return m_edited; }
+    // True when the item already shows `symbol` as it is (so a refresh can keep it).
+    bool shows(const core::Symbol& symbol, bool edited) const {
+        return edited == m_edited && symbol.start == m_symbol.start &&
+               symbol.duration == m_symbol.duration && symbol.value == m_symbol.value;
+    }
     const QRectF& rect() const { return m_rect; }
     // Near the top (the end, later in time) or the bottom (the start) edge, or the body.
     Grip gripAt(const QPointF& scenePos) const;
@@ -32,7 +39,7 @@ protected:
 private:
     QRectF m_rect;
     core::SymbolRef m_ref;
-    core::SymbolValue m_value;
+    core::Symbol m_symbol;
     bool m_left;
     bool m_edited;
 };

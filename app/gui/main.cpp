@@ -1,15 +1,18 @@
-// kinetograph [FILE.bvh]: the editor. With no file it opens the bundled sample motion.
+// kinetograph [FILE.bvh|SCORE.lnd]: the editor. With no file it opens the bundled sample motion.
 
 #include "mainwindow.h"
+#include "widgets/skeletonpreview.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 int main(int argc, char** argv) {
     QSurfaceFormat format;
     format.setDepthBufferSize(24);
-    format.setSamples(4);
+    format.setSamples(
+        0); // see skeletonpreview.h: multisampling doubled the start-up on software GL
     QSurfaceFormat::setDefaultFormat(format);
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Kinetograph"));
@@ -20,12 +23,26 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addPositionalArgument(QStringLiteral("file"),
                                  QStringLiteral("A BVH file to open (default: the sample)"));
+    // For the start-up benchmark (tests/bench/bench_editor.cpp): quit once the window is painted.
+    const QCommandLineOption exitAfterPaint(QStringLiteral("exit-after-first-paint"),
+                                            QStringLiteral("Quit once the window is painted"));
+    parser.addOption(exitAfterPaint);
     parser.process(app);
 
     kg::app::MainWindow window;
     window.show();
     const QStringList files = parser.positionalArguments();
-    if (files.isEmpty() || !window.openBvh(files.first()))
+    if (files.isEmpty() || !window.openFile(files.first()))
         window.openSample();
+    if (parser.isSet(exitAfterPaint)) {
+        if (window.preview())
+            QObject::connect(window.preview(), &QOpenGLWindow::frameSwapped, &app,
+                             &QCoreApplication::quit, Qt::QueuedConnection);
+        else
+            QTimer::singleShot(0, &app, [&window] {
+                window.repaint();
+                QCoreApplication::quit();
+            });
+    }
     return app.exec();
 }

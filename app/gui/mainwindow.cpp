@@ -36,7 +36,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_splitter->setObjectName(QStringLiteral("mainSplitter"));
     if (widgets::openGlAvailable()) {
         m_preview = new widgets::SkeletonPreview(m_splitter);
-        m_splitter->addWidget(m_preview);
+        m_splitter->addWidget(m_preview->widget());
     } else {
         auto* placeholder =
             new QLabel(tr("The skeleton preview needs OpenGL, which this platform does not offer."),

@@ -4,3 +4,9 @@ add_executable(kg_bench bench_main.cpp bench_bvh.cpp bench_notation.cpp bench_sy
 target_link_libraries(kg_bench PRIVATE kgcore kg_test_support benchmark::benchmark kg_warnings)
 add_executable(kg_bench_memory bench_memory.cpp)
 target_link_libraries(kg_bench_memory PRIVATE kgcore kg_warnings)
+if(KG_WITH_QT)
+  # The editor's interactive figures; needs a display with OpenGL (xvfb-run).
+  add_executable(kg_bench_editor bench_editor.cpp)
+  target_link_libraries(kg_bench_editor PRIVATE kgapp Qt6::Test kg_warnings)
+  target_compile_definitions(kg_bench_editor PRIVATE KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

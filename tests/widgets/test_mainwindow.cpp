@@ -8,11 +8,25 @@
 
 #include <QLabel>
 #include <QMessageBox>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QTest>
 #include <QToolButton>
 
 using kg::app::MainWindow;
+
+namespace {
+
+// What the preview shows once it has painted what it was last given (grabFramebuffer reads
+// the window's framebuffer, so wait for the frame to be drawn first).
+QImage shownFrame(kg::widgets::SkeletonPreview* preview) {
+    QSignalSpy swapped(preview, &QOpenGLWindow::frameSwapped);
+    preview->requestUpdate();
+    swapped.wait(2000);
+    return preview->grabFramebuffer();
+}
+
+} // namespace
 
 TEST_CASE("the sample opens, plays, and the preview shows different poses over time", "[gui][gl]") {
     KG_REQUIRE_OPENGL();
@@ -23,8 +37,9 @@ TEST_CASE("the sample opens, plays, and the preview shows different poses over t
     CHECK(window.document().clip().jointCount() == 31);
     CHECK(window.document().frameCount() == 1200);
     REQUIRE(window.preview() != nullptr);
+    REQUIRE(QTest::qWaitForWindowExposed(window.preview())); // a native window of its own
 
-    QImage first = window.preview()->grabFramebuffer();
+    QImage first = shownFrame(window.preview());
     auto* play = window.findChild<QToolButton*>(QStringLiteral("playButton"));
     REQUIRE(play);
     QTest::mouseClick(play, Qt::LeftButton);
@@ -34,7 +49,7 @@ TEST_CASE("the sample opens, plays, and the preview shows different poses over t
     const int reached = window.transport()->frame();
     CHECK(reached > 30);
     CHECK(reached < 200);
-    QImage later = window.preview()->grabFramebuffer();
+    QImage later = shownFrame(window.preview());
     REQUIRE(first.size() == later.size());
     CHECK(first != later);
     auto* counter = window.findChild<QLabel*>(QStringLiteral("frameCounter"));
@@ -44,7 +59,7 @@ TEST_CASE("the sample opens, plays, and the preview shows different poses over t
     CHECK(slider->value() == reached);
     slider->setValue(0);
     CHECK(window.transport()->frame() == 0);
-    CHECK(window.preview()->grabFramebuffer() == first);
+    CHECK(shownFrame(window.preview()) == first);
 }
 
 TEST_CASE("opening a bad file shows an error and keeps the open clip", "[gui]") {

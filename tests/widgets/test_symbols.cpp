@@ -1,11 +1,11 @@
 // Golden images: the 27 symbols in both mirrorings, rendered offscreen and compared with the
 // reviewed image in tests/data/golden/symbols.png.
 
+#include "notation/lndfile.h"
 #include "testsupport.h"
+#include "widgets/staffexport.h"
 #include "widgets/symbolpainter.h"
 #include "widgets/symbolsheet.h"
-#include "notation/lndfile.h"
-#include "widgets/staffexport.h"
 
 #include <QImage>
 #include <cstdlib>

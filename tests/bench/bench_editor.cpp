@@ -1,0 +1,189 @@
+// kg_bench_editor: the editor's interactive figures (issue 5), with a real window and OpenGL,
+// so it runs under xvfb-run. Prints medians and 99th percentiles in milliseconds.
+//
+//   kg_bench_editor drag      mouse move on a symbol -> the preview repainted with the edited
+//                             pose, on a 10-minute 120 fps clip (the sample tiled 60 times)
+//   kg_bench_editor scroll    scrolling the staff of a 20-minute clip (over 10,000 symbols),
+//                             a step of 40 pixels painted and shown per frame
+//   kg_bench_editor startup KINETOGRAPH
+//                             process start to the first painted window with the sample
+
+#include "mainwindow.h"
+
+#include "bvh/bvhreader.h"
+#include "bvh/bvhwriter.h"
+#include "util/atomicfile.h"
+#include "widgets/skeletonpreview.h"
+#include "widgets/staffscene.h"
+#include "widgets/staffview.h"
+#include "widgets/transportbar.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QProcess>
+#include <QScrollBar>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+namespace {
+
+using kg::core::Clip;
+
+void report(const char* what, std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    auto at = [&](double q) {
+        return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))];
+    };
+    std::printf("%-46s n=%zu  median %.2f ms  p90 %.2f ms  p99 %.2f ms  max %.2f ms\n", what,
+                ms.size(), at(0.5), at(0.9), at(0.99), ms.back());
+}
+
+// The sample tiled to `minutes` at 120 fps, written to a temporary file.
+std::string tiledClip(int minutes) {
+    const std::string sample =
+        std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
+    Clip clip = kg::core::readBvhFile(sample).value();
+    const std::vector<double> once = clip.frames;
+    for (int i = 1; i < 6 * minutes; ++i)
+        clip.frames.insert(clip.frames.end(), once.begin(), once.end());
+    clip.frameCount *= static_cast<std::size_t>(6 * minutes);
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("kg-bench-" + std::to_string(minutes) + "min.bvh"))
+                                 .string();
+    (void)kg::core::writeBvhFile(clip, path);
+    return path;
+}
+
+// Waits until the preview has put a frame on the screen.
+void waitForSwap(kg::widgets::SkeletonPreview* preview) {
+    QEventLoop loop;
+    QObject::connect(preview, &QOpenGLWindow::frameSwapped, &loop, &QEventLoop::quit);
+    QTimer::singleShot(2000, &loop, &QEventLoop::quit);
+    loop.exec();
+}
+
+struct OpenWindow {
+    kg::app::MainWindow window;
+    explicit OpenWindow(const std::string& path) {
+        window.show();
+        (void)QTest::qWaitForWindowExposed(&window);
+        if (!window.openBvh(QString::fromStdString(path)))
+            std::exit(1);
+    }
+};
+
+int benchDrag() {
+    OpenWindow w(tiledClip(10));
+    kg::app::MainWindow& window = w.window;
+    const kg::core::ColumnKey arm{kg::core::Side::Left, kg::core::BodyPart::UpperArm};
+    // A symbol in the middle of the ten minutes, the playhead on it.
+    const kg::core::ScoreColumn& column = *window.score().column(arm);
+    const kg::core::Symbol symbol = column.symbols[column.symbols.size() / 2];
+    window.transport()->setFrame(static_cast<int>(symbol.source->first));
+    const QRectF rect = window.staff()->symbolRect({arm, symbol.id});
+    window.staffView()->centerOn(rect.center());
+    QWidget* viewport = window.staffView()->viewport();
+    const QPoint press = window.staffView()->mapFromScene(rect.center());
+    QTest::mousePress(viewport, Qt::LeftButton, {}, press);
+    std::vector<double> ms, handling;
+    QElapsedTimer timer;
+    for (int i = 1; i <= 400; ++i) {
+        // Up a beat and back, a grid step (12 pixels) at a time: every move changes the score.
+        const int dy = -12 * (i % 8 < 4 ? i % 8 : 8 - i % 8);
+        timer.start();
+        QTest::mouseMove(viewport, press + QPoint(0, dy));
+        handling.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        waitForSwap(window.preview());
+        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, press);
+    if (std::getenv("KG_BENCH_PARTS")) {
+        std::vector<double> refresh, copy;
+        for (int i = 0; i < 50; ++i) {
+            timer.start();
+            emit window.scoreDocument().scoreEdited(arm, 0, 0);
+            refresh.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+            timer.start();
+            kg::core::Score copied = window.score();
+            copy.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        }
+        std::vector<double> preview, staff;
+        for (int i = 0; i < 50; ++i) {
+            timer.start();
+            window.preview()->update();
+            waitForSwap(window.preview());
+            preview.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+            timer.start();
+            viewport->repaint();
+            staff.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        }
+        report("  part: preview repaint alone", preview);
+        report("  part: staff viewport repaint alone", staff);
+        report("  part: staff column refresh", refresh);
+        report("  part: score copy", copy);
+    }
+    std::printf("clip: %d frames, score: %zu symbols, undo steps after the drag: %d\n",
+                window.document().frameCount(), window.score().symbolCount(),
+                window.scoreDocument().undoStack().count());
+    report("drag: mouse move -> preview repainted", ms);
+    report("  of which the move's handling (edit, synthesis)", handling);
+    return 0;
+}
+
+int benchScroll() {
+    OpenWindow w(tiledClip(20)); // over 10,000 symbols
+    kg::widgets::StaffView* view = w.window.staffView();
+    QScrollBar* bar = view->verticalScrollBar();
+    std::vector<double> ms;
+    QElapsedTimer timer;
+    bar->setValue(bar->maximum());
+    for (int i = 0; i < 600; ++i) { // 600 steps of 40 pixels: some 500 beats of staff
+        timer.start();
+        bar->setValue(bar->value() - 40);
+        QApplication::processEvents(); // paints the exposed strip and puts it on the screen
+        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    std::printf("score: %zu symbols\n", w.window.score().symbolCount());
+    report("scroll: one step, staff repainted", ms);
+    return 0;
+}
+
+int benchStartup(const QString& program) {
+    std::vector<double> ms;
+    for (int i = 0; i < 11; ++i) {
+        QElapsedTimer timer;
+        timer.start();
+        QProcess process;
+        process.start(program, {QStringLiteral("--exit-after-first-paint")});
+        process.waitForFinished(10000);
+        ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+    }
+    report("startup: process start -> first painted window", ms);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    QSurfaceFormat format;
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    const QStringList args = QApplication::arguments();
+    const QString mode = args.value(1);
+    if (mode == QStringLiteral("drag"))
+        return benchDrag();
+    if (mode == QStringLiteral("scroll"))
+        return benchScroll();
+    if (mode == QStringLiteral("startup") && args.size() > 2)
+        return benchStartup(args[2]);
+    std::fprintf(stderr, "usage: kg_bench_editor drag|scroll|startup KINETOGRAPH\n");
+    return 1;
+}
