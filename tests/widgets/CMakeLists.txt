@@ -1,7 +1,7 @@
 # Widget and GUI tests: real widgets driven by QTest. GL tests need a display (CI runs the whole
 # ctest under xvfb-run); without one they exit 77, which ctest reports as skipped.
 add_executable(kgwidgets_tests main.cpp test_mainwindow.cpp test_previewcamera.cpp test_symbols.cpp
-  test_editing.cpp test_files.cpp)
+  test_editing.cpp test_files.cpp test_undo.cpp)
 target_link_libraries(kgwidgets_tests PRIVATE kgapp kg_test_support Qt6::Test Catch2::Catch2 kg_warnings)
 set_target_properties(kgwidgets_tests PROPERTIES AUTOMOC ON)
 catch_discover_tests(kgwidgets_tests TEST_SPEC "~[offscreen]" PROPERTIES LABELS widgets SKIP_RETURN_CODE 77)
