@@ -25,6 +25,7 @@ add_library(kgcore STATIC
   notation/score.cpp
   notation/scoreedit.cpp
   notation/scoreclipboard.cpp
+  notation/editjournal.cpp
   notation/lndfile.cpp
   translate/sectors.cpp
   translate/notator.cpp

@@ -20,6 +20,8 @@ public:
     // QUndoCommand::redo cannot report a refusal.
     EditCommand(ScoreDocument& document, std::vector<core::Edit> edits, const QString& text);
 
+    // The edits as redo applies them (inserts carry the ids they were given).
+    const std::vector<core::Edit>& edits() const { return m_edits; }
     void redo() override;
     void undo() override;
 

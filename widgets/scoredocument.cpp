@@ -5,6 +5,8 @@
 #include "widgets/editcommand.h"
 #include "widgets/motiondocument.h"
 
+#include <QCoreApplication>
+
 #include <map>
 
 namespace kg::widgets {
@@ -13,10 +15,24 @@ ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
     : QObject(parent), m_motion(motion) {
     // A new clip makes the score (and the synthesizer reading the old clip) meaningless.
     connect(&motion, &MotionDocument::clipChanged, this, &ScoreDocument::clear);
+    connect(&m_undo, &QUndoStack::indexChanged, this, [this](int index) {
+        if (!m_pushing)
+            (void)m_journal.appendIndex(index);
+    });
 }
 
 ScoreDocument::~ScoreDocument() {
     m_motion.setEditedFrames(nullptr);
+    m_journal.remove(); // a clean end: nothing to recover
+}
+
+void ScoreDocument::restartJournal() {
+    if (m_journalPath.isEmpty() || !m_synth)
+        return;
+    // A journal that cannot be written only costs the recovery; editing goes on.
+    (void)m_journal.open(
+        m_journalPath.toStdString(),
+        {m_path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())}, m_score);
 }
 
 core::Status ScoreDocument::notate(const core::JointMapping& mapping,
@@ -35,6 +51,7 @@ core::Status ScoreDocument::notate(const core::JointMapping& mapping,
     if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
         return s;
     m_path.clear();
+    restartJournal();
     return core::Done{};
 }
 
@@ -48,6 +65,7 @@ core::Status ScoreDocument::adopt(core::Score edited, const QString& path,
     if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
         return s;
     m_path = path;
+    restartJournal();
     return core::Done{};
 }
 
@@ -67,7 +85,9 @@ core::Status ScoreDocument::start(core::Score source, core::Score edited) {
     }
     m_synth = std::move(synth).value();
     m_motion.setEditedFrames(&m_synth->frames());
+    m_pushing = true; // clearing is no undo
     m_undo.clear();
+    m_pushing = false;
     emit scoreReset();
     emit motionChanged();
     return core::Done{};
@@ -76,7 +96,10 @@ core::Status ScoreDocument::start(core::Score source, core::Score edited) {
 void ScoreDocument::clear() {
     m_motion.setEditedFrames(nullptr);
     m_synth.reset();
+    m_pushing = true;
     m_undo.clear();
+    m_pushing = false;
+    m_journal.remove();
     m_source = {};
     m_score = {};
     m_path.clear();
@@ -123,7 +146,11 @@ bool ScoreDocument::edit(std::vector<core::Edit> edits, const QString& text) {
     m_score.nextId = nextId;
     if (refused)
         return false;
-    m_undo.push(new EditCommand(*this, std::move(edits), text));
+    auto* command = new EditCommand(*this, std::move(edits), text);
+    m_pushing = true;
+    m_undo.push(command); // runs redo(), which gives inserted symbols their ids
+    m_pushing = false;
+    (void)m_journal.appendDo(command->edits());
     return true;
 }
 

@@ -3,6 +3,7 @@
 // edited score, the undo history and the synthesizer that turns edits into motion at once
 // (architecture.md practice 5: a QObject wraps the passive core types and announces changes).
 
+#include "notation/editjournal.h"
 #include "notation/scoreedit.h"
 #include "translate/conversiontemplate.h"
 #include "translate/synthesizer.h"
@@ -37,6 +38,11 @@ public:
     core::Status setConversion(const core::ConversionTemplate& conversion, const QString& name);
     // Forgets the score (a new clip without a score yet).
     void clear();
+    // Keeps a journal of the edits at `path` from the next score on (empty: none): every undo
+    // step, undo and redo, so they can be recovered after a crash. The journal starts afresh
+    // with each new score (notated or adopted) and is deleted when it is closed cleanly.
+    void setJournalPath(const QString& path) { m_journalPath = path; }
+    QString journalPath() const { return QString::fromStdString(m_journal.path()); }
 
     bool hasScore() const { return m_synth != nullptr; }
     const core::Score& score() const { return m_score; }
@@ -81,6 +87,7 @@ signals:
 
 private:
     core::Status start(core::Score source, core::Score edited);
+    void restartJournal();
     bool replaceGestureStep(std::vector<core::Edit> edits, const QString& text);
 
     MotionDocument& m_motion;
@@ -94,6 +101,9 @@ private:
     int m_gesture = 0;
     int m_gestureBase = 0;                                // the undo index the gesture started from
     std::optional<std::vector<core::EditSpan>> m_pending; // spans a gesture step changed
+    QString m_journalPath;
+    core::EditJournal m_journal;
+    bool m_pushing = false; // a push moves the undo index too: journalled as "do", not "index"
 };
 
 } // namespace kg::widgets

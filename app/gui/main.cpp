@@ -5,6 +5,8 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFile>
+#include <QMessageBox>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -31,8 +33,23 @@ int main(int argc, char** argv) {
 
     kg::app::MainWindow window;
     window.show();
+    // After a crash: offer the edits the journal kept.
+    const QStringList journals = window.recoverableJournals();
+    bool recovered = false;
+    if (!journals.isEmpty() && !parser.isSet(exitAfterPaint)) {
+        const auto answer = QMessageBox::question(
+            &window, QObject::tr("Recover edits"),
+            QObject::tr("Kinetograph ended without closing the score it was editing. Recover "
+                        "its edits?"),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (answer == QMessageBox::Yes)
+            recovered = window.recoverJournal(journals.first());
+        else
+            for (const QString& journal : journals)
+                QFile::remove(journal);
+    }
     const QStringList files = parser.positionalArguments();
-    if (files.isEmpty() || !window.openFile(files.first()))
+    if (!recovered && (files.isEmpty() || !window.openFile(files.first())))
         window.openSample();
     if (parser.isSet(exitAfterPaint)) {
         if (window.preview())

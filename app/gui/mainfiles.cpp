@@ -4,11 +4,14 @@
 #include "mainwindow.h"
 
 #include "bvh/bvhwriter.h"
+#include "notation/editjournal.h"
 #include "notation/lndfile.h"
 #include "translate/mappingsuggest.h"
 #include "util/atomicfile.h"
 
 #include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
@@ -19,7 +22,10 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QSplitter>
+#include <QStandardPaths>
+
 #include <QStatusBar>
+#include <csignal>
 
 namespace kg::app {
 namespace {
@@ -45,6 +51,13 @@ bool MainWindow::openBvh(const QString& path) {
 }
 
 bool MainWindow::openSample() {
+    if (!openSampleMotion())
+        return false;
+    notateSuggested();
+    return true;
+}
+
+bool MainWindow::openSampleMotion() {
     QFile sample(kSampleResource);
     if (!sample.open(QIODevice::ReadOnly)) {
         showError(tr("Cannot open the sample"),
@@ -57,7 +70,6 @@ bool MainWindow::openSample() {
         showError(tr("Cannot open the sample"), QString::fromStdString(opened.error().format()));
         return false;
     }
-    notateSuggested();
     return true;
 }
 
@@ -75,25 +87,8 @@ bool MainWindow::openScore(const QString& path) {
                   QString::fromStdString(loaded.error().format()));
         return false;
     }
-    if (!m_document.hasClip() || m_document.contentHash() != loaded->source.hash) {
-        // Open the motion the score records, and only that one.
-        const QString source =
-            QString::fromStdString(core::locateSource(*loaded, path.toStdString()));
-        core::Result<std::string> bytes = core::readWholeFile(source.toStdString());
-        if (!bytes || core::contentHash(*bytes) != loaded->source.hash) {
-            showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
-                      bytes ? tr("%1 is not the motion this score was made from (its content "
-                                 "differs from the one recorded).")
-                                  .arg(source)
-                            : QString::fromStdString(bytes.error().format()));
-            return false;
-        }
-        if (core::Status opened = m_document.openBvh(source); !opened) {
-            showError(tr("Cannot open %1").arg(QFileInfo(source).fileName()),
-                      QString::fromStdString(opened.error().format()));
-            return false;
-        }
-    }
+    if (!openSourceOf(*loaded, path))
+        return false;
     if (core::Status adopted = m_scoreDocument.adopt(std::move(loaded).value(), path,
                                                      progressFor(tr("Notating the source...")));
         !adopted) {
@@ -104,6 +99,79 @@ bool MainWindow::openScore(const QString& path) {
     }
     rememberFile(path);
     return true;
+}
+
+bool MainWindow::openSourceOf(const core::Score& score, const QString& scorePath) {
+    if (m_document.hasClip() && m_document.contentHash() == score.source.hash)
+        return true;
+    // Open the motion the score records, and only that one.
+    const QString source =
+        QString::fromStdString(core::locateSource(score, scorePath.toStdString()));
+    core::Result<std::string> bytes = core::readWholeFile(source.toStdString());
+    if (!bytes && score.source.path == "kinetograph_sample.bvh") { // the bundled sample
+        QFile sample(kSampleResource);
+        if (sample.open(QIODevice::ReadOnly) &&
+            core::contentHash(sample.readAll().toStdString()) == score.source.hash)
+            return openSampleMotion();
+    }
+    if (!bytes || core::contentHash(*bytes) != score.source.hash) {
+        showError(tr("Cannot open %1").arg(QFileInfo(scorePath).fileName()),
+                  bytes ? tr("%1 is not the motion this score was made from (its content "
+                             "differs from the one recorded).")
+                              .arg(source)
+                        : QString::fromStdString(bytes.error().format()));
+        return false;
+    }
+    if (core::Status opened = m_document.openBvh(source); !opened) {
+        showError(tr("Cannot open %1").arg(QFileInfo(source).fileName()),
+                  QString::fromStdString(opened.error().format()));
+        return false;
+    }
+    return true;
+}
+
+QString MainWindow::journalDirectory() {
+    const QByteArray given = qgetenv("KG_JOURNAL_DIR");
+    return given.isEmpty() ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                                 QStringLiteral("/journals")
+                           : QString::fromLocal8Bit(given);
+}
+
+QStringList MainWindow::recoverableJournals() const {
+    QStringList found;
+    const QDir folder(journalDirectory());
+    for (const QFileInfo& file : folder.entryInfoList({QStringLiteral("*.journal")}, QDir::Files)) {
+        core::Result<core::RecoveredJournal> journal =
+            core::readJournal(file.absoluteFilePath().toStdString());
+        const long pid = journal ? journal->header.pid : 0;
+        const bool running = pid > 0 && (pid == QCoreApplication::applicationPid() ||
+                                         ::kill(static_cast<pid_t>(pid), 0) == 0);
+        if (journal && !running)
+            found << file.absoluteFilePath();
+    }
+    return found;
+}
+
+bool MainWindow::recoverJournal(const QString& path) {
+    core::Result<core::RecoveredJournal> journal = core::readJournal(path.toStdString());
+    if (!journal) {
+        showError(tr("Cannot recover the edits"), QString::fromStdString(journal.error().format()));
+        return false;
+    }
+    const QString scorePath = QString::fromStdString(journal->header.scorePath);
+    if (!openSourceOf(journal->base, scorePath))
+        return false;
+    if (core::Status adopted = m_scoreDocument.adopt(journal->base, scorePath); !adopted) {
+        showError(tr("Cannot recover the edits"), QString::fromStdString(adopted.error().message));
+        return false;
+    }
+    int made = 0;
+    for (int i = 0; i < journal->index; ++i)
+        made +=
+            m_scoreDocument.edit(journal->steps[static_cast<std::size_t>(i)], tr("Recovered edit"));
+    QFile::remove(path); // this editor keeps its own journal of them from now on
+    statusBar()->showMessage(tr("Recovered %n edit(s)", "", made), 6000);
+    return made == journal->index;
 }
 
 bool MainWindow::saveScore(const QString& path) {

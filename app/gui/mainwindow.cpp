@@ -10,6 +10,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
@@ -83,6 +84,10 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_palette, &widgets::SymbolPalette::valueChosen, m_staff,
             &widgets::StaffScene::setSelectionValue);
 
+    QDir().mkpath(journalDirectory());
+    m_scoreDocument.setJournalPath(QStringLiteral("%1/%2.journal")
+                                       .arg(journalDirectory())
+                                       .arg(QCoreApplication::applicationPid()));
     QSettings settings;
     m_askMappingWhenUnsure = settings.value(QStringLiteral("askMappingWhenUnsure"), true).toBool();
     if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))

@@ -58,6 +58,13 @@ public:
     const core::Score& score() const { return m_scoreDocument.score(); }
     QStringList recentFiles() const;
 
+    // Crash recovery. Journals live in journalDirectory() ($KG_JOURNAL_DIR, else the
+    // application's data folder); those whose editor is no longer running can be recovered:
+    // the motion and the score they started from are opened and every edit is made again.
+    static QString journalDirectory();
+    QStringList recoverableJournals() const;
+    bool recoverJournal(const QString& path);
+
 protected:
     void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
@@ -84,6 +91,9 @@ private:
     // Asks whether to save unsaved edits; false when the user cancels.
     bool confirmDiscard();
     void rememberFile(const QString& path);
+    // Opens the motion `score` was made from (unless it is open already); false with an error.
+    bool openSourceOf(const core::Score& score, const QString& scorePath);
+    bool openSampleMotion(); // the sample's clip, not notated yet
     void updateRecentMenu();
     void updateTitle();
     widgets::ScoreDocument::Progress progressFor(const QString& what);

@@ -1,7 +1,7 @@
 # Widget and GUI tests: real widgets driven by QTest. GL tests need a display (CI runs the whole
 # ctest under xvfb-run); without one they exit 77, which ctest reports as skipped.
 add_executable(kgwidgets_tests main.cpp test_mainwindow.cpp test_previewcamera.cpp test_symbols.cpp
-  test_editing.cpp test_files.cpp test_undo.cpp)
+  test_editing.cpp test_files.cpp test_undo.cpp test_recovery.cpp)
 target_link_libraries(kgwidgets_tests PRIVATE kgapp kg_test_support Qt6::Test Catch2::Catch2 kg_warnings)
 set_target_properties(kgwidgets_tests PROPERTIES AUTOMOC ON)
 catch_discover_tests(kgwidgets_tests TEST_SPEC "~[offscreen]" PROPERTIES LABELS widgets SKIP_RETURN_CODE 77)
@@ -9,3 +9,9 @@ catch_discover_tests(kgwidgets_tests TEST_SPEC "~[offscreen]" PROPERTIES LABELS 
 add_test(NAME "main window without OpenGL shows a placeholder" COMMAND kgwidgets_tests "[offscreen]")
 set_tests_properties("main window without OpenGL shows a placeholder" PROPERTIES
   LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# The editor process the crash-recovery test kills.
+add_executable(kg_journal_child journal_child.cpp)
+target_link_libraries(kg_journal_child PRIVATE kgapp kg_test_support kg_warnings)
+target_compile_definitions(kg_journal_child PRIVATE KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(kgwidgets_tests kg_journal_child)
+target_compile_definitions(kgwidgets_tests PRIVATE KG_JOURNAL_CHILD="$<TARGET_FILE:kg_journal_child>")

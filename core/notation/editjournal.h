@@ -1,0 +1,56 @@
+#pragma once
+// The journal of edits the editor keeps while a score is open, so that the edits survive a
+// crash (a kill -9 included). JSON lines: a header with the score the edits start from, then
+// one line per undo step made ({"do": [edits]}) and per undo or redo ({"index": n}). Each line
+// is written with one write(2) as it happens: once written it is in the kernel's hands and
+// survives the process. A line torn by the crash is ignored when reading.
+
+#include "notation/scoreedit.h"
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+namespace kg::core {
+
+nlohmann::json editToJson(const Edit& edit);
+Result<Edit> editFromJson(const nlohmann::json& json);
+
+struct JournalHeader {
+    std::string scorePath; // where the score was read from or saved to; empty when never saved
+    long pid = 0;          // the editor that wrote it
+};
+
+class EditJournal {
+public:
+    EditJournal() = default;
+    EditJournal(const EditJournal&) = delete;
+    EditJournal& operator=(const EditJournal&) = delete;
+    ~EditJournal(); // closes the file; it stays for recovery unless remove() was called
+
+    // Starts a journal at `path` (replacing one there) from `base`.
+    Status open(const std::string& path, const JournalHeader& header, const Score& base);
+    Status appendDo(const std::vector<Edit>& edits);
+    Status appendIndex(int index);
+    // Closes and deletes the journal (a clean end: nothing to recover).
+    void remove();
+    bool isOpen() const { return m_fd >= 0; }
+    const std::string& path() const { return m_path; }
+
+private:
+    Status appendLine(const std::string& line);
+    int m_fd = -1;
+    std::string m_path;
+};
+
+struct RecoveredJournal {
+    JournalHeader header;
+    Score base;
+    std::vector<std::vector<Edit>> steps; // the undo steps, in order
+    int index = 0;                        // how many of them were done when it ended
+};
+
+// Reads a journal; the error names the file and line. A torn last line is left out.
+Result<RecoveredJournal> readJournal(const std::string& path);
+
+} // namespace kg::core
