@@ -3,6 +3,7 @@
 #include "util/atomicfile.h"
 #include "util/json.h"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -39,10 +40,92 @@ nlohmann::json symbolJson(const Symbol& s) {
     return json;
 }
 
+// A symbol's members, their types and values; where it lies is checked against the score later
+// (checkPlace), since a file may give the symbols before the motion.
+Result<Symbol> symbolFields(const nlohmann::json& json, const std::string& at,
+                            const std::string& file) {
+    if (!json.is_object())
+        return jsonError(file, at, "must be an object");
+    Symbol s;
+    auto id = json.find("id");
+    if (id == json.end() || !id->is_number_unsigned() || id->get<std::uint64_t>() == 0)
+        return jsonError(file, at + "/id", "missing or not a whole number above zero");
+    s.id = id->get<std::uint64_t>();
+    Result<long long> start = requireInteger(json, "start", file, at);
+    if (!start)
+        return start.error();
+    Result<long long> duration = requireInteger(json, "duration", file, at);
+    if (!duration)
+        return duration.error();
+    if (*duration <= 0)
+        return jsonError(file, at + "/duration", "must be above zero");
+    s.start = *start;
+    s.duration = *duration;
+    Result<std::string> value = requireString(json, "value", file, at);
+    if (!value)
+        return value.error();
+    std::optional<SymbolValue> parsed = parseValue(*value);
+    if (!parsed)
+        return jsonError(file, at + "/value", "\"" + *value + "\" is not a direction/level");
+    s.value = *parsed;
+    auto frames = json.find("source_frames");
+    if (frames != json.end() && !frames->is_null()) {
+        if (!frames->is_array() || frames->size() != 2 || !(*frames)[0].is_number_integer() ||
+            !(*frames)[1].is_number_integer())
+            return jsonError(file, at + "/source_frames", "must be [first, end] or null");
+        s.source = FrameRange{(*frames)[0].get<std::int64_t>(), (*frames)[1].get<std::int64_t>()};
+    }
+    return s;
+}
+
+// Takes the symbols out of the parse as they are read, so that a score of a million symbols
+// never exists as a million JSON objects (some 500 bytes each) but only as Symbols (56).
+// Element depths in nlohmann's callback: the root's members 1, a column 2, a column's members 3,
+// a symbol 4.
+struct SymbolCollector {
+    const std::string& file;
+    std::vector<std::vector<Symbol>> columns; // per element of "columns", in file order
+    std::optional<Error> error;               // the first symbol that is wrong, in file order
+    std::string rootKey, columnKey;
+
+    bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using Event = nlohmann::json::parse_event_t;
+        if (event == Event::key && (depth == 1 || depth == 3))
+            (depth == 1 ? rootKey : columnKey) = parsed.get<std::string>();
+        if (rootKey != "columns")
+            return true;
+        const bool starts =
+            event == Event::object_start || event == Event::array_start || event == Event::value;
+        if (depth == 2 && starts) // a column (one that is not an object is refused later)
+            columns.emplace_back();
+        if (depth != 4 || columnKey != "symbols" || columns.empty())
+            return true;
+        std::vector<Symbol>& list = columns.back();
+        const std::string at = "/columns/" + std::to_string(columns.size() - 1) + "/symbols/" +
+                               std::to_string(list.size());
+        if (event == Event::value || event == Event::array_start) {
+            if (!error)
+                error = jsonError(file, at, "must be an object");
+            return true;
+        }
+        if (event != Event::object_end)
+            return true;
+        if (!error) {
+            Result<Symbol> symbol = symbolFields(parsed, at, file);
+            if (symbol)
+                list.push_back(*symbol);
+            else
+                error = symbol.error();
+        }
+        return false; // keep it out of the JSON tree
+    }
+};
+
 // Reads the members of a JSON object into a score, checking each; the path names the place.
 class ScoreReader {
 public:
-    ScoreReader(const std::string& file) : m_file(file) {}
+    ScoreReader(const std::string& file, SymbolCollector* collected = nullptr)
+        : m_file(file), m_collected(collected) {}
 
     Result<Score> read(const nlohmann::json& json) {
         if (Result<long long> version = requireFormat(json, kFormat, kLndVersion, m_file); !version)
@@ -204,6 +287,8 @@ private:
                 return s;
             score.columns.push_back(std::move(out));
         }
+        if (Status s = usedTwice(score); !s)
+            return s;
         std::sort(score.columns.begin(), score.columns.end(),
                   [](const ScoreColumn& a, const ScoreColumn& b) {
                       return staffSlot(a.key) < staffSlot(b.key);
@@ -216,72 +301,84 @@ private:
         auto list = entry.find("symbols");
         if (list == entry.end() || !list->is_array())
             return error(path + "/symbols", list == entry.end() ? "missing" : "must be an array");
+        const std::size_t c = m_columnsRead++;
+        if (m_collected) { // taken out during the parse
+            if (c < m_collected->columns.size())
+                out.symbols = std::move(m_collected->columns[c]);
+            if (Status s = placeAll(out, path, score); !s)
+                return s;
+            // A wrong symbol stopped the collecting: it is the one after those kept.
+            const std::string next = path + "/symbols/" + std::to_string(out.symbols.size());
+            if (m_collected->error && (m_collected->error->message.rfind(next + ":", 0) == 0 ||
+                                       m_collected->error->message.rfind(next + "/", 0) == 0))
+                return *m_collected->error;
+            return Done{};
+        }
         out.symbols.reserve(list->size());
         for (std::size_t i = 0; i < list->size(); ++i) {
-            const std::string at = path + "/symbols/" + std::to_string(i);
-            Result<Symbol> symbol = readSymbol((*list)[i], at, score);
+            Result<Symbol> symbol =
+                symbolFields((*list)[i], path + "/symbols/" + std::to_string(i), m_file);
             if (!symbol)
                 return symbol.error();
-            if (!out.symbols.empty() && symbol->start < out.symbols.back().end())
-                return error(at, "starts at tick " + std::to_string(symbol->start) +
-                                     ", before the previous symbol ends (symbols must be in time "
-                                     "order, not overlapping)");
-            if (!m_ids.insert(symbol->id).second)
-                return error(at + "/id", "id " + std::to_string(symbol->id) + " is used twice");
-            if (symbol->id >= score.nextId)
-                return error(at + "/id",
-                             "id " + std::to_string(symbol->id) + " is not below next_id");
             out.symbols.push_back(*symbol);
+            if (Status s = place(out, i, path, score); !s)
+                return s;
         }
         return Done{};
     }
 
-    Result<Symbol> readSymbol(const nlohmann::json& json, const std::string& at,
-                              const Score& score) const {
-        if (!json.is_object())
-            return error(at, "must be an object");
-        Symbol s;
-        auto id = json.find("id");
-        if (id == json.end() || !id->is_number_unsigned() || id->get<std::uint64_t>() == 0)
-            return error(at + "/id", "missing or not a whole number above zero");
-        s.id = id->get<std::uint64_t>();
-        Result<long long> start = requireInteger(json, "start", m_file, at);
-        if (!start)
-            return start.error();
-        Result<long long> duration = requireInteger(json, "duration", m_file, at);
-        if (!duration)
-            return duration.error();
-        if (*duration <= 0)
-            return error(at + "/duration", "must be above zero");
-        if (*start < 0 || *start > score.endTick() - *duration)
-            return error(at, "ticks " + std::to_string(*start) + " to " +
-                                 std::to_string(*start + *duration) +
+    // Names the first symbol, in file order, whose id an earlier one has.
+    Status usedTwice(const Score& score) {
+        std::sort(m_ids.begin(), m_ids.end());
+        if (std::adjacent_find(m_ids.begin(), m_ids.end()) == m_ids.end())
+            return Done{};
+        std::set<std::uint64_t> seen; // only when there is one to name
+        for (std::size_t c = 0; c < score.columns.size(); ++c)
+            for (std::size_t i = 0; i < score.columns[c].symbols.size(); ++i) {
+                const std::uint64_t id = score.columns[c].symbols[i].id;
+                if (!seen.insert(id).second)
+                    return error("/columns/" + std::to_string(c) + "/symbols/" + std::to_string(i) +
+                                     "/id",
+                                 "id " + std::to_string(id) + " is used twice");
+            }
+        return Done{};
+    }
+
+    Status placeAll(const ScoreColumn& column, const std::string& path, const Score& score) {
+        for (std::size_t i = 0; i < column.symbols.size(); ++i)
+            if (Status s = place(column, i, path, score); !s)
+                return s;
+        return Done{};
+    }
+
+    // Where symbol `i` of the column lies: inside the motion, after the one before it, its id
+    // below next_id (that each id is used once is checked when all are read: usedTwice).
+    Status place(const ScoreColumn& column, std::size_t i, const std::string& path,
+                 const Score& score) {
+        const Symbol& s = column.symbols[i];
+        const std::string at = path + "/symbols/" + std::to_string(i);
+        if (s.start < 0 || s.start > score.endTick() - s.duration)
+            return error(at, "ticks " + std::to_string(s.start) + " to " +
+                                 std::to_string(s.start + s.duration) +
                                  " lie outside the motion (0 to " +
                                  std::to_string(score.endTick()) + ")");
-        s.start = *start;
-        s.duration = *duration;
-        Result<std::string> value = requireString(json, "value", m_file, at);
-        if (!value)
-            return value.error();
-        std::optional<SymbolValue> parsed = parseValue(*value);
-        if (!parsed)
-            return error(at + "/value", "\"" + *value + "\" is not a direction/level");
-        s.value = *parsed;
-        auto frames = json.find("source_frames");
-        if (frames != json.end() && !frames->is_null()) {
-            if (!frames->is_array() || frames->size() != 2 || !(*frames)[0].is_number_integer() ||
-                !(*frames)[1].is_number_integer())
-                return error(at + "/source_frames", "must be [first, end] or null");
-            FrameRange range{(*frames)[0].get<std::int64_t>(), (*frames)[1].get<std::int64_t>()};
-            if (range.first < 0 || range.end <= range.first || range.end > score.source.frames)
-                return error(at + "/source_frames", "must lie inside the motion's frames");
-            s.source = range;
-        }
-        return s;
+        if (s.source && (s.source->first < 0 || s.source->end <= s.source->first ||
+                         s.source->end > score.source.frames))
+            return error(at + "/source_frames", "must lie inside the motion's frames");
+        if (i > 0 && s.start < column.symbols[i - 1].end())
+            return error(at, "starts at tick " + std::to_string(s.start) +
+                                 ", before the previous symbol ends (symbols must be in time "
+                                 "order, not overlapping)");
+        m_ids.push_back(s.id);
+        if (s.id >= score.nextId)
+            return error(at + "/id", "id " + std::to_string(s.id) + " is not below next_id");
+        return Done{};
     }
 
     const std::string& m_file;
-    std::set<std::uint64_t> m_ids;
+    SymbolCollector* m_collected;
+    std::size_t m_columnsRead = 0;
+    std::vector<std::uint64_t> m_ids; // sorted and searched once: a set would cost 40 bytes each
 };
 
 } // namespace
@@ -315,9 +412,18 @@ Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file)
 
 std::string scoreText(const Score& score) {
     // Written by hand around nlohmann's dumps so that each symbol sits on one line: a score stays
-    // readable, and diffs of edited scores stay small.
-    const nlohmann::json json = scoreToJson(score);
+    // readable, and diffs of edited scores stay small. The symbols are dumped one by one, never
+    // as one JSON tree (a million of them would take a gigabyte that way).
+    Score head; // all but the columns (copying those would double the memory)
+    head.source = score.source;
+    head.mapping = score.mapping;
+    head.settings = score.settings;
+    head.conversionTemplate = score.conversionTemplate;
+    head.facing = score.facing;
+    head.nextId = score.nextId;
+    const nlohmann::json json = scoreToJson(head);
     std::string out = "{\n";
+    out.reserve(score.symbolCount() * 100 + 65536); // a symbol's line is 80 to 100 bytes
     for (const char* key :
          {"format", "version", "source", "settings", "template", "next_id", "facing"})
         out += "\t\"" + std::string(key) + "\": " + dumpJson(json[key]) + ",\n";
@@ -326,31 +432,39 @@ std::string scoreText(const Score& score) {
          at = mapping.find('\n', at + 2))
         mapping.insert(at + 1, "\t");
     out += "\t\"mapping\": " + mapping + ",\n\t\"columns\": [";
-    const nlohmann::json& columns = json["columns"];
-    for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t c = 0; c < score.columns.size(); ++c) {
+        const ScoreColumn& column = score.columns[c];
         out += (c ? ",\n" : "\n");
-        out += "\t\t{\"column\": " + dumpJson(columns[c]["column"]) + ", \"symbols\": [";
-        const nlohmann::json& symbols = columns[c]["symbols"];
-        for (std::size_t i = 0; i < symbols.size(); ++i)
-            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + dumpJson(symbols[i]);
-        out += symbols.empty() ? "]}" : "\n\t\t]}";
+        out += "\t\t{\"column\": " + dumpJson(columnKeyText(column.key)) + ", \"symbols\": [";
+        for (std::size_t i = 0; i < column.symbols.size(); ++i)
+            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + dumpJson(symbolJson(column.symbols[i]));
+        out += column.symbols.empty() ? "]}" : "\n\t\t]}";
     }
-    out += columns.empty() ? "]\n}\n" : "\n\t]\n}\n";
+    out += score.columns.empty() ? "]\n}\n" : "\n\t]\n}\n";
     return out;
 }
 
 Result<Score> loadScoreText(std::string_view text, const std::string& file) {
-    Result<nlohmann::json> json = parseJson(text, file);
+    SymbolCollector collected{file, {}, std::nullopt, {}, {}};
+    Result<nlohmann::json> json = parseJson(
+        text, file, [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+            return collected(depth, event, parsed);
+        });
     if (!json)
         return json.error();
-    return scoreFromJson(*json, file);
+    return ScoreReader(file, &collected).read(*json);
 }
 
 Result<Score> loadScoreFile(const std::string& path) {
-    Result<std::string> text = readWholeFile(path);
-    if (!text)
-        return text.error();
-    return loadScoreText(*text, path);
+    // Streamed: a score of a million symbols never holds its 80 MB of text and its symbols at once.
+    SymbolCollector collected{path, {}, std::nullopt, {}, {}};
+    Result<nlohmann::json> json = parseJsonFile(
+        path, [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+            return collected(depth, event, parsed);
+        });
+    if (!json)
+        return json.error();
+    return ScoreReader(path, &collected).read(*json);
 }
 
 Status saveScoreFile(const Score& score, const std::string& path) {

@@ -1,5 +1,11 @@
 #include "util/json.h"
 
+#include "util/atomicfile.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
 namespace kg::core {
 namespace {
 
@@ -26,12 +32,33 @@ Error syntaxAt(std::string_view text, const std::string& file, std::size_t byte,
 } // namespace
 
 Result<nlohmann::json> parseJson(std::string_view text, const std::string& file) {
+    return parseJson(text, file, nullptr);
+}
+
+Result<nlohmann::json> parseJson(std::string_view text, const std::string& file,
+                                 const nlohmann::json::parser_callback_t& callback) {
     try {
-        return nlohmann::json::parse(text.begin(), text.end());
+        return nlohmann::json::parse(text.begin(), text.end(), callback);
     } catch (const nlohmann::json::parse_error& e) {
         return syntaxAt(text, file, e.byte, e.what());
     } catch (const nlohmann::json::exception& e) { // e.g. a number too large for a double
         return Error{ErrorCode::Syntax, std::string("JSON: ") + e.what(), file, 0, 0};
+    }
+}
+
+Result<nlohmann::json> parseJsonFile(const std::string& path,
+                                     const nlohmann::json::parser_callback_t& callback) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return Error{ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path, 0,
+                     0};
+    try {
+        return nlohmann::json::parse(in, callback);
+    } catch (const nlohmann::json::parse_error& e) {
+        Result<std::string> text = readWholeFile(path); // only to say where
+        return syntaxAt(text ? *text : std::string(), path, e.byte, e.what());
+    } catch (const nlohmann::json::exception& e) {
+        return Error{ErrorCode::Syntax, std::string("JSON: ") + e.what(), path, 0, 0};
     }
 }
 

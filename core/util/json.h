@@ -12,6 +12,13 @@ namespace kg::core {
 
 // Parses JSON text; a syntax error names the file, line and column.
 Result<nlohmann::json> parseJson(std::string_view text, const std::string& file);
+// Reads a JSON file as a stream, so that its text is never held whole (a syntax error is placed
+// by reading the file again).
+Result<nlohmann::json> parseJsonFile(const std::string& path,
+                                     const nlohmann::json::parser_callback_t& callback);
+// The same, with nlohmann's parser callback (which may keep parts out of the result).
+Result<nlohmann::json> parseJson(std::string_view text, const std::string& file,
+                                 const nlohmann::json::parser_callback_t& callback);
 
 // JSON text of `json`; `indent` < 0 for one line. Bytes that are not UTF-8 (a joint name in
 // Latin-1, say) are written as U+FFFD rather than making the dump fail.

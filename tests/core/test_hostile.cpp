@@ -5,8 +5,14 @@
 #include "bvh/bvhreader.h"
 #include "bvh/skeleton.h"
 #include "kinematics/forwardkinematics.h"
+#include "notation/lndfile.h"
 
 #include <chrono>
+#include <filesystem>
+#include <functional>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace kg::core;
 
@@ -86,4 +92,63 @@ TEST_CASE("10,000 channels on one joint are refused at the first axis given twic
                                     "c.bvh");
     REQUIRE_FALSE(clip.ok());
     CHECK(clip.error().format() == "c.bvh:5:36: the channel Xrotation appears twice in joint 'r'");
+}
+
+namespace {
+
+// Runs `work` in a child process; returns its exit code and its own peak resident memory (bytes).
+std::pair<int, double> inChild(const std::function<int()>& work) {
+    const pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0)
+        _exit(work());
+    int status = 0;
+    rusage usage{};
+    wait4(child, &status, 0, &usage);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+            static_cast<double>(usage.ru_maxrss) * 1024.0};
+}
+
+} // namespace
+
+TEST_CASE("a score of a million symbols loads correctly within twice its own size", "[hostile]") {
+    // One column of a million symbols of 120 ticks over 15 million frames (60 frames a beat).
+    const std::size_t count = 1000000;
+    const auto frames = static_cast<std::int64_t>(count) * 120 / 8 + 1;
+    const std::string path = kg::test::tempPath("million.lnd");
+    const auto [written, writePeak] = inChild([&] {
+        Score score = loadScoreFile(kg::test::dataPath("golden/kinetograph_sample.lnd")).value();
+        score.source.frames = frames;
+        score.facing.assign(static_cast<std::size_t>(frames), 0);
+        ScoreColumn column{score.columns.front().key, {}};
+        column.symbols.reserve(count);
+        for (std::size_t i = 0; i < count; ++i)
+            column.symbols.push_back({i + 1,
+                                      static_cast<std::int64_t>(i) * 120,
+                                      120,
+                                      {Direction::Forward, Level::High},
+                                      std::nullopt});
+        score.columns.clear();
+        score.columns.push_back(std::move(column));
+        score.nextId = count + 1;
+        return saveScoreFile(score, path) ? 0 : 1;
+    });
+    REQUIRE(written == 0);
+    // What the loaded Score itself takes: its symbols and its facing per frame.
+    const double content =
+        static_cast<double>(count * sizeof(Symbol)) + static_cast<double>(frames);
+    const auto [loaded, loadPeak] = inChild([&] {
+        Result<Score> score = loadScoreFile(path);
+        const bool right = score && score->symbolCount() == count &&
+                           score->columns.front().symbols.back().start ==
+                               static_cast<std::int64_t>(count - 1) * 120;
+        return right ? 0 : 1;
+    });
+    const auto fileBytes = static_cast<double>(std::filesystem::file_size(path));
+    std::filesystem::remove(path);
+    INFO("file " << fileBytes / 1e6 << " MB, the Score " << content / 1e6 << " MB, peak loading "
+                 << loadPeak / 1e6 << " MB, peak writing " << writePeak / 1e6 << " MB");
+    CHECK(loaded == 0);
+    CHECK(loadPeak < 2.0 * content);
+    CHECK(writePeak < 2.0 * content + fileBytes); // the text is made before it is written
 }
