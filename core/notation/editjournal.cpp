@@ -19,29 +19,6 @@ Error journalError(const std::string& path, int line, const std::string& why) {
     return Error{ErrorCode::Structure, why, path, line, 0};
 }
 
-nlohmann::json symbolToJson(const Symbol& s) {
-    nlohmann::json json{
-        {"id", s.id}, {"start", s.start}, {"duration", s.duration}, {"value", valueText(s.value)}};
-    if (s.source)
-        json["source"] = {s.source->first, s.source->end};
-    return json;
-}
-
-Symbol symbolFromJson(const nlohmann::json& json) {
-    Symbol s;
-    s.id = json.at("id").get<std::uint64_t>();
-    s.start = json.at("start").get<std::int64_t>();
-    s.duration = json.at("duration").get<std::int64_t>();
-    const auto value = parseValue(json.at("value").get<std::string>());
-    if (!value)
-        throw std::invalid_argument("unknown value");
-    s.value = *value;
-    if (json.contains("source"))
-        s.source = FrameRange{json["source"].at(0).get<std::int64_t>(),
-                              json["source"].at(1).get<std::int64_t>()};
-    return s;
-}
-
 struct EditWriter {
     nlohmann::json operator()(const SetValueEdit& e) const {
         return {{"op", "set"},
@@ -96,8 +73,12 @@ Result<Edit> editFromJson(const nlohmann::json& json) {
             return Edit{ResizeEdit{*column, json.at("id").get<std::uint64_t>(),
                                    json.at("start").get<std::int64_t>(),
                                    json.at("duration").get<std::int64_t>()}};
-        if (op == "insert")
-            return Edit{InsertEdit{*column, symbolFromJson(json.at("symbol"))}};
+        if (op == "insert") {
+            Result<Symbol> symbol = symbolFromJson(json.at("symbol"), "/symbol", {});
+            if (!symbol)
+                return bad;
+            return Edit{InsertEdit{*column, *symbol}};
+        }
         if (op == "delete")
             return Edit{DeleteEdit{*column, json.at("id").get<std::uint64_t>()}};
     } catch (const std::exception&) {

@@ -32,7 +32,9 @@ nlohmann::json facingJson(const std::vector<std::uint8_t>& facing) {
     return runs;
 }
 
-nlohmann::json symbolJson(const Symbol& s) {
+} // namespace
+
+nlohmann::json symbolToJson(const Symbol& s) {
     nlohmann::json json = {
         {"id", s.id}, {"start", s.start}, {"duration", s.duration}, {"value", valueText(s.value)}};
     json["source_frames"] =
@@ -40,10 +42,10 @@ nlohmann::json symbolJson(const Symbol& s) {
     return json;
 }
 
-// A symbol's members, their types and values; where it lies is checked against the score later
-// (checkPlace), since a file may give the symbols before the motion.
-Result<Symbol> symbolFields(const nlohmann::json& json, const std::string& at,
-                            const std::string& file) {
+// Where a symbol lies is checked against the score later (ScoreReader::place), since a file may
+// give the symbols before the motion.
+Result<Symbol> symbolFromJson(const nlohmann::json& json, const std::string& at,
+                              const std::string& file) {
     if (!json.is_object())
         return jsonError(file, at, "must be an object");
     Symbol s;
@@ -78,6 +80,8 @@ Result<Symbol> symbolFields(const nlohmann::json& json, const std::string& at,
     return s;
 }
 
+namespace {
+
 // Takes the symbols out of the parse as they are read, so that a score of a million symbols
 // never exists as a million JSON objects (some 500 bytes each) but only as Symbols (56).
 // Element depths in nlohmann's callback: the root's members 1, a column 2, a column's members 3,
@@ -111,7 +115,7 @@ struct SymbolCollector {
         if (event != Event::object_end)
             return true;
         if (!error) {
-            Result<Symbol> symbol = symbolFields(parsed, at, file);
+            Result<Symbol> symbol = symbolFromJson(parsed, at, file);
             if (symbol)
                 list.push_back(*symbol);
             else
@@ -317,7 +321,7 @@ private:
         out.symbols.reserve(list->size());
         for (std::size_t i = 0; i < list->size(); ++i) {
             Result<Symbol> symbol =
-                symbolFields((*list)[i], path + "/symbols/" + std::to_string(i), m_file);
+                symbolFromJson((*list)[i], path + "/symbols/" + std::to_string(i), m_file);
             if (!symbol)
                 return symbol.error();
             out.symbols.push_back(*symbol);
@@ -388,7 +392,7 @@ nlohmann::json scoreToJson(const Score& score) {
     for (const ScoreColumn& column : score.columns) {
         nlohmann::json symbols = nlohmann::json::array();
         for (const Symbol& s : column.symbols)
-            symbols.push_back(symbolJson(s));
+            symbols.push_back(symbolToJson(s));
         columns.push_back({{"column", columnKeyText(column.key)}, {"symbols", symbols}});
     }
     return {{"format", kFormat},
@@ -437,7 +441,7 @@ std::string scoreText(const Score& score) {
         out += (c ? ",\n" : "\n");
         out += "\t\t{\"column\": " + dumpJson(columnKeyText(column.key)) + ", \"symbols\": [";
         for (std::size_t i = 0; i < column.symbols.size(); ++i)
-            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + dumpJson(symbolJson(column.symbols[i]));
+            out += (i ? ",\n\t\t\t" : "\n\t\t\t") + dumpJson(symbolToJson(column.symbols[i]));
         out += column.symbols.empty() ? "]}" : "\n\t\t]}";
     }
     out += score.columns.empty() ? "]\n}\n" : "\n\t]\n}\n";

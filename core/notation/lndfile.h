@@ -12,6 +12,11 @@ namespace kg::core {
 inline constexpr int kLndVersion = 1;
 
 nlohmann::json scoreToJson(const Score& score);
+// One symbol as the score file writes it, and back (its members checked; where it lies is the
+// score's to check). The edit journal writes symbols the same way.
+nlohmann::json symbolToJson(const Symbol& symbol);
+Result<Symbol> symbolFromJson(const nlohmann::json& json, const std::string& path,
+                              const std::string& file);
 // Reads and checks a score; the error names the file and the JSON path (or line and column for
 // a syntax error).
 Result<Score> scoreFromJson(const nlohmann::json& json, const std::string& file);

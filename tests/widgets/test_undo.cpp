@@ -11,6 +11,7 @@
 
 #include <QFile>
 
+#include <cstdlib>
 #include <random>
 
 using namespace kg::core;
@@ -28,15 +29,18 @@ TEST_CASE("10,000 random edits: undo all restores the original, redo all the fin
     const Score original = document.score();
     const std::vector<double> originalFrames = document.frames();
 
+    // 10,000; the sanitized CI run takes 1,000 (KG_UNDO_EDITS), at ten times the cost each.
+    const int edits =
+        std::getenv("KG_UNDO_EDITS") ? std::atoi(std::getenv("KG_UNDO_EDITS")) : 10000;
     std::mt19937 random(20261213);
     int applied = 0, refused = 0;
-    while (applied < 10000) {
+    while (applied < edits) {
         if (document.edit({kg::test::randomEdit(document.score(), random)}, QStringLiteral("edit")))
             ++applied;
         else
             ++refused;
     }
-    CHECK(document.undoStack().count() == 10000);
+    CHECK(document.undoStack().count() == edits);
     CHECK(refused > 0); // the generator does try edits that must be refused
     const Score final = document.score();
     const std::vector<double> finalFrames = document.frames();
