@@ -38,6 +38,7 @@ public:
     void setGhostPose(const std::vector<glm::dvec3>& positions);
     // Nodes drawn larger and in the highlight colour (the joints of a mapping row).
     void setHighlighted(std::vector<int> nodes);
+    const std::vector<int>& highlighted() const { return m_highlighted; }
     // Points the camera at the current pose and puts the ground grid at `groundHeight` (view Y).
     void frameFigure(float groundHeight);
     PreviewCamera& camera() { return m_camera; }

@@ -10,19 +10,24 @@
 #include "notation/lndfile.h"
 #include "widgets/mappingdialog.h"
 #include "widgets/settingsdialog.h"
+#include "widgets/skeletonpreview.h"
 #include "widgets/staffscene.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTableWidget>
 #include <QTest>
 #include <QTimer>
+#include <QUrl>
 
 using kg::app::MainWindow;
 using namespace kg::core;
@@ -190,4 +195,56 @@ TEST_CASE("Export BVH from the menu writes the edited motion, and a saved score 
     CHECK(reopened.scoreDocument().frames() == window.scoreDocument().frames());
     CHECK(reopened.scoreDocument().undoStack().count() == 0);
     CHECK(reopened.recentFiles().contains(QFileInfo(lnd).absoluteFilePath()));
+}
+
+TEST_CASE("choosing a mapping row highlights its joints in the preview", "[gui][mapping][gl]") {
+    KG_REQUIRE_OPENGL();
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openSample());
+    action(window, "mappingAction")->trigger();
+    auto* dialog = window.findChild<kg::widgets::MappingDialog*>();
+    REQUIRE(dialog);
+    REQUIRE(window.preview());
+    const int row = dialog->rowOf({Side::Left, BodyPart::UpperArm});
+    dialog->findChild<QTableWidget*>(QStringLiteral("mappingTable"))->setCurrentCell(row, 0);
+    const JointMapping& mapping = window.score().mapping;
+    const SegmentJoints& arm = mapping.columns.at({Side::Left, BodyPart::UpperArm});
+    const Clip& clip = window.document().clip();
+    CHECK(window.preview()->highlighted() ==
+          std::vector<int>{findNode(clip, arm.proximal), findNode(clip, arm.distal)});
+    dialog->reject();
+    CHECK(window.preview()->highlighted().empty());
+}
+
+TEST_CASE("a file dropped on the window opens; notating can be cancelled", "[gui][files]") {
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openSample());
+    const std::string path = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
+    if (!path.empty()) {
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(path))});
+        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(&window, &enter);
+        CHECK(enter.isAccepted());
+        QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(&window, &drop);
+        const QString dropped = QFileInfo(QString::fromStdString(path)).canonicalFilePath();
+        CHECK(QFileInfo(window.document().path()).canonicalFilePath() == dropped);
+        CHECK(window.scoreDocument().hasScore());
+        CHECK(QFileInfo(window.recentFiles().value(0)).canonicalFilePath() == dropped);
+    }
+    // A progress callback that says stop: the notation is refused and the score stays.
+    const Score before = window.score();
+    double reported = -1;
+    const Status cancelled =
+        window.scoreDocument().notate(before.mapping, before.settings, [&](double share) {
+            reported = share;
+            return false;
+        });
+    REQUIRE_FALSE(cancelled);
+    CHECK(cancelled.error().message.find("cancelled") != std::string::npos);
+    CHECK(reported >= 0);
+    CHECK(window.score() == before);
 }
