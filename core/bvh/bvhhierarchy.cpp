@@ -180,6 +180,11 @@ private:
             name = trim(name.substr(0, name.size() - 1));
         if (name.empty())
             return error(keyword, std::string(keyword.text) + " without a name");
+        // A brace inside a name could not be written back: "JOINT a{" reads as "a" and a '{'.
+        if (name.find_first_of("{}") != std::string_view::npos)
+            return error(keyword.line, column,
+                         "the name of this " + std::string(keyword.text) +
+                             " holds a brace ('{' or '}'), which a BVH name cannot");
         ClipNode node;
         node.name.assign(name);
         node.parent = parent;

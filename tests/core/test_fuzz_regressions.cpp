@@ -4,6 +4,7 @@
 #include "testsupport.h"
 
 #include "bvh/bvhreader.h"
+#include "bvh/bvhwriter.h"
 #include "notation/lndfile.h"
 #include "translate/conversiontemplate.h"
 #include "translate/mapping.h"
@@ -27,7 +28,10 @@ TEST_CASE("inputs that once failed a fuzzer are refused cleanly", "[fuzz]") {
                 CHECK_FALSE(score.error().message.empty());
         } else if (name.rfind("bvh-", 0) == 0) {
             Result<Clip> clip = readBvhText(text, name);
-            CHECK((clip.ok() || !clip.error().message.empty()));
+            if (clip) // what is accepted writes and reads back the same, as fuzz_bvh checks
+                CHECK(sameContent(readBvhText(writeBvhText(*clip), name).value(), *clip));
+            else
+                CHECK_FALSE(clip.error().message.empty());
         } else if (name.rfind("template-", 0) == 0) {
             Result<ConversionTemplate> t = ConversionTemplate::parse(text, name);
             CHECK((t.ok() || !t.error().message.empty()));
@@ -38,7 +42,13 @@ TEST_CASE("inputs that once failed a fuzzer are refused cleanly", "[fuzz]") {
         ++files;
     }
     CHECK(files >= 1);
-    // The one found so far: a number too large for a double in the JSON.
+    // A brace in a joint name, which the writer could not give back (fuzz_bvh, 10M-run).
+    CHECK(readBvhText(kg::test::slurp(kg::test::dataPath("fuzz/bvh-regression-brace-in-name.bvh")),
+                      "x.bvh")
+              .error()
+              .message ==
+          "the name of this JOINT holds a brace ('{' or '}'), which a BVH name cannot");
+    // A number too large for a double in the JSON.
     CHECK(loadScoreFile(kg::test::dataPath("fuzz/lnd-regression-number-overflow.lnd"))
               .error()
               .message ==
