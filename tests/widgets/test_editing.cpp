@@ -214,3 +214,33 @@ TEST_CASE("keys change direction and level, Delete removes, paste copies at the 
     CHECK(byId(e.score(), target.id) == nullptr);
     e.checkUndoRestores();
 }
+
+TEST_CASE("a rubber band selects the symbols it touches; Shift+click adds and removes",
+          "[gui][editing]") {
+    Editor e;
+    const Symbol first = symbolStartingAt(e.original, 840);
+    const Symbol second = symbolStartingAt(e.original, first.end());
+    kg::widgets::StaffScene* staff = e.window.staff();
+    const QRectF a = staff->symbolRect({kLeftArm, first.id});
+    const QRectF b = staff->symbolRect({kLeftArm, second.id});
+    // From empty staff left of the columns, across the left arm's column over both symbols.
+    const QPoint from = e.at(QPointF(a.left() - 60, (a.center().y() + b.center().y()) / 2));
+    const QPoint to = from + QPoint(static_cast<int>(a.width() + 64),
+                                    static_cast<int>(std::abs(b.center().y() - a.center().y())));
+    QTest::mousePress(e.viewport, Qt::LeftButton, {}, from);
+    QTest::mouseMove(e.viewport, from + QPoint(10, 5));
+    QTest::mouseMove(e.viewport, to);
+    QTest::mouseRelease(e.viewport, Qt::LeftButton, {}, to);
+    const std::vector<SymbolRef> band = staff->selection();
+    CHECK(std::count(band.begin(), band.end(), SymbolRef{kLeftArm, first.id}) == 1);
+    // Shift+click on the first removes it, again adds it.
+    QTest::mouseClick(e.viewport, Qt::LeftButton, Qt::ShiftModifier, e.at(a.center()));
+    std::vector<SymbolRef> now = staff->selection();
+    CHECK(std::count(now.begin(), now.end(), SymbolRef{kLeftArm, first.id}) == 0);
+    QTest::mouseClick(e.viewport, Qt::LeftButton, Qt::ShiftModifier, e.at(a.center()));
+    now = staff->selection();
+    CHECK(std::count(now.begin(), now.end(), SymbolRef{kLeftArm, first.id}) == 1);
+    // Hovering tells column, value, start and duration.
+    CHECK(staff->toolTipAt(a.center()).startsWith(QStringLiteral("L.upper_arm: ")));
+    CHECK(staff->toolTipAt(a.center()).contains(QStringLiteral("from beat 1.75 for 2 beats")));
+}
