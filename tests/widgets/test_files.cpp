@@ -21,6 +21,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
 #include <QSpinBox>
@@ -247,4 +248,51 @@ TEST_CASE("a file dropped on the window opens; notating can be cancelled", "[gui
     CHECK(cancelled.error().message.find("cancelled") != std::string::npos);
     CHECK(reported >= 0);
     CHECK(window.score() == before);
+}
+
+TEST_CASE("opening never changes a file; exporting over the source BVH asks first",
+          "[gui][files]") {
+    // A copy of the sample and a score of it, as a user's files.
+    const std::string folder = kg::test::tempPath("untouched");
+    std::filesystem::create_directories(folder);
+    const std::string bvh = folder + "/motion.bvh";
+    std::filesystem::copy_file(
+        std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh", bvh);
+    const std::string lnd = folder + "/motion.lnd";
+    {
+        MainWindow window;
+        REQUIRE(window.openBvh(QString::fromStdString(bvh)));
+        REQUIRE(window.saveScore(QString::fromStdString(lnd)));
+    }
+    const std::string bvhBytes = kg::test::slurp(bvh), lndBytes = kg::test::slurp(lnd);
+    const auto bvhTime = std::filesystem::last_write_time(bvh);
+    const auto lndTime = std::filesystem::last_write_time(lnd);
+
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openScore(QString::fromStdString(lnd)));
+    REQUIRE(
+        window.scoreDocument().edit({SetValueEdit{window.score().columns.front().key,
+                                                  window.score().columns.front().symbols.front().id,
+                                                  {Direction::Left, Level::Low}}},
+                                    QStringLiteral("set")));
+    // Export BVH onto the source: the question comes, "No" keeps the file.
+    QTimer::singleShot(200, [] {
+        for (QWidget* top : QApplication::topLevelWidgets())
+            if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible())
+                box->button(QMessageBox::No)->click();
+    });
+    CHECK_FALSE(window.exportBvh(QString::fromStdString(bvh)));
+    CHECK(kg::test::slurp(bvh) == bvhBytes);
+    CHECK(kg::test::slurp(lnd) == lndBytes);
+    CHECK(std::filesystem::last_write_time(bvh) == bvhTime);
+    CHECK(std::filesystem::last_write_time(lnd) == lndTime);
+    // "Yes" writes it.
+    QTimer::singleShot(200, [] {
+        for (QWidget* top : QApplication::topLevelWidgets())
+            if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible())
+                box->button(QMessageBox::Yes)->click();
+    });
+    CHECK(window.exportBvh(QString::fromStdString(bvh)));
+    CHECK(kg::test::slurp(bvh) != bvhBytes);
 }
