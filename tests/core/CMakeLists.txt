@@ -20,7 +20,8 @@ add_executable(kgcore_tests
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)
 target_compile_definitions(kgcore_tests PRIVATE KG_SAMPLEGEN_PATH="$<TARGET_FILE:kg-make-sample>")
-catch_discover_tests(kgcore_tests PROPERTIES LABELS core)
+# --warn NoTests: a test name ctest mangles (a ";" splits it) must fail, not pass empty.
+catch_discover_tests(kgcore_tests EXTRA_ARGS --warn NoTests PROPERTIES LABELS core)
 if(KG_WITH_QT)
   target_compile_definitions(kgcore_tests PRIVATE KG_CLI_HAS_RENDER)
 endif()

@@ -337,7 +337,7 @@ TEST_CASE("the exported BVH reads back to the synthesized positions", "[synthesi
     std::filesystem::remove(file);
 }
 
-TEST_CASE("the default template file equals the built-in one; wrong lines are named",
+TEST_CASE("the default template file equals the built-in one, and wrong lines are named",
           "[synthesis]") {
     Result<ConversionTemplate> file =
         ConversionTemplate::load(std::string(KG_SOURCE_DIR) + "/templates/default.template");

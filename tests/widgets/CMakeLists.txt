@@ -4,7 +4,7 @@ add_executable(kgwidgets_tests main.cpp test_mainwindow.cpp test_previewcamera.c
   test_editing.cpp test_files.cpp test_undo.cpp test_recovery.cpp)
 target_link_libraries(kgwidgets_tests PRIVATE kgapp kg_test_support Qt6::Test Catch2::Catch2 kg_warnings)
 set_target_properties(kgwidgets_tests PROPERTIES AUTOMOC ON)
-catch_discover_tests(kgwidgets_tests TEST_SPEC "~[offscreen]" PROPERTIES LABELS widgets SKIP_RETURN_CODE 77)
+catch_discover_tests(kgwidgets_tests TEST_SPEC "~[offscreen]" EXTRA_ARGS --warn NoTests PROPERTIES LABELS widgets SKIP_RETURN_CODE 77)
 # The same binary on the offscreen platform, where there is no OpenGL: the placeholder case.
 add_test(NAME "main window without OpenGL shows a placeholder" COMMAND kgwidgets_tests "[offscreen]")
 set_tests_properties("main window without OpenGL shows a placeholder" PROPERTIES

@@ -215,7 +215,7 @@ TEST_CASE("keys change direction and level, Delete removes, paste copies at the 
     e.checkUndoRestores();
 }
 
-TEST_CASE("a rubber band selects the symbols it touches; Shift+click adds and removes",
+TEST_CASE("a rubber band selects the symbols it touches, and Shift+click adds and removes",
           "[gui][editing]") {
     Editor e;
     const Symbol first = symbolStartingAt(e.original, 840);

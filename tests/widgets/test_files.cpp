@@ -218,7 +218,7 @@ TEST_CASE("choosing a mapping row highlights its joints in the preview", "[gui][
     CHECK(window.preview()->highlighted().empty());
 }
 
-TEST_CASE("a file dropped on the window opens; notating can be cancelled", "[gui][files]") {
+TEST_CASE("a file dropped on the window opens, and notating can be cancelled", "[gui][files]") {
     MainWindow window;
     window.show();
     REQUIRE(window.openSample());
@@ -250,7 +250,7 @@ TEST_CASE("a file dropped on the window opens; notating can be cancelled", "[gui
     CHECK(window.score() == before);
 }
 
-TEST_CASE("opening never changes a file; exporting over the source BVH asks first",
+TEST_CASE("opening never changes a file, and exporting over the source BVH asks first",
           "[gui][files]") {
     // A copy of the sample and a score of it, as a user's files.
     const std::string folder = kg::test::tempPath("untouched");
