@@ -96,6 +96,20 @@ TEST_CASE("10,000 channels on one joint are refused at the first axis given twic
 
 namespace {
 
+// Under AddressSanitizer memory holds shadow and quarantine: the memory bound is checked only
+// in the builds without it (gcc and the no-Qt build in CI); correctness is checked in all.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // Runs `work` in a child process; returns its exit code and its own peak resident memory (bytes).
 std::pair<int, double> inChild(const std::function<int()>& work) {
     const pid_t child = fork();
@@ -149,6 +163,8 @@ TEST_CASE("a score of a million symbols loads correctly within twice its own siz
     INFO("file " << fileBytes / 1e6 << " MB, the Score " << content / 1e6 << " MB, peak loading "
                  << loadPeak / 1e6 << " MB, peak writing " << writePeak / 1e6 << " MB");
     CHECK(loaded == 0);
-    CHECK(loadPeak < 2.0 * content);
-    CHECK(writePeak < 2.0 * content + fileBytes); // the text is made before it is written
+    if (!kSanitized) {
+        CHECK(loadPeak < 2.0 * content);
+        CHECK(writePeak < 2.0 * content + fileBytes); // the text is made before it is written
+    }
 }
