@@ -25,18 +25,24 @@ double differingShare(const QImage& a, const QImage& b) {
     return static_cast<double>(differing) / (a.width() * a.height());
 }
 
+// Compares `image` with the reviewed image tests/data/golden/NAME (KG_WRITE_GOLDEN=1 rewrites
+// it for review); at most `share` of the pixels may differ.
+void checkGolden(const QImage& image, const char* name, double share) {
+    const QString golden =
+        QString::fromStdString(kg::test::dataPath(std::string("golden/") + name));
+    if (std::getenv("KG_WRITE_GOLDEN"))
+        image.save(golden);
+    QImage reviewed(golden);
+    REQUIRE_FALSE(reviewed.isNull());
+    reviewed = reviewed.convertToFormat(image.format());
+    REQUIRE(reviewed.size() == image.size());
+    CHECK(differingShare(image, reviewed) < share);
+}
+
 } // namespace
 
 TEST_CASE("the 27 symbols in both mirrorings match the reviewed golden image", "[staff][golden]") {
-    const QImage sheet = kg::widgets::renderSymbolSheet();
-    const QString golden = QString::fromStdString(kg::test::dataPath("golden/symbols.png"));
-    if (std::getenv("KG_WRITE_GOLDEN"))
-        sheet.save(golden);
-    QImage reviewed(golden);
-    REQUIRE_FALSE(reviewed.isNull());
-    reviewed = reviewed.convertToFormat(sheet.format());
-    REQUIRE(reviewed.size() == sheet.size());
-    CHECK(differingShare(sheet, reviewed) < 0.002);
+    checkGolden(kg::widgets::renderSymbolSheet(), "symbols.png", 0.002);
 }
 
 TEST_CASE("symbol outlines follow the shapes of section 9", "[staff]") {
@@ -67,13 +73,5 @@ TEST_CASE("the sample's staff matches the reviewed reference image", "[staff][go
         kg::core::loadScoreFile(kg::test::dataPath("golden/kinetograph_sample.lnd")).value();
     const QString rendered = QString::fromStdString(kg::test::tempPath("staff.png"));
     REQUIRE(kg::widgets::exportStaff(score, rendered));
-    const QImage staff = QImage(rendered).convertToFormat(QImage::Format_RGB32);
-    const QString golden = QString::fromStdString(kg::test::dataPath("golden/staff-sample.png"));
-    if (std::getenv("KG_WRITE_GOLDEN"))
-        staff.save(golden);
-    QImage reviewed(golden);
-    REQUIRE_FALSE(reviewed.isNull());
-    reviewed = reviewed.convertToFormat(staff.format());
-    REQUIRE(reviewed.size() == staff.size());
-    CHECK(differingShare(staff, reviewed) < 0.005);
+    checkGolden(QImage(rendered).convertToFormat(QImage::Format_RGB32), "staff-sample.png", 0.005);
 }
