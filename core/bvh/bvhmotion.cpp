@@ -183,10 +183,10 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
     adviseHugePages(clip.frames.data(), clip.frames.capacity() * sizeof(double));
     std::string_view line;
     std::size_t frame = 0;
-    if (channels == 0) // a skeleton without channels has empty frame lines: nothing to read
-        frame = clip.frameCount;
     while (frame < clip.frameCount && lines.next(line)) {
-        if (trim(line).empty())
+        // Blank lines between frames are skipped, except without channels: there every frame
+        // is a blank line, and counting them keeps a hostile frame count from being believed.
+        if (trim(line).empty() && channels > 0)
             continue;
         std::size_t at = clip.frames.size();
         clip.frames.resize(at + channels);

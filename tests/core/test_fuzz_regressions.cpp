@@ -48,11 +48,32 @@ TEST_CASE("inputs that once failed a fuzzer are refused cleanly", "[fuzz]") {
               .error()
               .message ==
           "the name of this JOINT holds a brace ('{' or '}'), which a BVH name cannot");
+    // A skeleton without channels and a frame count of 8e18 (fuzz_bvh, 10M-run: writing it back
+    // hung). Its frames are blank lines, counted like any others.
+    Result<Clip> zero = readBvhText(kg::test::slurp(kg::test::dataPath(
+                                        "fuzz/bvh-regression-zero-channels-huge-frame-count.bvh")),
+                                    "x.bvh");
+    REQUIRE_FALSE(zero.ok());
+    CHECK(zero.error().line == 10);
+    CHECK(zero.error().message == "frame 0 has 9 values, expected 0");
     // A number too large for a double in the JSON.
     CHECK(loadScoreFile(kg::test::dataPath("fuzz/lnd-regression-number-overflow.lnd"))
               .error()
               .message ==
           "JSON: [json.exception.out_of_range.406] number overflow parsing '8333e880'");
+}
+
+TEST_CASE("a skeleton without channels has one blank line per frame", "[fuzz][bvh]") {
+    const std::string head =
+        "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n"
+        "MOTION\nFrames: 3\nFrame Time: 0.1\n";
+    Clip clip = readBvhText(head + "\n\n\n", "zero.bvh").value();
+    CHECK(clip.frameCount == 3);
+    CHECK(sameContent(readBvhText(writeBvhText(clip), "zero.bvh").value(), clip));
+    Result<Clip> short_ = readBvhText(head + "\n\n", "zero.bvh");
+    REQUIRE_FALSE(short_.ok());
+    CHECK(short_.error().message == "expected 3 frames, found 2");
+    CHECK(short_.error().line == 15);
 }
 
 TEST_CASE("a score of joints named in Latin-1 saves and loads", "[fuzz][lnd]") {
