@@ -30,6 +30,7 @@ add_library(kgcore STATIC
   translate/sectors.cpp
   translate/notator.cpp
   translate/conversiontemplate.cpp
+  translate/synthesisblend.cpp
   translate/synthesisplan.cpp
   translate/synthesizer.cpp
 )

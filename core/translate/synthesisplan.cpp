@@ -3,6 +3,7 @@
 #include "kinematics/posesolve.h"
 #include "translate/conversiontemplate.h"
 #include "translate/sectors.h"
+#include "translate/synthesisblend.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,27 +15,6 @@ namespace {
 // The source's own movement may wander this far from the template direction inside a changed
 // symbol: well inside a 45-degree sector even with the 5-degree hysteresis.
 constexpr double kLifeDegrees = 10.0;
-
-// Quintic smoothstep: zero velocity and acceleration at both ends, so a blend starts and ends
-// without a jump in velocity.
-double smootherStep(double t) {
-    t = std::clamp(t, 0.0, 1.0);
-    return t * t * t * (t * (t * 6 - 15) + 10);
-}
-
-glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double t) {
-    const double cosine = std::clamp(glm::dot(a, b), -1.0, 1.0);
-    const double angle = std::acos(cosine);
-    if (angle < 1e-12)
-        return a;
-    glm::dvec3 axis = glm::cross(a, b);
-    if (glm::length(axis) < 1e-12) // opposite directions: turn through any perpendicular
-        axis = glm::cross(a, std::fabs(a.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
-    axis = glm::normalize(axis);
-    const double turn = angle * t;
-    return a * std::cos(turn) + glm::cross(axis, a) * std::sin(turn) +
-           axis * glm::dot(axis, a) * (1 - std::cos(turn));
-}
 
 bool sameSymbol(const Symbol& a, const Symbol& b) {
     return a.start == b.start && a.duration == b.duration && a.value == b.value;
@@ -62,6 +42,22 @@ bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSet
     return off < 22.5 - margin;
 }
 
+// `d` moved toward the template direction of `value` just far enough to sit well inside its
+// sector (a held direction on a boundary would let hysteresis keep whatever label came before).
+glm::dvec3 intoSector(const glm::dvec3& d, const ColumnKey& key, const SymbolValue& value,
+                      const ConversionTemplate& conversion, const NotationSettings& settings) {
+    const std::optional<glm::dvec3> centre = conversion.direction(key, value);
+    if (!centre)
+        return d;
+    const double margin = settings.hysteresisDegrees + 2.0;
+    for (int step = 0; step <= 10; ++step) {
+        const glm::dvec3 moved = slerp(d, *centre, step / 10.0);
+        if (wellInside(moved, value, settings, margin))
+            return moved;
+    }
+    return *centre;
+}
+
 // The held direction of a gap: the last frame of the piece before it whose plain label is that
 // piece's value (so the gap reads as that symbol held longer), else its template direction;
 // moved toward the template direction as far as needed to sit well inside the sector (a held
@@ -80,15 +76,7 @@ glm::dvec3 lastReached(const PlanPiece& before, const ColumnPlan& plan, const Co
             break;
         }
     }
-    if (!centre)
-        return reached;
-    const double margin = settings.hysteresisDegrees + 2.0;
-    for (int step = 0; step <= 10; ++step) {
-        const glm::dvec3 d = slerp(reached, *centre, step / 10.0);
-        if (wellInside(d, value, settings, margin))
-            return d;
-    }
-    return *centre;
+    return intoSector(reached, source.key, value, conversion, settings);
 }
 } // namespace
 
@@ -101,72 +89,61 @@ std::int64_t firstFrameAt(std::int64_t tick, int framesPerBeat) {
     return f;
 }
 
+glm::dvec3 ColumnPlan::pieceDirection(const PlanPiece& piece, std::int64_t frame,
+                                      const ColumnSource& source) const {
+    const glm::dvec3& src = source.performerDirection[static_cast<size_t>(std::clamp<std::int64_t>(
+        frame, 0, static_cast<std::int64_t>(source.performerDirection.size()) - 1))];
+    if (piece.kind == PlanPiece::Kind::Source)
+        return src;
+    if (piece.kind == PlanPiece::Kind::Hold)
+        return piece.direction;
+    // Target: the source's movement turned into the new sector, kept near its centre.
+    const glm::dvec3 turned = piece.turn * src;
+    const double angle = std::acos(std::clamp(glm::dot(turned, piece.direction), -1.0, 1.0)) *
+                         180.0 / 3.14159265358979323846;
+    return angle <= kLifeDegrees ? turned : slerp(piece.direction, turned, kLifeDegrees / angle);
+}
+
+glm::dvec3 ColumnPlan::blendDirection(std::size_t after, std::int64_t frame,
+                                      const ColumnSource& source) const {
+    const PlanPiece& p = pieces[after - 1];
+    const PlanPiece& q = pieces[after];
+    const double t = smootherStep(warpedTime((static_cast<double>(frame - q.blendFirst) + 0.5) /
+                                                 static_cast<double>(q.blendEnd - q.blendFirst),
+                                             q.blendMiddle));
+    const glm::dvec3 from = pieceDirection(p, frame, source);
+    const glm::dvec3 to = pieceDirection(q, frame, source);
+    if (!q.viaCentre)
+        return slerp(from, to, t);
+    return t < 0.5 ? slerp(from, q.centre, smootherStep(2 * t))
+                   : slerp(q.centre, to, smootherStep(2 * t - 1));
+}
+
 std::optional<glm::dvec3> ColumnPlan::wanted(std::int64_t frame, const ColumnSource& source) const {
     auto it = std::upper_bound(pieces.begin(), pieces.end(), frame,
                                [](std::int64_t f, const PlanPiece& p) { return f < p.first; });
     if (it == pieces.begin())
         return std::nullopt;
     const std::size_t i = static_cast<std::size_t>(it - pieces.begin()) - 1;
-    auto own = [&](const PlanPiece& piece, std::int64_t f) -> glm::dvec3 {
-        const glm::dvec3& src =
-            source.performerDirection[static_cast<size_t>(std::clamp<std::int64_t>(
-                f, 0, static_cast<std::int64_t>(source.performerDirection.size()) - 1))];
-        if (piece.kind == PlanPiece::Kind::Source)
-            return src;
-        if (piece.kind == PlanPiece::Kind::Hold)
-            return piece.direction;
-        // Target: the source's movement turned into the new sector, kept near its centre.
-        const glm::dvec3 turned = piece.turn * src;
-        const double angle = std::acos(std::clamp(glm::dot(turned, piece.direction), -1.0, 1.0)) *
-                             180.0 / 3.14159265358979323846;
-        return angle <= kLifeDegrees ? turned
-                                     : slerp(piece.direction, turned, kLifeDegrees / angle);
-    };
-    // A blend across a boundary between two pieces that are not both Source.
-    auto blend = [&](std::size_t before, std::size_t after) -> std::optional<glm::dvec3> {
-        const PlanPiece& p = pieces[before];
-        const PlanPiece& q = pieces[after];
-        if (p.kind == PlanPiece::Kind::Source && q.kind == PlanPiece::Kind::Source)
-            return std::nullopt;
-        const std::int64_t half =
-            std::min({blendFrames, (p.end - p.first) / 2, (q.end - q.first) / 2});
-        const std::int64_t boundary = q.first;
-        if (half <= 0 || frame < boundary - half || frame >= boundary + half)
-            return std::nullopt;
-        const double t = smootherStep((static_cast<double>(frame - (boundary - half)) + 0.5) /
-                                      static_cast<double>(2 * half));
-        if (q.kind != PlanPiece::Kind::Source || !conversion)
-            return slerp(own(p, frame), own(q, frame), t);
-        // Into the source: by way of the centre of the source's label where the blend ends, then
-        // out to the source itself, so the label has changed to the source's when the copy starts
-        // (a source direction near a boundary would otherwise keep the label the blend brought).
-        const std::int64_t landing = std::min<std::int64_t>(
-            boundary + half, static_cast<std::int64_t>(source.label.size()) - 1);
-        const std::optional<glm::dvec3> centre =
-            conversion->direction(source.key, source.label[static_cast<size_t>(landing)]);
-        if (!centre)
-            return slerp(own(p, frame), own(q, frame), t);
-        return t < 0.5 ? slerp(own(p, frame), *centre, smootherStep(2 * t))
-                       : slerp(*centre, own(q, frame), smootherStep(2 * t - 1));
-    };
-    if (i > 0)
-        if (auto d = blend(i - 1, i))
-            return d;
-    if (i + 1 < pieces.size())
-        if (auto d = blend(i, i + 1))
-            return d;
+    if (i > 0 && frame < pieces[i].blendEnd)
+        return blendDirection(i, frame, source);
+    if (i + 1 < pieces.size() && frame >= pieces[i + 1].blendFirst &&
+        pieces[i + 1].blendFirst < pieces[i + 1].blendEnd)
+        return blendDirection(i + 1, frame, source);
     if (pieces[i].kind == PlanPiece::Kind::Source)
         return std::nullopt;
-    return own(pieces[i], frame);
+    return pieceDirection(pieces[i], frame, source);
 }
 
 std::vector<std::pair<std::int64_t, std::int64_t>> ColumnPlan::touchedRanges() const {
     std::vector<std::pair<std::int64_t, std::int64_t>> out;
-    for (const PlanPiece& p : pieces) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const PlanPiece& p = pieces[i];
         if (p.kind == PlanPiece::Kind::Source)
             continue;
-        const std::int64_t first = std::max<std::int64_t>(0, p.first - blendFrames);
-        const std::int64_t end = p.end + blendFrames;
+        const std::int64_t first = std::min(p.first, p.blendFirst);
+        const std::int64_t end =
+            i + 1 < pieces.size() ? std::max(p.end, pieces[i + 1].blendEnd) : p.end;
         if (!out.empty() && first <= out.back().second)
             out.back().second = std::max(out.back().second, end);
         else
@@ -182,28 +159,43 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
     plan.conversion = &conversion;
     const NotationSettings& settings = sourceNotation.settings;
     const auto frames = static_cast<std::int64_t>(source.performerDirection.size());
-    // Half a grid step, less a frame, so that whatever happens in a blend snaps to its boundary.
-    const double gridFrames = static_cast<double>(settings.framesPerBeat) / settings.subdivision;
-    plan.blendFrames =
-        std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((gridFrames - 1.0) / 2.0)));
     const std::vector<Symbol>& symbols = edited ? edited->symbols : sourceSymbols;
     const SectorClassifier classify(settings);
+    BlendContext context{&source, &settings, &classify, &symbols, {}};
+    plan.reach = blendReach(settings);
     std::int64_t cursor = 0;
+    // A blend is chosen once both its pieces are whole: a Source piece grows while the symbols
+    // after it are unchanged too, so the blend into it waits until something else follows.
+    bool blendPending = false;
+    auto settlePending = [&] {
+        if (blendPending)
+            chooseBlend(plan, plan.pieces.size() - 1, context);
+        blendPending = false;
+    };
     auto add = [&](PlanPiece piece) {
         if (piece.end <= piece.first)
             return;
         if (!plan.pieces.empty() && piece.kind == PlanPiece::Kind::Source &&
             plan.pieces.back().kind == PlanPiece::Kind::Source) {
             plan.pieces.back().end = piece.end;
+            plan.pieces.back().value = piece.value;
             return;
         }
+        settlePending();
         plan.pieces.push_back(piece);
+        if (plan.pieces.size() == 1)
+            context.startValue = piece.value;
+        else if (piece.kind == PlanPiece::Kind::Source)
+            blendPending = true;
+        else
+            chooseBlend(plan, plan.pieces.size() - 1, context);
     };
     auto addGap = [&](std::int64_t end) {
         if (end <= cursor)
             return;
         PlanPiece hold{PlanPiece::Kind::Hold,       cursor, end, {}, glm::dmat3(1.0),
                        source.performerDirection[0]};
+        settlePending(); // the held direction is the one the piece before reaches
         if (!plan.pieces.empty()) {
             const PlanPiece& before = plan.pieces.back();
             // The value the piece before showed: its symbol's value (the last symbol of a Source
@@ -215,6 +207,12 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
             hold.value = last ? last->value : before.value;
             hold.direction =
                 lastReached(before, plan, source, hold.value, conversion, classify, settings);
+        } else if (!sourceSymbols.empty()) {
+            // The starting position: frame 0, in the sector the notation gives it (frame 0's own
+            // label may be a run too short to be kept, such as a T-pose's single frame).
+            hold.value = sourceSymbols.front().value;
+            hold.direction =
+                intoSector(hold.direction, source.key, hold.value, conversion, settings);
         } else {
             hold.value =
                 classify.plain({hold.direction.x, hold.direction.y, hold.direction.z}, 1.0);
@@ -226,8 +224,11 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
         const std::int64_t first = std::min(firstFrameAt(s.start, settings.framesPerBeat), frames);
         const std::int64_t end = std::min(firstFrameAt(s.end(), settings.framesPerBeat), frames);
         addGap(first);
-        const bool unchanged = std::any_of(sourceSymbols.begin(), sourceSymbols.end(),
-                                           [&](const Symbol& o) { return sameSymbol(o, s); });
+        // The source's symbols are in order of start: the one that could equal s is found.
+        auto same =
+            std::lower_bound(sourceSymbols.begin(), sourceSymbols.end(), s.start,
+                             [](const Symbol& o, std::int64_t start) { return o.start < start; });
+        const bool unchanged = same != sourceSymbols.end() && sameSymbol(*same, s);
         std::optional<glm::dvec3> templ = conversion.direction(source.key, s.value);
         if (unchanged || !templ || end <= first) {
             add({PlanPiece::Kind::Source, first, end, s.value, glm::dmat3(1.0), {0, 0, 1}});
@@ -242,6 +243,7 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
         cursor = std::max(cursor, end);
     }
     addGap(frames);
+    settlePending();
     return plan;
 }
 

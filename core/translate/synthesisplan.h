@@ -24,6 +24,14 @@ struct PlanPiece {
     glm::dmat3 turn{1.0}; // Target: turns the source's own movement into the new sector
     glm::dvec3 direction{0, 0,
                          1}; // Target: template direction; Hold: the held one (performer frame)
+    // The blend into this piece from the one before: frames [blendFirst, blendEnd) around
+    // `first` (empty when none). `viaCentre`: by way of `centre`, the centre of the source label
+    // the blend lands on (into a Source piece only).
+    std::int64_t blendFirst = 0;
+    std::int64_t blendEnd = 0;
+    bool viaCentre = false;
+    glm::dvec3 centre{0, 0, 1};
+    double blendMiddle = 0.5; // where in the blend (0..1) it is half way
 };
 
 // The per-frame inputs of a column: its source directions in the performer frame (unit vectors).
@@ -35,12 +43,18 @@ struct ColumnSource {
 
 struct ColumnPlan {
     std::vector<PlanPiece> pieces; // cover every frame, in order
-    std::int64_t blendFrames = 0;  // half-width of the blend at a boundary, at most
+    std::int64_t reach = 0;        // how far a blend may reach from its boundary, at most
     const ConversionTemplate* conversion = nullptr;
 
     // The direction wanted at `frame` in the performer frame, or nullopt where the source is
     // copied. `source` gives the source's directions.
     std::optional<glm::dvec3> wanted(std::int64_t frame, const ColumnSource& source) const;
+    // What `piece` alone wants at `frame` (a Source piece: the source's direction).
+    glm::dvec3 pieceDirection(const PlanPiece& piece, std::int64_t frame,
+                              const ColumnSource& source) const;
+    // The direction inside the blend into pieces[after], at `frame`.
+    glm::dvec3 blendDirection(std::size_t after, std::int64_t frame,
+                              const ColumnSource& source) const;
     // Frames [first, end) where wanted() may give a direction (the pieces that are not Source
     // and the blends around them); empty when none.
     std::vector<std::pair<std::int64_t, std::int64_t>> touchedRanges() const;

@@ -175,15 +175,14 @@ Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64
         return invalid("the column " + columnKeyText(key) + " is not mapped");
     const int fpb = m_in.sourceNotation->settings.framesPerBeat;
     const auto frames = static_cast<std::int64_t>(m_in.source->frameCount);
-    std::int64_t first =
-        std::max<std::int64_t>(0, firstFrameAt(begin, fpb) - it->plan.blendFrames - 1);
-    std::int64_t last = std::min(frames, firstFrameAt(end, fpb) + it->plan.blendFrames + 1);
+    std::int64_t first = std::max<std::int64_t>(0, firstFrameAt(begin, fpb) - it->plan.reach - 1);
+    std::int64_t last = std::min(frames, firstFrameAt(end, fpb) + it->plan.reach + 1);
     // A gap that followed the old or follows the new span holds what the span ends with: it
     // changes too.
     auto extendOverGap = [&](const ColumnPlan& plan) {
         for (const PlanPiece& p : plan.pieces)
             if (p.kind == PlanPiece::Kind::Hold && p.first <= last && p.end > last)
-                last = std::min(frames, p.end + plan.blendFrames + 1);
+                last = std::min(frames, p.end + plan.reach + 1);
     };
     extendOverGap(it->plan);
     it->plan = planColumn(it->source, *it->sourceSymbols, edited.column(key), *m_in.sourceNotation,

@@ -170,6 +170,7 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                     std::max(sourceJump,
                              glm::length(source[f][n] - 2.0 * source[f - 1][n] + source[f - 2][n]));
         double fileJump = 0;
+        int fileSmooth = 0; // edits whose every edge jump is below the source's largest
         for (int trial = 0; trial < 250; ++trial) {
             Score edited = fx.notation;
             std::optional<Edit> edit = randomEdit(edited, random);
@@ -264,8 +265,9 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                     text << " GOT ";
                     for (auto& [a, b, v] : got)
                         text << a << "-" << b << " " << valueText(v) << ", ";
-                    WARN("column " << columnKeyText(column.key)
-                                   << " does not notate back: " << text.str());
+                    WARN(name << " trial " << trial << ": " << described << ": column "
+                              << columnKeyText(column.key)
+                              << " does not notate back: " << text.str());
                 }
             }
             // Segment lengths, and velocity at the edges of the touched frames.
@@ -278,6 +280,7 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                         glm::distance(synthesized[f][n], synthesized[f][static_cast<size_t>(p)]);
                     worstLength = std::max(worstLength, std::abs(a - b) / std::max(a, 1e-9));
                 }
+            double editJump = 0;
             for (const auto& [first, end] : fx.synthesizer->touched())
                 for (std::int64_t edge : {first, end})
                     if (edge >= 2 && edge + 1 < static_cast<std::int64_t>(synthesized.size()))
@@ -288,16 +291,22 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                                     glm::length(x[f][n] - 2.0 * x[f - 1][n] + x[f - 2][n]);
                                 worstJumpRatio = std::max(worstJumpRatio, jump / sourceJump);
                                 fileJump = std::max(fileJump, jump / sourceJump);
+                                editJump = std::max(editJump, jump / sourceJump);
                             }
             ++edits;
+            fileSmooth += editJump < 1.0 ? 1 : 0;
         }
-        WARN(name << ": largest velocity jump at a blend edge " << fileJump
+        WARN(name << ": " << fileSmooth << " of 250 edits below the source's largest velocity "
+                  << "change at every edge; largest velocity jump at a blend edge " << fileJump
                   << " of the source's largest (" << sourceJump << ")");
-        // The bar of issue 4 (below the source's own largest change) holds at 120 fps, where a
-        // blend has 7 frames either side; at 30 fps a blend has one frame either side of the
-        // boundary (half a grid step is 1.9 frames) and does not: see docs/synthesis.md.
+        // The bar of issue 4 (below the source's own largest change) holds for every edit at
+        // 120 fps. At 30 fps a quarter beat is 3.75 frames: an edit that turns a one-step symbol
+        // (or a symbol next to one) through several sectors must cross them all within two
+        // frames to notate back, and no blend can then start gently (docs/synthesis.md).
         if (1.0 / fx.clip.frameTime > 100.0)
             CHECK(fileJump < 1.0);
+        else
+            CHECK(fileSmooth >= 215);
     }
     WARN(edits << " edits; " << exactColumns << " of " << columns
                << " columns notate back exactly; largest relative "
@@ -306,9 +315,7 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                << " of the source's largest");
     CHECK(edits >= 1000);
     CHECK(worstLength <= 1e-9);
-    // Issue 4 asks for every column; 3 of 13,500 still differ (a short source symbol next to a
-    // blend is lost): see docs/synthesis.md. This guards what holds now.
-    CHECK(static_cast<double>(exactColumns) >= 0.9995 * static_cast<double>(columns));
+    CHECK(exactColumns == columns);
 }
 
 TEST_CASE("the exported BVH reads back to the synthesized positions", "[synthesis][shared]") {

@@ -1,0 +1,199 @@
+#include "translate/synthesisblend.h"
+
+#include "translate/conversiontemplate.h"
+#include "translate/sectors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace kg::core {
+
+double smootherStep(double t) {
+    t = std::clamp(t, 0.0, 1.0);
+    return t * t * t * (t * (t * 6 - 15) + 10);
+}
+
+double warpedTime(double t, double middle) {
+    t = std::clamp(t, 0.0, 1.0);
+    if (std::fabs(middle - 0.5) < 1e-9)
+        return t;
+    if (middle > 0.5)
+        return std::pow(t, std::log(0.5) / std::log(middle));
+    return 1.0 - std::pow(1.0 - t, std::log(0.5) / std::log(1.0 - middle));
+}
+
+glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double t) {
+    const double cosine = std::clamp(glm::dot(a, b), -1.0, 1.0);
+    const double angle = std::acos(cosine);
+    if (angle < 1e-12)
+        return a;
+    glm::dvec3 axis = glm::cross(a, b);
+    if (glm::length(axis) < 1e-12) // opposite directions: turn through any perpendicular
+        axis = glm::cross(a, std::fabs(a.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0));
+    axis = glm::normalize(axis);
+    const double turn = angle * t;
+    return a * std::cos(turn) + glm::cross(axis, a) * std::sin(turn) +
+           axis * glm::dot(axis, a) * (1 - std::cos(turn));
+}
+
+std::int64_t blendReach(const NotationSettings& settings) {
+    return std::max(1, (settings.framesPerBeat + 1) / 2);
+}
+
+namespace {
+
+using Kind = PlanPiece::Kind;
+
+PerformerVector performer(const glm::dvec3& d) {
+    return {d.x, d.y, d.z};
+}
+
+// The value the edited score shows at `tick`: the symbol there or, in a gap, the symbol before
+// it held longer (conventions.md section 5), or what the start holds.
+SymbolValue expectedAt(std::int64_t tick, const BlendContext& c) {
+    const std::vector<Symbol>& symbols = *c.symbols;
+    auto it = std::upper_bound(symbols.begin(), symbols.end(), tick,
+                               [](std::int64_t t, const Symbol& s) { return t < s.start; });
+    return it == symbols.begin() ? c.startValue : std::prev(it)->value;
+}
+
+// How rough the blend into plan.pieces[after] is, or nullopt when the labels the notator would
+// give over it do not snap to the edited score: every frame whose snapped span is not empty must
+// carry the value the score has there (a shorter label is dropped by the notator). Runs the
+// classifier, with its hysteresis, from the frame before the blend until the labels are the
+// source's again (into a Source piece) or the blend is over. The roughness is the largest
+// change of angular velocity from one frame to the next over the blend and its two edges.
+std::optional<double> blendRoughness(const ColumnPlan& plan, std::size_t after,
+                                     const BlendContext& c) {
+    const PlanPiece& p = plan.pieces[after - 1];
+    const PlanPiece& q = plan.pieces[after];
+    const ColumnSource& source = *c.source;
+    const NotationSettings& settings = *c.settings;
+    const auto frames = static_cast<std::int64_t>(source.label.size());
+    const std::int64_t endTick = frameTick(frames, settings.framesPerBeat);
+    auto snapped = [&](std::int64_t f) {
+        return f == 0 ? 0
+                      : (f >= frames ? endTick : std::min(snappedFrameTick(f, settings), endTick));
+    };
+    auto direction = [&](std::int64_t f) {
+        return plan.wanted(f, source).value_or(source.performerDirection[static_cast<size_t>(f)]);
+    };
+    const std::int64_t start = std::max<std::int64_t>(0, q.blendFirst - 1);
+    glm::dvec3 last = direction(start);
+    glm::dvec3 beforeLast = start > 0 ? direction(start - 1) : last;
+    double roughness = 0;
+    SymbolValue label = p.kind == Kind::Source ? source.label[static_cast<size_t>(start)]
+                                               : c.classify->plain(performer(last), 1.0);
+    for (std::int64_t f = start + 1; f < std::min(q.end, frames); ++f) {
+        const glm::dvec3 d = direction(f);
+        if (f <= q.blendEnd + 1)
+            roughness = std::max(roughness, glm::length(d - 2.0 * last + beforeLast));
+        beforeLast = last;
+        last = d;
+        label = c.classify->next(label, performer(d), 1.0);
+        const std::int64_t from = snapped(f);
+        if (from != snapped(f + 1) && !(label == expectedAt(from, c)))
+            return std::nullopt;
+        if (f > q.blendEnd &&
+            (q.kind != Kind::Source || label == source.label[static_cast<size_t>(f)]))
+            return roughness;
+    }
+    return std::nullopt;
+}
+
+// Writes one blend into plan.pieces[after]: `before` frames before the boundary and
+// `afterFrames` from it, straight or by way of the centre of the source label it lands on.
+// False when that centre is not known.
+bool placeBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c, std::int64_t before,
+                std::int64_t afterFrames, double middle, bool viaCentre) {
+    PlanPiece& q = plan.pieces[after];
+    q.blendFirst = q.first - before;
+    q.blendEnd = q.first + afterFrames;
+    q.blendMiddle = middle;
+    q.viaCentre = false;
+    if (!viaCentre)
+        return true;
+    const ColumnSource& source = *c.source;
+    const auto landing = static_cast<size_t>(
+        std::min<std::int64_t>(q.blendEnd, static_cast<std::int64_t>(source.label.size()) - 1));
+    const std::optional<glm::dvec3> centre =
+        plan.conversion ? plan.conversion->direction(source.key, source.label[landing])
+                        : std::nullopt;
+    if (!centre)
+        return false;
+    q.viaCentre = true;
+    q.centre = *centre;
+    return true;
+}
+
+} // namespace
+
+void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
+    PlanPiece& q = plan.pieces[after];
+    const PlanPiece& p = plan.pieces[after - 1];
+    q.blendFirst = q.blendEnd = q.first;
+    if (p.kind == Kind::Source && q.kind == Kind::Source)
+        return;
+    // Each blend takes at most half of each piece, so the blends at a piece's two ends never meet.
+    const std::int64_t maxBefore = std::min(plan.reach, (p.end - p.first) / 2);
+    const std::int64_t maxAfter = std::min(plan.reach, (q.end - q.first) / 2);
+    const bool intoSource = q.kind == Kind::Source;
+    // Of the blends whose labels snap right, the smoothest, looking at a bounded number (an
+    // edit's update must stay well under a millisecond): lengths from the longest down, splits
+    // around the middle, half way at the boundary or in the middle, straight or by the centre.
+    struct Choice {
+        std::int64_t before, afterFrames;
+        double middle;
+        bool via;
+    };
+    std::optional<Choice> best;
+    double bestRoughness = 1e300;
+    int budget = 64;
+    for (std::int64_t length = maxBefore + maxAfter; length >= 2 && budget > 0 && !best;
+         length -= std::max<std::int64_t>(1, length / 4)) {
+        const std::int64_t low = std::max<std::int64_t>(0, length - maxAfter);
+        const std::int64_t high = std::min(maxBefore, length);
+        const std::int64_t centreSplit = std::clamp(length / 2, low, high);
+        for (std::int64_t k = 0; k < 5 && budget > 0; ++k) {
+            const std::int64_t before = centreSplit + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
+            if (before < low || before > high)
+                continue;
+            const double atBoundary =
+                std::clamp(static_cast<double>(before) / static_cast<double>(length), 0.2, 0.8);
+            for (int variant = 0; variant < 4; ++variant) {
+                const Choice choice{before, length - before, variant < 2 ? 0.5 : atBoundary,
+                                    variant % 2 == 1};
+                if ((choice.via && !intoSource) || (variant >= 2 && atBoundary == 0.5))
+                    continue;
+                --budget;
+                if (!placeBlend(plan, after, c, choice.before, choice.afterFrames, choice.middle,
+                                choice.via))
+                    continue;
+                if (const std::optional<double> rough = blendRoughness(plan, after, c);
+                    rough && *rough < bestRoughness) {
+                    best = choice;
+                    bestRoughness = *rough;
+                }
+            }
+        }
+    }
+    if (best) {
+        placeBlend(plan, after, c, best->before, best->afterFrames, best->middle, best->via);
+        return;
+    }
+    // None fits: the short blend that snaps by construction, half a grid step less a frame either
+    // side (by way of the source label's centre into a Source piece).
+    const double gridFrames =
+        static_cast<double>(c.settings->framesPerBeat) / c.settings->subdivision;
+    const std::int64_t half = std::min({static_cast<std::int64_t>(std::floor((gridFrames - 1) / 2)),
+                                        (p.end - p.first) / 2, (q.end - q.first) / 2});
+    if (half <= 0) {
+        q.blendFirst = q.blendEnd = q.first;
+        return;
+    }
+    if (!(intoSource && placeBlend(plan, after, c, half, half, 0.5, true)))
+        placeBlend(plan, after, c, half, half, 0.5, false);
+}
+
+} // namespace kg::core
