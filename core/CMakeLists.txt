@@ -31,6 +31,9 @@ add_library(kgcore STATIC
   translate/notator.cpp
   translate/conversiontemplate.cpp
   translate/synthesisblend.cpp
+  capture/kinectcsv.cpp
+  capture/positionskeleton.cpp
+  capture/motionfile.cpp
   translate/synthesisplan.cpp
   translate/synthesizer.cpp
 )

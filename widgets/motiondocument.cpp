@@ -1,6 +1,6 @@
 #include "widgets/motiondocument.h"
 
-#include "bvh/bvhreader.h"
+#include "capture/motionfile.h"
 #include "kinematics/forwardkinematics.h"
 #include "notation/score.h"
 #include "util/atomicfile.h"
@@ -16,12 +16,12 @@ core::Status MotionDocument::openBvh(const QString& path) {
     core::Result<std::string> bytes = core::readWholeFile(path.toStdString());
     if (!bytes)
         return bytes.error();
-    return adopt(core::readBvhText(*bytes, path.toStdString()), path, core::contentHash(*bytes));
+    return adopt(core::readMotionText(*bytes, path.toStdString()), path, core::contentHash(*bytes));
 }
 
 core::Status MotionDocument::openBvhText(const QByteArray& text, const QString& name) {
     const std::string_view bytes(text.constData(), static_cast<size_t>(text.size()));
-    return adopt(core::readBvhText(bytes, name.toStdString()), name, core::contentHash(bytes));
+    return adopt(core::readMotionText(bytes, name.toStdString()), name, core::contentHash(bytes));
 }
 
 core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString& path,

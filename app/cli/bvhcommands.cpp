@@ -29,9 +29,10 @@ order, End Sites included) for frames 0, N, 2N, ... (N = 1 by default). Numbers 
 their shortest exact form (17 significant digits at most).
 )";
 
-constexpr const char* kConvertHelp = R"(usage: kinetograph-cli convert IN.bvh -o OUT.bvh
+constexpr const char* kConvertHelp = R"(usage: kinetograph-cli convert IN.bvh|IN.csv -o OUT.bvh
 
-Reads IN.bvh and writes it again (LF, tabs, shortest exact numbers). OUT is replaced atomically.
+Reads IN.bvh and writes it again (LF, tabs, shortest exact numbers). A Kinect v2 capture
+(IN.csv) is written as the skeleton rebuilt from its joint positions. OUT is replaced atomically.
 )";
 
 nlohmann::json nodesJson(const core::Clip& clip) {

@@ -42,7 +42,7 @@ ClipStart startWithClip(const std::vector<std::string>& argv, const OptionSpec& 
 }
 
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options) {
-    core::Result<core::Clip> clip = core::readBvhFile(path, options);
+    core::Result<core::Clip> clip = core::readMotionFile(path, options);
     if (!clip) {
         std::cerr << clip.error().format("error") << "\n";
         return std::nullopt;

@@ -3,7 +3,7 @@
 
 #include "args.h"
 
-#include "bvh/bvhreader.h"
+#include "capture/motionfile.h"
 
 #include <optional>
 #include <string>

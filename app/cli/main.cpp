@@ -16,7 +16,7 @@ Commands:
   info FILE.bvh [--json]            joints, channels, frames, frame time, warnings
   positions FILE.bvh [--every N] [--position-rule replace|add]
                                     world positions of every node as CSV
-  convert IN.bvh -o OUT.bvh         read, then write
+  convert IN.bvh|IN.csv -o OUT.bvh  read, then write (a Kinect CSV as its rebuilt skeleton)
   mapping FILE.bvh [-o MAP.json]    the suggested joint mapping, and what it could not map
   notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N] [--beats-per-bar N]
          [--subdivision N] -o SCORE.lnd
@@ -29,6 +29,8 @@ Commands:
   render SCORE.lnd -o FILE.svg|pdf|png
                                     the staff, drawn without a window (not in builds without Qt)
 
+FILE.bvh may also be a Kinect v2 capture (FILE.csv, as the LabanotationSuite writes them): its
+skeleton is rebuilt from the joint positions (docs/capture.md).
 Every command answers --help. Exit codes: 0 done, 1 wrong usage, 2 bad input.
 )";
 

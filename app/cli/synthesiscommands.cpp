@@ -77,7 +77,7 @@ int runSynthesize(const Arguments& argv) {
     }
     core::BvhReadOptions options;
     options.positionRule = score->mapping.positionRule;
-    core::Result<core::Clip> clip = core::readBvhText(*bytes, path, options);
+    core::Result<core::Clip> clip = core::readMotionText(*bytes, path, options);
     if (!clip) {
         std::cerr << clip.error().format("error") << "\n";
         return kBadInput;

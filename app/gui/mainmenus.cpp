@@ -33,9 +33,11 @@ void MainWindow::createMenus() {
 
 void MainWindow::createFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open BVH..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open BVH"), QString(),
-                                                          tr("BVH motion (*.bvh);;All files (*)"));
+    QAction* open = file->addAction(tr("&Open Motion..."), this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open Motion"), QString(),
+                                         tr("Motion (*.bvh *.csv);;BVH motion (*.bvh);;Kinect v2 "
+                                            "capture (*.csv);;All files (*)"));
         if (!path.isEmpty() && confirmDiscard())
             openBvh(path);
     });

@@ -16,6 +16,7 @@ add_executable(kgcore_tests
   test_fuzz_regressions.cpp
   test_clipboard.cpp
   test_crashsafe.cpp
+  test_capture.cpp
 )
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)

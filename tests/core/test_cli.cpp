@@ -103,3 +103,27 @@ TEST_CASE("convert writes a file that reads back the same", "[cli][shared]") {
                                 kg::core::readBvhFile(out).value()));
     std::filesystem::remove(out);
 }
+
+TEST_CASE("a Kinect capture converts to BVH and notates from the command line", "[cli][capture]") {
+    std::string path = kg::test::sharedPath("labanotationsuite/kinect/Ges01_wavehand.csv");
+    if (path.empty())
+        return;
+    const std::string bvh = kg::test::tempPath(".bvh"), score = kg::test::tempPath(".lnd");
+    REQUIRE(runCli("convert " + shellQuoted(path) + " -o " + shellQuoted(bvh)).exitCode == 0);
+    const kg::core::Clip clip = kg::core::readBvhFile(bvh).value();
+    CHECK(clip.nodes[0].name == "SpineBase");
+    CHECK(clip.jointCount() == 25);
+    CHECK(clip.frameCount == 156); // 154 lines and 2 frames filled in the gaps
+    REQUIRE(runCli("notate " + shellQuoted(path) + " -o " + shellQuoted(score)).exitCode == 0);
+    kg::test::CliRun symbols = runCli("symbols " + shellQuoted(score));
+    CHECK(symbols.out.find("R.upper_arm") != std::string::npos);
+    CHECK(runCli("roundtrip " + shellQuoted(path)).out == "0\n");
+    // A broken capture: exit 2, with file, line and column.
+    const std::string broken = kg::test::tempPath(".csv");
+    { std::ofstream(broken) << "1,2,3\n"; }
+    kg::test::CliRun bad = runCli("notate " + shellQuoted(broken) + " -o " + shellQuoted(score));
+    CHECK(bad.exitCode == 2);
+    CHECK(bad.err.find(broken + ":1:6: error: expected 101 values") != std::string::npos);
+    for (const std::string& f : {bvh, score, broken})
+        std::filesystem::remove(f);
+}

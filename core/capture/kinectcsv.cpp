@@ -1,0 +1,245 @@
+#include "capture/kinectcsv.h"
+
+#include "bvh/linereader.h"
+#include "util/atomicfile.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace kg::core {
+
+const std::array<std::string_view, kKinectJoints>& kinectJointNames() {
+    static const std::array<std::string_view, kKinectJoints> names = {
+        "SpineBase",     "SpineMid",    "Neck",      "Head",          "ShoulderLeft",
+        "ElbowLeft",     "WristLeft",   "HandLeft",  "ShoulderRight", "ElbowRight",
+        "WristRight",    "HandRight",   "HipLeft",   "KneeLeft",      "AnkleLeft",
+        "FootLeft",      "HipRight",    "KneeRight", "AnkleRight",    "FootRight",
+        "SpineShoulder", "HandTipLeft", "ThumbLeft", "HandTipRight",  "ThumbRight"};
+    return names;
+}
+
+namespace {
+
+constexpr std::size_t kFields = 1 + 4 * kKinectJoints;
+constexpr double kTicksPerSecond = 1e7;
+
+struct CapturedFrame {
+    std::int64_t time = 0;
+    std::array<glm::dvec3, kKinectJoints> position{};
+    std::array<std::uint8_t, kKinectJoints> state{};
+};
+
+Error syntax(const std::string& file, int line, int column, std::string message) {
+    return Error{ErrorCode::Syntax, std::move(message), file, line, column};
+}
+
+// One line: a timestamp and 25 joints (x, y, z, state); a trailing comma is allowed.
+Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std::string& file) {
+    CapturedFrame frame;
+    std::size_t field = 0, at = 0;
+    while (at <= line.size()) {
+        std::size_t comma = line.find(',', at);
+        if (comma == std::string_view::npos)
+            comma = line.size();
+        std::string_view text = line.substr(at, comma - at);
+        while (!text.empty() && (text.front() == ' ' || text.front() == '\t'))
+            text.remove_prefix(1);
+        while (!text.empty() && (text.back() == ' ' || text.back() == '\t'))
+            text.remove_suffix(1);
+        const int column = static_cast<int>(at) + 1;
+        const bool last = comma == line.size();
+        if (text.empty() && last && field == kFields)
+            break; // the trailing comma the suite writes
+        if (field >= kFields)
+            return syntax(file, lineNumber, column,
+                          "more than " + std::to_string(kFields) +
+                              " values (a timestamp and 25 joints of x, y, z and a state)");
+        const char* begin = text.data();
+        const char* end = begin + text.size();
+        const std::size_t joint = (field - 1) / 4, part = (field - 1) % 4;
+        bool good = !text.empty();
+        if (field == 0) {
+            auto [stop, ec] = std::from_chars(begin, end, frame.time);
+            good = good && ec == std::errc() && stop == end;
+            if (!good)
+                return syntax(file, lineNumber, column,
+                              "the timestamp '" + std::string(text) + "' is not a whole number");
+        } else if (part == 3) {
+            int state = -1;
+            auto [stop, ec] = std::from_chars(begin, end, state);
+            if (!good || ec != std::errc() || stop != end || state < 0 || state > 2)
+                return syntax(file, lineNumber, column,
+                              "the tracking state of " + std::string(kinectJointNames()[joint]) +
+                                  " must be 0, 1 or 2, not '" + std::string(text) + "'");
+            frame.state[joint] = static_cast<std::uint8_t>(state);
+        } else {
+            double value = 0;
+            auto [stop, ec] = std::from_chars(begin, end, value);
+            if (!good || ec != std::errc() || stop != end || !std::isfinite(value))
+                return syntax(file, lineNumber, column,
+                              "the coordinate '" + std::string(text) + "' of " +
+                                  std::string(kinectJointNames()[joint]) + " is not a number");
+            frame.position[joint][static_cast<int>(part)] = value;
+        }
+        ++field;
+        if (last)
+            break;
+        at = comma + 1;
+    }
+    if (field < kFields)
+        return syntax(file, lineNumber, static_cast<int>(line.size()) + 1,
+                      "expected " + std::to_string(kFields) +
+                          " values (a timestamp and 25 joints of x, y, z and a state), found " +
+                          std::to_string(field));
+    return frame;
+}
+
+// Joints not tracked in a frame take the position interpolated in time between that joint's
+// tracked frames before and after (the nearest one at either end).
+Status fillUntracked(std::vector<CapturedFrame>& frames, PositionCapture& out,
+                     const std::string& file) {
+    for (std::size_t j = 0; j < kKinectJoints; ++j) {
+        std::vector<std::size_t> tracked;
+        for (std::size_t f = 0; f < frames.size(); ++f) {
+            if (frames[f].state[j] != 0)
+                tracked.push_back(f);
+            out.inferredSamples += frames[f].state[j] == 1 ? 1 : 0;
+        }
+        if (tracked.empty())
+            return Error{ErrorCode::Value,
+                         std::string(kinectJointNames()[j]) + " is not tracked in any frame", file,
+                         0, 0};
+        std::size_t next = 0;
+        for (std::size_t f = 0; f < frames.size(); ++f) {
+            while (next < tracked.size() && tracked[next] < f)
+                ++next;
+            if (frames[f].state[j] != 0)
+                continue;
+            ++out.untrackedSamples;
+            const std::size_t after = tracked[std::min(next, tracked.size() - 1)];
+            const std::size_t before = next > 0 ? tracked[next - 1] : after;
+            const double span = static_cast<double>(frames[after].time - frames[before].time);
+            const double t =
+                span > 0 ? static_cast<double>(frames[f].time - frames[before].time) / span : 0.0;
+            frames[f].position[j] = frames[before].position[j] +
+                                    t * (frames[after].position[j] - frames[before].position[j]);
+        }
+    }
+    return Done{};
+}
+
+// The frames on an even grid at the capture's own spacing: a captured frame within a
+// quarter step of a grid point is taken as it is, other grid points are interpolated.
+void resample(const std::vector<CapturedFrame>& frames, PositionCapture& out) {
+    std::vector<std::int64_t> steps;
+    for (std::size_t f = 1; f < frames.size(); ++f)
+        steps.push_back(frames[f].time - frames[f - 1].time);
+    // The step: the mean of the spacings that are not gaps (the timestamps jitter by a few
+    // per cent around the sensor's 30 Hz; a gap is above 1.5 times the median).
+    std::vector<std::int64_t> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                     sorted.end());
+    const double typical = static_cast<double>(sorted[sorted.size() / 2]);
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::int64_t s : steps)
+        if (static_cast<double>(s) <= 1.5 * typical) {
+            sum += static_cast<double>(s);
+            ++count;
+        }
+    const double step = sum / static_cast<double>(count);
+    out.frameTime = step / kTicksPerSecond;
+    const double total = static_cast<double>(frames.back().time - frames.front().time);
+    out.frameCount = static_cast<std::size_t>(std::llround(total / step)) + 1;
+    out.positions.resize(out.frameCount * kKinectJoints);
+    std::size_t k = 0, gaps = 0;
+    double longestGap = 0;
+    for (std::size_t f = 1; f < frames.size(); ++f) {
+        const double gap = static_cast<double>(frames[f].time - frames[f - 1].time);
+        if (gap > 1.5 * step) {
+            ++gaps;
+            longestGap = std::max(longestGap, gap);
+        }
+    }
+    for (std::size_t g = 0; g < out.frameCount; ++g) {
+        const double t =
+            std::min(static_cast<double>(frames.front().time) + static_cast<double>(g) * step,
+                     static_cast<double>(frames.back().time));
+        while (k + 2 < frames.size() && static_cast<double>(frames[k + 1].time) <= t)
+            ++k;
+        const CapturedFrame& a = frames[k];
+        const CapturedFrame& b = frames[std::min(k + 1, frames.size() - 1)];
+        const double da = t - static_cast<double>(a.time), db = static_cast<double>(b.time) - t;
+        glm::dvec3* row = out.positions.data() + g * kKinectJoints;
+        if (std::min(da, std::fabs(db)) > step / 2)
+            ++out.filledFrames;
+        if (da <= step / 4 || b.time == a.time) {
+            std::copy(a.position.begin(), a.position.end(), row);
+        } else if (std::fabs(db) <= step / 4) {
+            std::copy(b.position.begin(), b.position.end(), row);
+        } else {
+            const double w = da / static_cast<double>(b.time - a.time);
+            for (std::size_t j = 0; j < kKinectJoints; ++j)
+                row[j] = a.position[j] + w * (b.position[j] - a.position[j]);
+        }
+    }
+    char text[160];
+    if (out.filledFrames > 0) {
+        std::snprintf(text, sizeof text,
+                      "%zu frames filled in %zu gaps in time (the longest %.0f ms), so that "
+                      "frames are %.1f ms apart",
+                      out.filledFrames, gaps, longestGap / 1e4, step / 1e4);
+        out.warnings.push_back({text, 0});
+    }
+}
+
+} // namespace
+
+Result<PositionCapture> readKinectCsvText(std::string_view text, const std::string& fileName) {
+    LineReader lines(text);
+    std::vector<CapturedFrame> frames;
+    std::string_view line;
+    while (lines.next(line)) {
+        if (line.find_first_not_of(" \t") == std::string_view::npos)
+            continue;
+        Result<CapturedFrame> frame = parseLine(line, lines.lineNumber(), fileName);
+        if (!frame)
+            return frame.error();
+        if (!frames.empty() && frame->time <= frames.back().time)
+            return syntax(fileName, lines.lineNumber(), 1,
+                          "the timestamp " + std::to_string(frame->time) +
+                              " is not after the one before (" +
+                              std::to_string(frames.back().time) + ")");
+        frames.push_back(*frame);
+    }
+    if (frames.size() < 2)
+        return Error{ErrorCode::Structure,
+                     "a capture needs at least two frames, this one has " +
+                         std::to_string(frames.size()),
+                     fileName, lines.lineNumber(), 0};
+    PositionCapture out;
+    out.capturedFrames = frames.size();
+    if (Status filled = fillUntracked(frames, out, fileName); !filled)
+        return filled.error();
+    resample(frames, out);
+    if (out.untrackedSamples > 0)
+        out.warnings.push_back(
+            {std::to_string(out.untrackedSamples) +
+                 " joint samples not tracked, filled from the frames around them",
+             0});
+    if (out.inferredSamples > 0)
+        out.warnings.push_back(
+            {std::to_string(out.inferredSamples) + " joint samples inferred by the sensor", 0});
+    return out;
+}
+
+Result<PositionCapture> readKinectCsvFile(const std::string& path) {
+    Result<std::string> text = readWholeFile(path);
+    if (!text)
+        return text.error();
+    return readKinectCsvText(*text, path);
+}
+
+} // namespace kg::core
