@@ -27,7 +27,9 @@ add_library(kgcore STATIC
   notation/scoreclipboard.cpp
   notation/editjournal.cpp
   notation/lndfile.cpp
+  notation/suitescore.cpp
   translate/sectors.cpp
+  translate/performerframe.cpp
   translate/notator.cpp
   translate/conversiontemplate.cpp
   translate/synthesisblend.cpp

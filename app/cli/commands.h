@@ -26,5 +26,7 @@ int runEdit(const Arguments& args);
 int runSynthesize(const Arguments& args);
 int runRoundtrip(const Arguments& args);
 int runRender(const Arguments& args);
+int runSuiteExport(const Arguments& args);
+int runSuiteImport(const Arguments& args);
 
 } // namespace kg::cli

@@ -19,7 +19,7 @@ Commands:
   convert IN.bvh|IN.csv -o OUT.bvh  read, then write (a Kinect CSV as its rebuilt skeleton)
   mapping FILE.bvh [-o MAP.json]    the suggested joint mapping, and what it could not map
   notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N] [--beats-per-bar N]
-         [--subdivision N] -o SCORE.lnd
+         [--subdivision N] [--torso-frame] -o SCORE.lnd
                                     notate the motion as a score
   symbols SCORE.lnd                 the score's symbols, one per line
   edit SCORE.lnd -o OUT.lnd OP...   apply --set, --move, --resize, --insert, --delete
@@ -28,6 +28,10 @@ Commands:
   roundtrip FILE.bvh                notate, synthesize unedited, print the largest difference
   render SCORE.lnd -o FILE.svg|pdf|png
                                     the staff, drawn without a window (not in builds without Qt)
+  suite-export SCORE.lnd -o OUT.json [--name NAME]
+                                    the head and arms as a LabanotationSuite JSON score
+  suite-import SUITE.json SCORE.lnd -o OUT.lnd
+                                    a LabanotationSuite score into a score of the same capture
 
 FILE.bvh may also be a Kinect v2 capture (FILE.csv, as the LabanotationSuite writes them): its
 skeleton is rebuilt from the joint positions (docs/capture.md).
@@ -40,11 +44,18 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"info", kg::cli::runInfo},           {"positions", kg::cli::runPositions},
-    {"convert", kg::cli::runConvert},     {"mapping", kg::cli::runMapping},
-    {"notate", kg::cli::runNotate},       {"symbols", kg::cli::runSymbols},
-    {"edit", kg::cli::runEdit},           {"synthesize", kg::cli::runSynthesize},
-    {"roundtrip", kg::cli::runRoundtrip}, {"render", kg::cli::runRender},
+    {"info", kg::cli::runInfo},
+    {"positions", kg::cli::runPositions},
+    {"convert", kg::cli::runConvert},
+    {"mapping", kg::cli::runMapping},
+    {"notate", kg::cli::runNotate},
+    {"symbols", kg::cli::runSymbols},
+    {"edit", kg::cli::runEdit},
+    {"synthesize", kg::cli::runSynthesize},
+    {"roundtrip", kg::cli::runRoundtrip},
+    {"render", kg::cli::runRender},
+    {"suite-export", kg::cli::runSuiteExport},
+    {"suite-import", kg::cli::runSuiteImport},
 };
 
 } // namespace

@@ -19,12 +19,15 @@ namespace kg::cli {
 namespace {
 
 constexpr const char* kNotateHelp =
-    R"(usage: kinetograph-cli notate FILE.bvh [--mapping MAP.json] [--frames-per-beat N]
-                              [--beats-per-bar N] [--subdivision N] -o SCORE.lnd
+    R"(usage: kinetograph-cli notate FILE.bvh|FILE.csv [--mapping MAP.json] [--frames-per-beat N]
+                              [--beats-per-bar N] [--subdivision N] [--torso-frame] -o SCORE.lnd
 
 Notates the motion as a Labanotation score. Uses the suggested joint mapping unless one is
 given; a column it cannot map is left out and named on standard error. Defaults: frames per
 beat = half a second of frames (120 BPM), 4 beats per bar, boundaries on quarter beats.
+--torso-frame measures directions in a frame that tilts with the torso (forward = the normal of
+the shoulders and spine-middle plane), as the LabanotationSuite does; the default measures them
+against gravity and the hips' facing.
 )";
 
 constexpr const char* kSymbolsHelp = R"(usage: kinetograph-cli symbols SCORE.lnd
@@ -87,7 +90,7 @@ int runNotate(const Arguments& argv) {
     Start start = startCommand(argv,
                                {{"-o", "--mapping", "--frames-per-beat", "--beats-per-bar",
                                  "--subdivision", "--position-rule"},
-                                {}},
+                                {"--torso-frame"}},
                                "notate", kNotateHelp, 1, true);
     if (!start.args)
         return start.exitCode;
@@ -117,6 +120,8 @@ int runNotate(const Arguments& argv) {
     settings.framesPerBeat = *fpb;
     settings.beatsPerBar = *bpb;
     settings.subdivision = *subdivision;
+    if (args->has("--torso-frame"))
+        settings.directionFrame = core::DirectionFrame::Torso;
     if (core::Status valid = settings.validate(); !valid) {
         std::cerr << "kinetograph-cli: " << valid.error().message << "\n";
         return kUsage;

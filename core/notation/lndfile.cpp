@@ -15,13 +15,16 @@ namespace {
 constexpr std::string_view kFormat = "kinetograph-lnd";
 
 nlohmann::json settingsJson(const NotationSettings& s) {
-    return {{"frames_per_beat", s.framesPerBeat},
-            {"beats_per_bar", s.beatsPerBar},
-            {"subdivision", s.subdivision},
-            {"hysteresis_degrees", s.hysteresisDegrees},
-            {"facing_hysteresis_degrees", s.facingHysteresisDegrees},
-            {"level_boundary_degrees", s.levelBoundaryDegrees},
-            {"place_boundary_degrees", s.placeBoundaryDegrees}};
+    nlohmann::json out = {{"frames_per_beat", s.framesPerBeat},
+                          {"beats_per_bar", s.beatsPerBar},
+                          {"subdivision", s.subdivision},
+                          {"hysteresis_degrees", s.hysteresisDegrees},
+                          {"facing_hysteresis_degrees", s.facingHysteresisDegrees},
+                          {"level_boundary_degrees", s.levelBoundaryDegrees},
+                          {"place_boundary_degrees", s.placeBoundaryDegrees}};
+    if (s.directionFrame == DirectionFrame::Torso) // written only when not the default
+        out["direction_frame"] = "torso";
+    return out;
 }
 
 nlohmann::json facingJson(const std::vector<std::uint8_t>& facing) {
@@ -227,6 +230,13 @@ private:
             if (!v)
                 return v.error();
             *target = *v;
+        }
+        // Optional (scores before it are measured in the room frame).
+        if (auto frame = s->find("direction_frame"); frame != s->end()) {
+            if (*frame == "torso")
+                out.directionFrame = DirectionFrame::Torso;
+            else if (*frame != "room")
+                return error("/settings/direction_frame", "must be \"room\" or \"torso\"");
         }
         if (Status valid = out.validate(); !valid)
             return error("/settings", valid.error().message);

@@ -10,6 +10,11 @@ namespace kg::core {
 
 inline constexpr std::int64_t kTicksPerBeat = 480;
 
+// How directions are measured (conventions.md section 4 and docs/capture.md): against gravity
+// and the hips' facing (the default), or in a frame that tilts with the torso, forward being the
+// normal of the shoulders and spine-mid plane (the LabanotationSuite's way).
+enum class DirectionFrame : std::uint8_t { Room, Torso };
+
 struct NotationSettings {
     int framesPerBeat = 60; // whole frames per beat
     int beatsPerBar = 4;
@@ -18,6 +23,7 @@ struct NotationSettings {
     double facingHysteresisDegrees = 10.0;
     double levelBoundaryDegrees = 22.5; // elevation between middle and high/low
     double placeBoundaryDegrees = 67.5; // elevation between high/low and place
+    DirectionFrame directionFrame = DirectionFrame::Room;
     friend bool operator==(const NotationSettings&, const NotationSettings&) = default;
 
     // The defaults for a clip: frames per beat = 0.5 s * fps, rounded half up (120 BPM).

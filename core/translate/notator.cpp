@@ -1,6 +1,7 @@
 #include "translate/notator.h"
 
 #include "kinematics/batchkinematics.h"
+#include "translate/performerframe.h"
 #include "translate/sectors.h"
 
 #include <array>
@@ -9,8 +10,6 @@
 
 namespace kg::core {
 namespace {
-
-constexpr double kRadians = 3.14159265358979323846 / 180.0;
 
 Error invalid(const std::string& why) {
     return Error{ErrorCode::Invalid, "notation: " + why, {}, 0, 0};
@@ -97,10 +96,18 @@ Result<Score> NotatorJob::run() const {
     score.mapping = *mapping;
     score.settings = settings;
     score.facing.resize(frames);
-    std::array<glm::dvec3, 8> facingForward; // the performer's forward for each facing k
+    std::array<PerformerBasis, 8> facingBases; // the room frame for each facing k
     for (int k = 0; k < 8; ++k)
-        facingForward[static_cast<std::size_t>(k)] =
-            std::cos(k * 45.0 * kRadians) * room.front + std::sin(k * 45.0 * kRadians) * room.left;
+        facingBases[static_cast<std::size_t>(k)] = facingBasis(room, k);
+    std::optional<TorsoJoints> torso;
+    if (settings.directionFrame == DirectionFrame::Torso) {
+        std::vector<int> parents;
+        for (const SkeletonNode& node : skeleton->nodes)
+            parents.push_back(node.parent);
+        torso = torsoJoints(resolved, parents);
+        if (!torso)
+            return invalid("the torso frame needs both upper arms and the torso mapped");
+    }
 
     // Only the mapped joints and the hips are solved (with their ancestors), four frames at a time.
     std::vector<int> wanted;
@@ -109,6 +116,8 @@ Result<Score> NotatorJob::run() const {
     const bool hasHips = resolved.leftHip >= 0;
     if (hasHips)
         wanted.insert(wanted.end(), {resolved.leftHip, resolved.rightHip});
+    if (torso)
+        wanted.push_back(torso->spineMiddle);
     BatchForwardKinematics kinematics(*skeleton, wanted);
     // Per column, the frames where the label changes (the runs), and the label now.
     std::vector<std::vector<LabelChange>> changes(resolved.segments.size());
@@ -133,13 +142,18 @@ Result<Score> NotatorJob::run() const {
                                                 kinematics.position(resolved.rightHip, l), f == 0)
                                   : 0;
             score.facing[f] = static_cast<std::uint8_t>(k);
-            const glm::dvec3& forward = facingForward[static_cast<std::size_t>(k)];
-            const glm::dvec3 left = glm::cross(room.up, forward);
+            const PerformerBasis& roomBasis = facingBases[static_cast<std::size_t>(k)];
+            const PerformerBasis torsoFrame =
+                torso ? torsoBasis(kinematics.position(torso->leftShoulder, l),
+                                   kinematics.position(torso->rightShoulder, l),
+                                   kinematics.position(torso->spineMiddle, l), roomBasis)
+                      : roomBasis;
             for (std::size_t s = 0; s < resolved.segments.size(); ++s) {
                 const glm::dvec3 d = kinematics.position(resolved.segments[s].distal, l) -
                                      kinematics.position(resolved.segments[s].proximal, l);
-                const PerformerVector v{glm::dot(d, left), glm::dot(d, room.up),
-                                        glm::dot(d, forward)};
+                const bool torsoColumn = resolved.segments[s].column.part == BodyPart::Torso;
+                const glm::dvec3 p = (torsoColumn ? roomBasis : torsoFrame).toPerformer(d);
+                const PerformerVector v{p.x, p.y, p.z};
                 SymbolValue label;
                 if (f == 0) {
                     referenceLength[s] = glm::length(d) > 0.0 ? glm::length(d) : 1.0;

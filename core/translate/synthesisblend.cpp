@@ -93,7 +93,9 @@ std::optional<double> blendRoughness(const ColumnPlan& plan, std::size_t after,
         last = d;
         label = c.classify->next(label, performer(d), 1.0);
         const std::int64_t from = snapped(f);
-        if (from != snapped(f + 1) && !(label == expectedAt(from, c)))
+        // The middle of the grid step: an edited boundary off the grid (the frame grid, or an
+        // imported score) snaps to the nearest grid point as the notator will snap it.
+        if (from != snapped(f + 1) && !(label == expectedAt(from + settings.gridTicks() / 2, c)))
             return std::nullopt;
         if (f > q.blendEnd &&
             (q.kind != Kind::Source || label == source.label[static_cast<size_t>(f)]))

@@ -4,6 +4,7 @@
 #include "kinematics/forwardkinematics.h"
 #include "kinematics/posesolve.h"
 #include "kinematics/rotation.h"
+#include "translate/performerframe.h"
 #include "translate/sectors.h"
 
 #include <algorithm>
@@ -26,20 +27,6 @@ namespace {
 
 Error invalid(const std::string& why) {
     return Error{ErrorCode::Invalid, "synthesis: " + why, {}, 0, 0};
-}
-
-struct PerformerBasis {
-    glm::dvec3 left, up, forward;
-    glm::dvec3 toWorld(const glm::dvec3& p) const { return p.x * left + p.y * up + p.z * forward; }
-    glm::dvec3 toPerformer(const glm::dvec3& w) const {
-        return {glm::dot(w, left), glm::dot(w, up), glm::dot(w, forward)};
-    }
-};
-
-PerformerBasis basis(const RoomAxes& room, int k) {
-    const double a = k * 45.0 * kDegreesToRadians;
-    const glm::dvec3 forward = std::cos(a) * room.front + std::sin(a) * room.left;
-    return {glm::cross(room.up, forward), room.up, forward};
 }
 
 } // namespace
@@ -109,14 +96,24 @@ Status Synthesizer::prepare() {
         c.source.performerDirection.resize(frames);
         c.source.label.resize(frames);
     }
+    if (m_in.sourceNotation->settings.directionFrame == DirectionFrame::Torso) {
+        std::vector<int> parents;
+        for (const SkeletonNode& node : skeleton.nodes)
+            parents.push_back(node.parent);
+        m_torso = torsoJoints(*resolved, parents);
+        if (!m_torso)
+            return invalid("the torso frame needs both upper arms and the torso mapped");
+    }
     const SectorClassifier classify(m_in.sourceNotation->settings);
     std::vector<double> reference(m_columns.size(), 1.0);
     for (std::size_t f = 0; f < frames; ++f) {
         ForwardKinematicsJob fk{
             &skeleton, {clip.frame(f), clip.channelCount()}, positions, rotations};
         (void)fk.run();
-        const PerformerBasis b = basis(room, m_in.sourceNotation->facing[f]);
+        m_position = positions; // basisFor reads the pose from there
+        const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);
         for (Column& c : m_columns) {
+            const PerformerBasis b = basisFor(c, roomBasis);
             const glm::dvec3 d = positions[static_cast<size_t>(c.distal)] -
                                  positions[static_cast<size_t>(c.proximal)];
             const double length = glm::length(d);
@@ -287,7 +284,7 @@ void Synthesizer::solveFrame(std::int64_t frame) {
     }
     solveFrom(0);
     const RoomAxes room(m_in.sourceNotation->mapping.up);
-    const PerformerBasis b = basis(room, m_in.sourceNotation->facing[f]);
+    const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);
     auto ancestorModified = [&](int node) {
         for (int n = node; n >= 0; n = s.nodes[static_cast<size_t>(n)].parent)
             if (m_modified[static_cast<size_t>(n)])
@@ -304,7 +301,8 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         const glm::dvec3 performer = wanted[c] ? *wanted[c] : column.source.performerDirection[f];
         if (glm::length(performer) < 1e-12)
             continue;
-        const glm::dvec3 target = glm::normalize(b.toWorld(performer));
+        // In the torso frame, the torso as the columns before this one left it.
+        const glm::dvec3 target = glm::normalize(basisFor(column, roomBasis).toWorld(performer));
         turnToward(column, target);
     }
     // Back to channels, each modified joint in its own order, nearest the source's angles.
@@ -320,6 +318,14 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         for (int k = 0; k < 3; ++k)
             out[node.rotationChannel[static_cast<size_t>(k)]] = angles[static_cast<size_t>(k)];
     }
+}
+
+PerformerBasis Synthesizer::basisFor(const Column& column, const PerformerBasis& roomBasis) const {
+    if (!m_torso || column.key.part == BodyPart::Torso)
+        return roomBasis;
+    return torsoBasis(m_position[static_cast<size_t>(m_torso->leftShoulder)],
+                      m_position[static_cast<size_t>(m_torso->rightShoulder)],
+                      m_position[static_cast<size_t>(m_torso->spineMiddle)], roomBasis);
 }
 
 Clip Synthesizer::clip() const {

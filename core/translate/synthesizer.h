@@ -8,6 +8,7 @@
 #include "bvh/skeleton.h"
 #include "notation/score.h"
 #include "translate/conversiontemplate.h"
+#include "translate/performerframe.h"
 #include "translate/synthesisplan.h"
 
 #include <memory>
@@ -48,12 +49,15 @@ private:
     Status prepare();
     void solveRange(std::int64_t first, std::int64_t end);
     void solveFrame(std::int64_t frame);
+    // The frame `column` is measured in, for the pose in m_position.
+    PerformerBasis basisFor(const Column& column, const PerformerBasis& roomBasis) const;
     void solveFrom(int node); // world transforms of node and all after it
     void turnJoint(int joint, const glm::dmat3& worldTurn);
     void turnToward(const Column& column, const glm::dvec3& target);
 
     SynthesisInput m_in;
-    std::vector<Column> m_columns; // in the order their first driver appears (parents first)
+    std::vector<Column> m_columns;      // in the order their first driver appears (parents first)
+    std::optional<TorsoJoints> m_torso; // set when directions are measured in the torso frame
     std::vector<double> m_frames;
     std::vector<std::pair<std::int64_t, std::int64_t>> m_touched;
     // Per-frame workspace.

@@ -17,6 +17,7 @@ add_executable(kgcore_tests
   test_clipboard.cpp
   test_crashsafe.cpp
   test_capture.cpp
+  test_suite.cpp
 )
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)

@@ -91,6 +91,22 @@ TEST_CASE("a real file from the shared folder opens", "[gui][shared]") {
           QStringLiteral("cmu31_01_01_hops_zyx.bvh - Kinetograph"));
 }
 
+TEST_CASE("a Kinect capture opens as a motion with its rebuilt skeleton", "[gui][shared]") {
+    std::string path = kg::test::sharedPath("labanotationsuite/kinect/Ges04_comehere.csv");
+    if (path.empty())
+        return;
+    MainWindow window;
+    window.show();
+    REQUIRE(window.openBvh(QString::fromStdString(path)));
+    CHECK(window.document().clip().nodes[0].name == "SpineBase");
+    CHECK(static_cast<std::size_t>(window.transport()->frameCount()) ==
+          window.document().clip().frameCount);
+    // The Kinect preset is recognised, so the arms, legs and head all have columns.
+    CHECK(window.score().column({kg::core::Side::Right, kg::core::BodyPart::UpperArm}));
+    CHECK(window.score().column({kg::core::Side::Left, kg::core::BodyPart::LowerLeg}));
+    CHECK(window.score().column({kg::core::Side::Centre, kg::core::BodyPart::Head}));
+}
+
 TEST_CASE("without OpenGL the window shows a placeholder", "[offscreen]") {
     REQUIRE(kg::widgets::openGlAvailable() == false);
     MainWindow window;
