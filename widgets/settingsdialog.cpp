@@ -1,5 +1,6 @@
 #include "widgets/settingsdialog.h"
 
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -45,6 +46,12 @@ SettingsDialog::SettingsDialog(const core::NotationSettings& settings, bool hasE
     form->addRow(tr("Facing hysteresis"), m_facingHysteresis);
     form->addRow(tr("Middle / high-low boundary"), m_levelBoundary);
     form->addRow(tr("High-low / place boundary"), m_placeBoundary);
+    m_directionFrame = new QComboBox(this);
+    m_directionFrame->setObjectName(QStringLiteral("directionFrame"));
+    m_directionFrame->addItem(tr("Room: gravity up, the hips' facing forward"));
+    m_directionFrame->addItem(
+        tr("Torso: tilting with the shoulders and spine (LabanotationSuite)"));
+    form->addRow(tr("Directions measured in"), m_directionFrame);
     layout->addLayout(form);
     if (hasEdits) {
         auto* warning = new QLabel(
@@ -77,6 +84,7 @@ void SettingsDialog::setSettings(const core::NotationSettings& s) {
     m_facingHysteresis->setValue(s.facingHysteresisDegrees);
     m_levelBoundary->setValue(s.levelBoundaryDegrees);
     m_placeBoundary->setValue(s.placeBoundaryDegrees);
+    m_directionFrame->setCurrentIndex(s.directionFrame == core::DirectionFrame::Torso ? 1 : 0);
     check();
 }
 
@@ -89,6 +97,8 @@ core::NotationSettings SettingsDialog::settings() const {
     s.facingHysteresisDegrees = m_facingHysteresis->value();
     s.levelBoundaryDegrees = m_levelBoundary->value();
     s.placeBoundaryDegrees = m_placeBoundary->value();
+    s.directionFrame = m_directionFrame->currentIndex() == 1 ? core::DirectionFrame::Torso
+                                                             : core::DirectionFrame::Room;
     return s;
 }
 

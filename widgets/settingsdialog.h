@@ -7,6 +7,7 @@
 
 #include <QDialog>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -33,6 +34,7 @@ private:
     QDoubleSpinBox* m_facingHysteresis = nullptr;
     QDoubleSpinBox* m_levelBoundary = nullptr;
     QDoubleSpinBox* m_placeBoundary = nullptr;
+    QComboBox* m_directionFrame = nullptr;
     QLabel* m_problem = nullptr;
     QPushButton* m_ok = nullptr;
 };

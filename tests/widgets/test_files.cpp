@@ -155,6 +155,22 @@ TEST_CASE("changing the notation settings re-notates", "[gui][settings]") {
             CHECK(s.start % 240 == 0);
 }
 
+TEST_CASE("the settings dialog switches directions to the torso frame", "[gui][settings]") {
+    MainWindow window;
+    REQUIRE(window.openSample());
+    action(window, "settingsAction")->trigger();
+    auto* dialog = window.findChild<kg::widgets::SettingsDialog*>();
+    REQUIRE(dialog);
+    auto* frame = dialog->findChild<QComboBox*>(QStringLiteral("directionFrame"));
+    REQUIRE(frame);
+    CHECK(frame->currentIndex() == 0);
+    frame->setCurrentIndex(1);
+    CHECK(dialog->settings().directionFrame == kg::core::DirectionFrame::Torso);
+    dialog->accept();
+    CHECK(window.score().settings.directionFrame == kg::core::DirectionFrame::Torso);
+    CHECK_FALSE(window.score().columns.empty());
+}
+
 TEST_CASE("Export BVH from the menu writes the edited motion, and a saved score reopens",
           "[gui][files]") {
     MainWindow window;
