@@ -14,42 +14,53 @@ namespace {
 
 // One joint of the rebuilt skeleton, in BVH order (depth first).
 struct BoneSpec {
-    int kinect;                        // index in the capture
+    std::string_view name;             // the Kinect SDK's, or a branch joint's own
+    int kinect;                        // the capture's joint it stands at
     int parent;                        // index in this table, -1 for the root
     std::optional<glm::dvec3> restDir; // its direction from the parent at rest; none: the
-                                       // median offset the capture shows (a side branch)
+                                       // median offset the capture shows (the thumbs), or, for
+                                       // a branch joint, none at all (it sits on its parent)
+    bool branch = false;
 };
 
 const glm::dvec3 kUp{0, 1, 0}, kDown{0, -1, 0}, kLeft{1, 0, 0}, kRight{-1, 0, 0}, kForward{0, 0, 1};
 
-// Kinect v2's bones (its BodyBasics sample), the spine base as the root.
+// Kinect v2's bones (its BodyBasics sample), the spine base as the root. Where the spine
+// branches (to the shoulders, to the hips) a branch joint sits on the spine with no length of
+// its own: its rotation points the collar bone (or the pelvis side) at the captured shoulder
+// (hip), so the shoulders and hips stand where the capture has them and not at an average
+// offset (the torso frame is measured between the shoulders).
 const std::vector<BoneSpec>& bones() {
     static const std::vector<BoneSpec> table = {
-        {0, -1, std::nullopt},  // SpineBase
-        {1, 0, kUp},            // SpineMid
-        {20, 1, kUp},           // SpineShoulder
-        {2, 2, kUp},            // Neck
-        {3, 3, kUp},            // Head
-        {4, 2, std::nullopt},   // ShoulderLeft
-        {5, 5, kLeft},          // ElbowLeft
-        {6, 6, kLeft},          // WristLeft
-        {7, 7, kLeft},          // HandLeft
-        {21, 8, kLeft},         // HandTipLeft
-        {22, 7, std::nullopt},  // ThumbLeft
-        {8, 2, std::nullopt},   // ShoulderRight
-        {9, 11, kRight},        // ElbowRight
-        {10, 12, kRight},       // WristRight
-        {11, 13, kRight},       // HandRight
-        {23, 14, kRight},       // HandTipRight
-        {24, 13, std::nullopt}, // ThumbRight
-        {12, 0, std::nullopt},  // HipLeft
-        {13, 17, kDown},        // KneeLeft
-        {14, 18, kDown},        // AnkleLeft
-        {15, 19, kForward},     // FootLeft
-        {16, 0, std::nullopt},  // HipRight
-        {17, 21, kDown},        // KneeRight
-        {18, 22, kDown},        // AnkleRight
-        {19, 23, kForward},     // FootRight
+        {"SpineBase", 0, -1, std::nullopt},
+        {"SpineMid", 1, 0, kUp},
+        {"SpineShoulder", 20, 1, kUp},
+        {"Neck", 2, 2, kUp},
+        {"Head", 3, 3, kUp},
+        {"CollarLeft", 20, 2, std::nullopt, true},
+        {"ShoulderLeft", 4, 5, kLeft},
+        {"ElbowLeft", 5, 6, kLeft},
+        {"WristLeft", 6, 7, kLeft},
+        {"HandLeft", 7, 8, kLeft},
+        {"HandTipLeft", 21, 9, kLeft},
+        {"ThumbLeft", 22, 8, std::nullopt},
+        {"CollarRight", 20, 2, std::nullopt, true},
+        {"ShoulderRight", 8, 12, kRight},
+        {"ElbowRight", 9, 13, kRight},
+        {"WristRight", 10, 14, kRight},
+        {"HandRight", 11, 15, kRight},
+        {"HandTipRight", 23, 16, kRight},
+        {"ThumbRight", 24, 15, std::nullopt},
+        {"PelvisLeft", 0, 0, std::nullopt, true},
+        {"HipLeft", 12, 19, kLeft},
+        {"KneeLeft", 13, 20, kDown},
+        {"AnkleLeft", 14, 21, kDown},
+        {"FootLeft", 15, 22, kForward},
+        {"PelvisRight", 0, 0, std::nullopt, true},
+        {"HipRight", 16, 24, kRight},
+        {"KneeRight", 17, 25, kDown},
+        {"AnkleRight", 18, 26, kDown},
+        {"FootRight", 19, 27, kForward},
     };
     return table;
 }
@@ -132,6 +143,8 @@ std::vector<glm::dvec3> restOffsets(const PositionCapture& capture,
     std::vector<glm::dvec3> offsets(table.size(), glm::dvec3(0.0));
     for (std::size_t i = 1; i < table.size(); ++i) {
         const auto parent = static_cast<size_t>(table[i].parent);
+        if (table[i].branch)
+            continue; // on its parent
         std::vector<double> length, x, y, z;
         for (std::size_t f = 0; f < capture.frameCount; ++f) {
             const glm::dvec3 d = toClip(capture.at(f, static_cast<size_t>(table[i].kinect))) -
@@ -160,7 +173,7 @@ Clip clipFromPositions(const PositionCapture& capture) {
                                          Channel::Yrotation};
     for (std::size_t i = 0; i < table.size(); ++i) {
         ClipNode node;
-        node.name = std::string(kinectJointNames()[static_cast<size_t>(table[i].kinect)]);
+        node.name = std::string(table[i].name);
         node.parent = table[i].parent < 0 ? -1 : nodeOf[static_cast<size_t>(table[i].parent)];
         node.offset = offsets[i];
         node.channels = rotations;

@@ -42,7 +42,7 @@ roleWords() {
             {"toebase", "toe", "toes", "ball", "footend", "toeend", "toe1", "foot"},
             {"arm", "upperarm", "shldr", "shoulder"},
             {"forearm", "lowerarm", "elbow"},
-            {"hand", "wrist"},
+            {"wrist", "hand"}, // a wrist joint before a hand one (Kinect has both)
             {"handmiddle", "middle", "fingerbase", "finger3", "handtip", "handend"},
             {"hips", "hip", "pelvis", "spinebase", "root"},
             {"neck"},

@@ -82,13 +82,34 @@ Status NotatorJob::validate() const {
 }
 
 Result<Score> NotatorJob::run() const {
+    Score score;
+    std::vector<ColumnLabels> columns;
+    if (Status s = classifyFrames(score, columns); !s)
+        return s.error();
+    const auto frames = static_cast<std::int64_t>(clip->frameCount);
+    for (const ColumnLabels& c : columns)
+        score.columns.push_back(
+            {c.column, segmentChanges(c.changes, frames, settings, score.nextId)});
+    if (progress)
+        progress(1.0);
+    return score;
+}
+
+Result<std::vector<NotatorJob::ColumnLabels>> NotatorJob::labels() const {
+    Score score;
+    std::vector<ColumnLabels> columns;
+    if (Status s = classifyFrames(score, columns); !s)
+        return s.error();
+    return columns;
+}
+
+Status NotatorJob::classifyFrames(Score& score, std::vector<ColumnLabels>& columns) const {
     if (Status s = validate(); !s)
         return s.error();
     const ResolvedMapping resolved = resolveMapping(*mapping, *clip).value();
     const RoomAxes room(mapping->up);
     const std::size_t frames = clip->frameCount;
     const std::size_t stride = clip->channelCount();
-    Score score;
     score.source = source;
     score.source.frames = static_cast<std::int64_t>(frames);
     score.source.frameTimeText = clip->frameTimeText;
@@ -168,12 +189,8 @@ Result<Score> NotatorJob::run() const {
         }
     }
     for (std::size_t s = 0; s < resolved.segments.size(); ++s)
-        score.columns.push_back({resolved.segments[s].column,
-                                 segmentChanges(changes[s], static_cast<std::int64_t>(frames),
-                                                settings, score.nextId)});
-    if (progress)
-        progress(1.0);
-    return score;
+        columns.push_back({resolved.segments[s].column, std::move(changes[s])});
+    return Done{};
 }
 
 } // namespace kg::core

@@ -24,12 +24,25 @@ struct NotatorJob {
     // The score: facing per frame and every mapped column's symbols. Fails as validate() does,
     // or with "cancelled" when progress() said so.
     Result<Score> run() const;
+
+    // The labels before segmentation: per mapped column (in staff order), the frames where its
+    // label (with hysteresis) changes. For comparing with other notations frame by frame.
+    struct ColumnLabels;
+    Result<std::vector<ColumnLabels>> labels() const;
+
+private:
+    Status classifyFrames(Score& score, std::vector<ColumnLabels>& columns) const;
 };
 
 // A column's label from `frame` on (until the next change).
 struct LabelChange {
     std::int64_t frame = 0;
     SymbolValue value;
+};
+
+struct NotatorJob::ColumnLabels {
+    ColumnKey column;
+    std::vector<LabelChange> changes;
 };
 
 // Label changes to symbols (conventions.md section 5): runs of equal labels, boundaries

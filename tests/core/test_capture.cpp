@@ -118,14 +118,20 @@ TEST_CASE("the skeleton rebuilt from a Kinect capture points every segment as ca
         const Skeleton skeleton = compileSkeleton(clip).value();
         REQUIRE(clip.frameCount == capture.frameCount);
         // The segments of the staff's columns (one child each): direction as captured.
-        const std::pair<std::string, std::string> segments[] = {{"ShoulderLeft", "ElbowLeft"},
-                                                                {"ElbowLeft", "WristLeft"},
-                                                                {"ShoulderRight", "ElbowRight"},
-                                                                {"ElbowRight", "WristRight"},
-                                                                {"HipLeft", "KneeLeft"},
-                                                                {"KneeRight", "AnkleRight"},
-                                                                {"Neck", "Head"},
-                                                                {"SpineMid", "SpineShoulder"}};
+        const std::pair<std::string, std::string> segments[] = {
+            {"ShoulderLeft", "ElbowLeft"},
+            {"ElbowLeft", "WristLeft"},
+            {"ShoulderRight", "ElbowRight"},
+            {"ElbowRight", "WristRight"},
+            {"HipLeft", "KneeLeft"},
+            {"KneeRight", "AnkleRight"},
+            {"Neck", "Head"},
+            {"SpineMid", "SpineShoulder"},
+            // The shoulders and hips hang on branch joints: they stand where captured.
+            {"SpineShoulder", "ShoulderLeft"},
+            {"SpineShoulder", "ShoulderRight"},
+            {"SpineBase", "HipLeft"},
+            {"SpineBase", "HipRight"}};
         auto nodeOf = [&](const std::string& n) {
             for (std::size_t i = 0; i < clip.nodes.size(); ++i)
                 if (clip.nodes[i].name == n)

@@ -112,8 +112,8 @@ TEST_CASE("a Kinect capture converts to BVH and notates from the command line", 
     REQUIRE(runCli("convert " + shellQuoted(path) + " -o " + shellQuoted(bvh)).exitCode == 0);
     const kg::core::Clip clip = kg::core::readBvhFile(bvh).value();
     CHECK(clip.nodes[0].name == "SpineBase");
-    CHECK(clip.jointCount() == 25);
-    CHECK(clip.frameCount == 156); // 154 lines and 2 frames filled in the gaps
+    CHECK(clip.jointCount() == 29); // the 25 Kinect joints and 4 branch joints on the spine
+    CHECK(clip.frameCount == 156);  // 154 lines and 2 frames filled in the gaps
     REQUIRE(runCli("notate " + shellQuoted(path) + " -o " + shellQuoted(score)).exitCode == 0);
     kg::test::CliRun symbols = runCli("symbols " + shellQuoted(score));
     CHECK(symbols.out.find("R.upper_arm") != std::string::npos);

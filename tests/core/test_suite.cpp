@@ -183,3 +183,48 @@ TEST_CASE("a suite score drives synthesis in the torso frame and notates back", 
     WARN(exact << " of " << columns << " arm columns notate back as the suite's total scores");
     CHECK(exact == columns);
 }
+
+TEST_CASE("in the torso frame our labels agree with the suite's naive scores frame by frame",
+          "[suite][shared]") {
+    if (kg::test::sharedPath("labanotationsuite").empty())
+        return;
+    int frames = 0, same = 0;
+    for (const char* gesture : kGestures) {
+        Capture capture =
+            load(kg::test::sharedPath(std::string("labanotationsuite/kinect/") + gesture + ".csv"));
+        NotationSettings settings = NotationSettings::defaultsFor(capture.clip.frameTime);
+        settings.directionFrame = DirectionFrame::Torso;
+        settings.hysteresisDegrees = 0; // the suite has none
+        const auto labels =
+            NotatorJob{&capture.clip, &capture.skeleton, &capture.mapping, settings, {}, {}}
+                .labels()
+                .value();
+        const SuiteScore naive =
+            readSuiteScoreFile(kg::test::sharedPath(std::string("labanotationsuite/scores/") +
+                                                    gesture + ".naive.json"))
+                .value();
+        for (const NotatorJob::ColumnLabels& column : labels) {
+            if (column.column.part != BodyPart::UpperArm &&
+                column.column.part != BodyPart::LowerArm)
+                continue;
+            for (std::size_t k = 0; k < naive.keyframes.size(); ++k) {
+                // Its frame k is our frame k: it fills the same gaps, 33 ms apart.
+                const auto frame = static_cast<std::int64_t>(k);
+                if (frame >= static_cast<std::int64_t>(capture.clip.frameCount))
+                    break;
+                SymbolValue ours;
+                for (const LabelChange& change : column.changes)
+                    if (change.frame <= frame)
+                        ours = change.value;
+                for (const auto& [key, value] : naive.keyframes[k].values)
+                    if (key == column.column) {
+                        ++frames;
+                        same += ours == value;
+                    }
+            }
+        }
+    }
+    WARN(same << " of " << frames << " arm values agree with the naive scores");
+    CHECK(frames > 4000);
+    CHECK(same >= frames * 98 / 100);
+}
