@@ -24,6 +24,8 @@ namespace {
 
 constexpr std::size_t kFields = 1 + 4 * kKinectJoints;
 constexpr double kTicksPerSecond = 1e7;
+constexpr double kLongestGapSeconds = 10;
+constexpr double kFarthestMetres = 1e4;
 
 struct CapturedFrame {
     std::int64_t time = 0;
@@ -81,6 +83,11 @@ Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std
                 return syntax(file, lineNumber, column,
                               "the coordinate '" + std::string(text) + "' of " +
                                   std::string(kinectJointNames()[joint]) + " is not a number");
+            if (std::fabs(value) > kFarthestMetres) // beyond any room: a broken file
+                return syntax(file, lineNumber, column,
+                              "the coordinate '" + std::string(text) + "' of " +
+                                  std::string(kinectJointNames()[joint]) +
+                                  " is out of range (metres, at most 10000 from the sensor)");
             frame.position[joint][static_cast<int>(part)] = value;
         }
         ++field;
@@ -132,32 +139,42 @@ Status fillUntracked(std::vector<CapturedFrame>& frames, PositionCapture& out,
 
 // The frames on an even grid at the capture's own spacing: a captured frame within a
 // quarter step of a grid point is taken as it is, other grid points are interpolated.
-void resample(const std::vector<CapturedFrame>& frames, PositionCapture& out) {
-    std::vector<std::int64_t> steps;
+Status resample(const std::vector<CapturedFrame>& frames, PositionCapture& out,
+                const std::string& file) {
+    std::vector<double> steps;
     for (std::size_t f = 1; f < frames.size(); ++f)
-        steps.push_back(frames[f].time - frames[f - 1].time);
+        steps.push_back(static_cast<double>(frames[f].time) -
+                        static_cast<double>(frames[f - 1].time));
     // The step: the mean of the spacings that are not gaps (the timestamps jitter by a few
     // per cent around the sensor's 30 Hz; a gap is above 1.5 times the median).
-    std::vector<std::int64_t> sorted = steps;
+    std::vector<double> sorted = steps;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
                      sorted.end());
-    const double typical = static_cast<double>(sorted[sorted.size() / 2]);
+    const double typical = sorted[sorted.size() / 2];
     double sum = 0;
     std::size_t count = 0;
-    for (std::int64_t s : steps)
-        if (static_cast<double>(s) <= 1.5 * typical) {
-            sum += static_cast<double>(s);
+    for (double s : steps)
+        if (s <= 1.5 * typical) {
+            sum += s;
             ++count;
         }
     const double step = sum / static_cast<double>(count);
     out.frameTime = step / kTicksPerSecond;
-    const double total = static_cast<double>(frames.back().time - frames.front().time);
-    out.frameCount = static_cast<std::size_t>(std::llround(total / step)) + 1;
+    const double total =
+        static_cast<double>(frames.back().time) - static_cast<double>(frames.front().time);
+    const double gridFrames = std::round(total / step) + 1;
+    if (gridFrames > 20.0 * static_cast<double>(frames.size()) + 100.0)
+        return Error{ErrorCode::Value,
+                     "the timestamps are too irregular for an even frame rate (" +
+                         std::to_string(frames.size()) + " lines would need " +
+                         std::to_string(static_cast<long long>(gridFrames)) + " frames)",
+                     file, 0, 0};
+    out.frameCount = static_cast<std::size_t>(gridFrames);
     out.positions.resize(out.frameCount * kKinectJoints);
     std::size_t k = 0, gaps = 0;
     double longestGap = 0;
     for (std::size_t f = 1; f < frames.size(); ++f) {
-        const double gap = static_cast<double>(frames[f].time - frames[f - 1].time);
+        const double gap = steps[f - 1];
         if (gap > 1.5 * step) {
             ++gaps;
             longestGap = std::max(longestGap, gap);
@@ -193,6 +210,7 @@ void resample(const std::vector<CapturedFrame>& frames, PositionCapture& out) {
                       out.filledFrames, gaps, longestGap / 1e4, step / 1e4);
         out.warnings.push_back({text, 0});
     }
+    return Done{};
 }
 
 } // namespace
@@ -212,6 +230,14 @@ Result<PositionCapture> readKinectCsvText(std::string_view text, const std::stri
                           "the timestamp " + std::to_string(frame->time) +
                               " is not after the one before (" +
                               std::to_string(frames.back().time) + ")");
+        // In doubles: two far-apart 64-bit timestamps must not overflow their difference.
+        if (!frames.empty() &&
+            static_cast<double>(frame->time) - static_cast<double>(frames.back().time) >
+                kLongestGapSeconds * kTicksPerSecond)
+            return syntax(fileName, lines.lineNumber(), 1,
+                          "the timestamp jumps more than " +
+                              std::to_string(static_cast<int>(kLongestGapSeconds)) +
+                              " s after the line before: a gap that long is not filled");
         frames.push_back(*frame);
     }
     if (frames.size() < 2)
@@ -223,7 +249,8 @@ Result<PositionCapture> readKinectCsvText(std::string_view text, const std::stri
     out.capturedFrames = frames.size();
     if (Status filled = fillUntracked(frames, out, fileName); !filled)
         return filled.error();
-    resample(frames, out);
+    if (Status resampled = resample(frames, out, fileName); !resampled)
+        return resampled.error();
     if (out.untrackedSamples > 0)
         out.warnings.push_back(
             {std::to_string(out.untrackedSamples) +

@@ -99,6 +99,16 @@ TEST_CASE("malformed Kinect CSV lines are refused with their line and column", "
     CHECK(e.message == "a capture needs at least two frames, this one has 1");
     e = refusal(csvLine(0, 0, 0) + csvLine(1, 0, 0));
     CHECK(e.message == "ElbowLeft is not tracked in any frame");
+    e = refusal(good + csvLine(200000000, 0.0)); // 20 s later
+    CHECK(e.message == "the timestamp jumps more than 10 s after the line before: a gap that "
+                       "long is not filled");
+    std::string far = csvLine(333333, 0.0);
+    far.replace(far.find("1.5"), 3, "1e300");
+    e = refusal(good + far);
+    CHECK(e.message.find("is out of range") != std::string::npos);
+    // One tick apart, then ten seconds: millions of frames for three lines.
+    e = refusal(good + csvLine(1, 0.0) + csvLine(2, 0.0) + csvLine(99999999, 0.0));
+    CHECK(e.message.find("too irregular for an even frame rate") != std::string::npos);
     e = refusal("12a," + good.substr(2));
     CHECK(e.message == "the timestamp '12a' is not a whole number");
     CHECK(e.column == 1);
