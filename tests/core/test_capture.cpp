@@ -157,7 +157,7 @@ TEST_CASE("the skeleton rebuilt from a Kinect capture points every segment as ca
         };
         std::vector<glm::dvec3> positions(skeleton.size());
         std::vector<glm::dmat3> rotations(skeleton.size());
-        double worstAngle = 0;
+        double worstAngle = 0, worstShoulder = 0;
         for (std::size_t f = 0; f < clip.frameCount; ++f) {
             REQUIRE(ForwardKinematicsJob{
                 &skeleton, {clip.frame(f), clip.channelCount()}, positions, rotations}
@@ -174,8 +174,18 @@ TEST_CASE("the skeleton rebuilt from a Kinect capture points every segment as ca
             }
             // The root is where the capture has the spine base, in centimetres.
             CHECK(positions[0].y == Approx(100 * capture.at(f, 0).y));
+            // The shoulders stand where captured, up to the bones' length variation.
+            for (const char* joint : {"ShoulderLeft", "ShoulderRight"}) {
+                glm::dvec3 captured = 100.0 * capture.at(f, kinectOf(joint));
+                captured = glm::dvec3(-captured.x, captured.y, -captured.z);
+                worstShoulder = std::max(
+                    worstShoulder,
+                    glm::distance(positions[static_cast<size_t>(nodeOf(joint))], captured));
+            }
         }
         CHECK(worstAngle < 1e-9);
+        WARN(name << ": shoulders at most " << worstShoulder << " cm from the captured ones");
+        CHECK(worstShoulder < 10.0); // measured 0.8 to 6.1 cm (the Kinect's bones stretch)
         // An ordinary clip: it writes and reads back, the Kinect preset maps it, it notates and
         // an unedited score synthesizes back to the same channels.
         const Clip back = readBvhText(writeBvhText(clip), "kinect.bvh").value();

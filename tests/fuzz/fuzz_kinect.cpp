@@ -11,8 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace kg::core;
-    Result<PositionCapture> capture = readKinectCsvText(
-        std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.csv");
+    Result<PositionCapture> capture =
+        readKinectCsvText(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.csv");
     if (!capture || capture->frameCount > 100000)
         return 0;
     const Clip clip = clipFromPositions(*capture);
