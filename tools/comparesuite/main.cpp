@@ -144,7 +144,8 @@ int main(int argc, char** argv) {
         const SectorClassifier classify(g.settings);
         const SuiteScore naive =
             readSuiteScoreFile(root + "/scores/" + gesture + ".naive.json").value();
-        for (const auto& [name, key] : suiteColumnNames()) {
+        for (const auto& [name, column] : suiteColumnNames()) {
+            const ColumnKey key = column; // clang 14 lambdas cannot capture a structured binding
             Agreement a;
             for (std::size_t k = 0; k < naive.keyframes.size(); ++k) {
                 const std::int64_t f = suiteFrame(naive.keyframes[k].milliseconds);
