@@ -63,7 +63,8 @@ SymbolValue expectedAt(std::int64_t tick, const BlendContext& c) {
 // carry the value the score has there (a shorter label is dropped by the notator). Runs the
 // classifier, with its hysteresis, from the frame before the blend until the labels are the
 // source's again (into a Source piece) or the blend is over. The roughness is the largest
-// change of angular velocity from one frame to the next over the blend and its two edges.
+// change of angular velocity from one frame to the next where the blend meets the motion either
+// side (its first two and last two frames), where a jump in velocity would show.
 std::optional<double> blendRoughness(const ColumnPlan& plan, std::size_t after,
                                      const BlendContext& c) {
     const PlanPiece& p = plan.pieces[after - 1];
@@ -87,7 +88,9 @@ std::optional<double> blendRoughness(const ColumnPlan& plan, std::size_t after,
                                                : c.classify->plain(performer(last), 1.0);
     for (std::int64_t f = start + 1; f < std::min(q.end, frames); ++f) {
         const glm::dvec3 d = direction(f);
-        if (f <= q.blendEnd + 1)
+        // Where the blend meets the motion either side: its first two and last two frames.
+        const bool edge = f <= q.blendFirst + 1 || (f >= q.blendEnd - 1 && f <= q.blendEnd + 1);
+        if (edge)
             roughness = std::max(roughness, glm::length(d - 2.0 * last + beforeLast));
         beforeLast = last;
         last = d;

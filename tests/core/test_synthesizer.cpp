@@ -306,7 +306,7 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
         if (1.0 / fx.clip.frameTime > 100.0)
             CHECK(fileJump < 1.0);
         else
-            CHECK(fileSmooth >= 215);
+            CHECK(fileSmooth >= 220);
     }
     WARN(edits << " edits; " << exactColumns << " of " << columns
                << " columns notate back exactly; largest relative "
