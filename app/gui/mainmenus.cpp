@@ -90,6 +90,19 @@ void MainWindow::createFileMenu() {
             showError(tr("Cannot export the score"), QString::fromStdString(s.error().format()));
     });
     file->addSeparator();
+    file->addAction(tr("Import LabanotationSuite Score..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Import LabanotationSuite Score"), QString(), tr("Suite scores (*.json)"));
+        if (!path.isEmpty())
+            importSuiteScore(path);
+    });
+    file->addAction(tr("Export LabanotationSuite Score..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export LabanotationSuite Score"), QString(), tr("Suite scores (*.json)"));
+        if (!path.isEmpty())
+            exportSuiteScore(path);
+    });
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 }

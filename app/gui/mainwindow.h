@@ -41,6 +41,10 @@ public:
     bool saveScore(const QString& path);
     // Writes the edited motion as BVH.
     bool exportBvh(const QString& path);
+    // The LabanotationSuite's JSON scores (docs/capture.md): import replaces the head and arm
+    // columns by the suite's keyframes as one undoable edit; export writes them for its robot.
+    bool importSuiteScore(const QString& path);
+    bool exportSuiteScore(const QString& path);
     // Opens a .bvh or .lnd file by its extension (drops, recent files, the command line).
     bool openFile(const QString& path);
 

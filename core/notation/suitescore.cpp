@@ -189,21 +189,30 @@ std::vector<Symbol> suiteSymbols(const SuiteScore& suite, const ColumnKey& key, 
     return out;
 }
 
-std::vector<ColumnKey> applySuiteScore(const SuiteScore& suite, Score& score) {
-    std::vector<ColumnKey> missing;
+std::vector<Edit> suiteEdits(const SuiteScore& suite, const Score& score,
+                             std::vector<ColumnKey>& missing) {
+    std::vector<Edit> edits;
     for (const auto& [name, key] : suiteColumnNames()) {
-        ScoreColumn* column = score.column(key);
-        std::vector<Symbol> symbols = suiteSymbols(suite, key, score, score.endTick());
+        const std::vector<Symbol> symbols = suiteSymbols(suite, key, score, score.endTick());
         if (symbols.empty())
             continue;
+        const ScoreColumn* column = score.column(key);
         if (!column) {
             missing.push_back(key);
             continue;
         }
-        for (Symbol& s : symbols)
-            s.id = score.nextId++;
-        column->symbols = std::move(symbols);
+        for (const Symbol& old : column->symbols)
+            edits.push_back(DeleteEdit{key, old.id});
+        for (const Symbol& s : symbols)
+            edits.push_back(InsertEdit{key, s});
     }
+    return edits;
+}
+
+std::vector<ColumnKey> applySuiteScore(const SuiteScore& suite, Score& score) {
+    std::vector<ColumnKey> missing;
+    for (const Edit& edit : suiteEdits(suite, score, missing))
+        (void)applyEdit(score, edit); // deletes of existing ids, inserts into emptied columns
     return missing;
 }
 

@@ -6,6 +6,7 @@
 // key "Position0", which a JSON object would lose.
 
 #include "notation/score.h"
+#include "notation/scoreedit.h"
 
 #include <string>
 #include <string_view>
@@ -36,9 +37,13 @@ Result<SuiteScore> readSuiteScoreFile(const std::string& path);
 std::vector<Symbol> suiteSymbols(const SuiteScore& suite, const ColumnKey& key, const Score& score,
                                  std::int64_t endTick);
 
-// Replaces the symbols of `score`'s columns that the suite score gives (a score notated here
-// from the same capture, so that synthesis turns the suite's notation into motion). Returns the
-// suite's columns that the score does not have.
+// The edits that replace the symbols of `score`'s columns by those the suite score gives (the
+// score notated here from the same capture, so that synthesis turns the suite's notation into
+// motion): each old symbol deleted, each new one inserted. The suite's columns that the score
+// does not have go to `missing`.
+std::vector<Edit> suiteEdits(const SuiteScore& suite, const Score& score,
+                             std::vector<ColumnKey>& missing);
+// The same edits applied to `score`; returns the columns it does not have.
 std::vector<ColumnKey> applySuiteScore(const SuiteScore& suite, Score& score);
 
 // The suite's JSON for `score`: a keyframe at every symbol start of any of the five columns,

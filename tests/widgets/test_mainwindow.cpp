@@ -3,6 +3,7 @@
 
 #include "glskip.h"
 #include "mainwindow.h"
+#include "notation/suitescore.h"
 #include "widgets/skeletonpreview.h"
 #include "widgets/transportbar.h"
 
@@ -105,6 +106,36 @@ TEST_CASE("a Kinect capture opens as a motion with its rebuilt skeleton", "[gui]
     CHECK(window.score().column({kg::core::Side::Right, kg::core::BodyPart::UpperArm}));
     CHECK(window.score().column({kg::core::Side::Left, kg::core::BodyPart::LowerLeg}));
     CHECK(window.score().column({kg::core::Side::Centre, kg::core::BodyPart::Head}));
+}
+
+TEST_CASE("a LabanotationSuite score imports as one undoable edit and exports", "[gui][shared]") {
+    std::string path = kg::test::sharedPath("labanotationsuite/kinect/Ges01_wavehand.csv");
+    if (path.empty())
+        return;
+    MainWindow window;
+    REQUIRE(window.openBvh(QString::fromStdString(path)));
+    const kg::core::Score before = window.score();
+    const std::string suitePath =
+        kg::test::sharedPath("labanotationsuite/scores/Ges01_wavehand.total.json");
+    REQUIRE(window.importSuiteScore(QString::fromStdString(suitePath)));
+    const kg::core::ColumnKey arm{kg::core::Side::Right, kg::core::BodyPart::UpperArm};
+    const kg::core::SuiteScore suite = kg::core::readSuiteScoreFile(suitePath).value();
+    const auto want = kg::core::suiteSymbols(suite, arm, window.score(), window.score().endTick());
+    const auto& got = window.score().column(arm)->symbols;
+    REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        CHECK(got[i].start == want[i].start);
+        CHECK(got[i].value == want[i].value);
+    }
+    CHECK(window.scoreDocument().undoStack().count() == 1);
+    window.scoreDocument().undoStack().undo();
+    CHECK(window.score().columns == before.columns);
+    const std::string out = kg::test::tempPath(".json");
+    REQUIRE(window.exportSuiteScore(QString::fromStdString(out)));
+    const kg::core::SuiteScore written = kg::core::readSuiteScoreFile(out).value();
+    CHECK_FALSE(written.keyframes.empty());
+    CHECK(written.keyframes.front().values.size() == 5);
+    std::filesystem::remove(out);
 }
 
 TEST_CASE("without OpenGL the window shows a placeholder", "[offscreen]") {
