@@ -10,6 +10,7 @@
 #include "capture/positionskeleton.h"
 #include "kinematics/forwardkinematics.h"
 #include "translate/conversiontemplate.h"
+#include "translate/mapping.h"
 #include "translate/mappingsuggest.h"
 #include "translate/notator.h"
 #include "translate/synthesizer.h"
@@ -193,6 +194,10 @@ TEST_CASE("the skeleton rebuilt from a Kinect capture points every segment as ca
         const MappingSuggestion suggestion = suggestMapping(clip);
         CHECK(suggestion.sure);
         CHECK(suggestion.family == "Kinect");
+        // The built-in Kinect preset resolves on it as it is.
+        const JointMapping preset =
+            loadMappingFile(std::string(KG_SOURCE_DIR) + "/templates/mappings/kinect.json").value();
+        CHECK(resolveMapping(preset, clip).ok());
         const Score score = NotatorJob{&clip,
                                        &skeleton,
                                        &suggestion.mapping,
