@@ -2,10 +2,13 @@
 
 #include "notation/lndfile.h"
 #include "translate/notator.h"
+#include "util/atomicfile.h"
 #include "widgets/editcommand.h"
 #include "widgets/motiondocument.h"
 
 #include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
 
 #include <map>
 
@@ -23,16 +26,47 @@ ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
 
 ScoreDocument::~ScoreDocument() {
     m_motion.setEditedFrames(nullptr);
-    m_journal.remove(); // a clean end: nothing to recover
+    removeJournal(); // a clean end: nothing to recover
 }
 
 void ScoreDocument::restartJournal() {
     if (m_journalPath.isEmpty() || !m_synth)
         return;
+    removeJournal();
     // A journal that cannot be written only costs the recovery; editing goes on.
     (void)m_journal.open(
-        m_journalPath.toStdString(),
+        journalFileFor().toStdString(),
         {m_path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())}, m_score);
+    placeJournal();
+}
+
+QString ScoreDocument::journalFileFor() const {
+    if (!m_path.isEmpty()) {
+        const QFileInfo score(m_path);
+        const QFileInfo folder(score.absolutePath());
+        if (folder.isDir() && folder.isWritable())
+            return score.absolutePath() + QStringLiteral("/.") + score.fileName() +
+                   QStringLiteral(".journal");
+    }
+    return m_journalPath;
+}
+
+void ScoreDocument::placeJournal() {
+    if (m_journal.path().empty())
+        return;
+    (void)m_journal.moveTo(journalFileFor().toStdString()); // where it is stays valid otherwise
+    const QString link = m_journalPath + QStringLiteral("-at");
+    const QString at = QString::fromStdString(m_journal.path());
+    if (at == m_journalPath)
+        QFile::remove(link);
+    else
+        (void)core::writeFileAtomically(link.toStdString(), at.toStdString());
+}
+
+void ScoreDocument::removeJournal() {
+    m_journal.remove();
+    if (!m_journalPath.isEmpty())
+        QFile::remove(m_journalPath + QStringLiteral("-at"));
 }
 
 core::Status ScoreDocument::notate(const core::JointMapping& mapping,
@@ -99,7 +133,7 @@ void ScoreDocument::clear() {
     m_pushing = true;
     m_undo.clear();
     m_pushing = false;
-    m_journal.remove();
+    removeJournal();
     m_source = {};
     m_score = {};
     m_path.clear();
@@ -123,6 +157,7 @@ core::Status ScoreDocument::save(const QString& path) {
         return s;
     m_path = path;
     m_undo.setClean();
+    placeJournal(); // beside the score now that it has a file
     return core::Done{};
 }
 

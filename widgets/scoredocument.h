@@ -38,9 +38,12 @@ public:
     core::Status setConversion(const core::ConversionTemplate& conversion, const QString& name);
     // Forgets the score (a new clip without a score yet).
     void clear();
-    // Keeps a journal of the edits at `path` from the next score on (empty: none): every undo
+    // Keeps a journal of the edits from the next score on (`path` empty: none): every undo
     // step, undo and redo, so they can be recovered after a crash. The journal starts afresh
-    // with each new score (notated or adopted) and is deleted when it is closed cleanly.
+    // with each new score (notated or adopted) and is deleted when it is closed cleanly. It
+    // lives beside the score once the score has a file in a folder that can be written
+    // (".NAME.lnd.journal"), else at `path`; then `path` + "-at" names where it is, so that the
+    // next start finds it from the application's journal folder.
     void setJournalPath(const QString& path) { m_journalPath = path; }
     QString journalPath() const { return QString::fromStdString(m_journal.path()); }
 
@@ -88,6 +91,9 @@ signals:
 private:
     core::Status start(core::Score source, core::Score edited);
     void restartJournal();
+    QString journalFileFor() const; // where the journal of the score at m_path belongs
+    void placeJournal();            // moves it there, and notes where it is
+    void removeJournal();
     bool replaceGestureStep(std::vector<core::Edit> edits, const QString& text);
 
     MotionDocument& m_motion;

@@ -138,16 +138,30 @@ QString MainWindow::journalDirectory() {
 }
 
 QStringList MainWindow::recoverableJournals() const {
-    QStringList found;
+    // The journals of this folder, and those kept beside saved scores that this folder's
+    // "-at" files point to (a link whose journal is gone is stale: removed).
+    QStringList candidates;
     const QDir folder(journalDirectory());
-    for (const QFileInfo& file : folder.entryInfoList({QStringLiteral("*.journal")}, QDir::Files)) {
-        core::Result<core::RecoveredJournal> journal =
-            core::readJournal(file.absoluteFilePath().toStdString());
+    for (const QFileInfo& file : folder.entryInfoList({QStringLiteral("*.journal")}, QDir::Files))
+        candidates << file.absoluteFilePath();
+    for (const QFileInfo& link :
+         folder.entryInfoList({QStringLiteral("*.journal-at")}, QDir::Files)) {
+        QFile text(link.absoluteFilePath());
+        const QString at =
+            text.open(QIODevice::ReadOnly) ? QString::fromUtf8(text.readAll()) : QString();
+        if (!at.isEmpty() && QFileInfo::exists(at))
+            candidates << at;
+        else
+            QFile::remove(link.absoluteFilePath());
+    }
+    QStringList found;
+    for (const QString& path : candidates) {
+        core::Result<core::RecoveredJournal> journal = core::readJournal(path.toStdString());
         const long pid = journal ? journal->header.pid : 0;
         const bool running = pid > 0 && (pid == QCoreApplication::applicationPid() ||
                                          ::kill(static_cast<pid_t>(pid), 0) == 0);
         if (journal && !running)
-            found << file.absoluteFilePath();
+            found << path;
     }
     return found;
 }
@@ -161,7 +175,13 @@ bool MainWindow::recoverJournal(const QString& path) {
     const QString scorePath = QString::fromStdString(journal->header.scorePath);
     if (!openSourceOf(journal->base, scorePath))
         return false;
+    // Out of the way first: this editor's own journal may go to the same place (beside the
+    // score); put back if the score cannot be taken up.
+    const QString aside = path + QStringLiteral(".recovering");
+    QFile::remove(aside);
+    QFile::rename(path, aside);
     if (core::Status adopted = m_scoreDocument.adopt(journal->base, scorePath); !adopted) {
+        QFile::rename(aside, path);
         showError(tr("Cannot recover the edits"), QString::fromStdString(adopted.error().message));
         return false;
     }
@@ -169,7 +189,7 @@ bool MainWindow::recoverJournal(const QString& path) {
     for (int i = 0; i < journal->index; ++i)
         made +=
             m_scoreDocument.edit(journal->steps[static_cast<std::size_t>(i)], tr("Recovered edit"));
-    QFile::remove(path); // this editor keeps its own journal of them from now on
+    QFile::remove(aside); // this editor keeps its own journal of them from now on
     statusBar()->showMessage(tr("Recovered %n edit(s)", "", made), 6000);
     return made == journal->index;
 }

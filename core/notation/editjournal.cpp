@@ -141,6 +141,29 @@ void EditJournal::remove() {
     m_path.clear();
 }
 
+Status EditJournal::moveTo(const std::string& path) {
+    if (m_path.empty() || path == m_path)
+        return Done{};
+    if (::rename(m_path.c_str(), path.c_str()) == 0) { // the open descriptor follows the file
+        m_path = path;
+        return Done{};
+    }
+    Result<std::string> text = readWholeFile(m_path); // another file system: copy it over
+    if (!text)
+        return text.error();
+    if (Status s = writeFileAtomically(path, *text); !s)
+        return s;
+    const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (fd < 0)
+        return Error{ErrorCode::Io, std::string("cannot open the journal: ") + std::strerror(errno),
+                     path, 0, 0};
+    ::close(m_fd);
+    ::unlink(m_path.c_str());
+    m_fd = fd;
+    m_path = path;
+    return Done{};
+}
+
 Result<RecoveredJournal> readJournal(const std::string& path) {
     Result<std::string> text = readWholeFile(path);
     if (!text)

@@ -34,6 +34,9 @@ public:
     Status appendIndex(int index);
     // Closes and deletes the journal (a clean end: nothing to recover).
     void remove();
+    // Moves the open journal to `path` (a rename, or a copy across file systems); appending goes
+    // on there. On failure it stays where it was.
+    Status moveTo(const std::string& path);
     bool isOpen() const { return m_fd >= 0; }
     const std::string& path() const { return m_path; }
 

@@ -1,6 +1,7 @@
-// kg_journal_child STEPS: the editor as the crash-recovery test drives it. Opens the sample
-// (from its file), makes STEPS random edits, undoing now and then, prints after each step
-// "step N <hash of the score>", then waits to be killed.
+// kg_journal_child STEPS [SCORE.lnd]: the editor as the crash-recovery test drives it. Opens the
+// sample (from its file), saves the score as SCORE.lnd when given, makes STEPS random edits,
+// undoing now and then, prints after each step "step N <hash of the score>", then waits to be
+// killed.
 
 #include "mainwindow.h"
 #include "randomedits.h"
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
     const int steps = argc > 1 ? std::atoi(argv[1]) : 50;
     kg::app::MainWindow window;
     if (!window.openBvh(QStringLiteral(KG_SOURCE_DIR "/resources/sample/kinetograph_sample.bvh")))
+        return 1;
+    if (argc > 2 && !window.saveScore(QString::fromLocal8Bit(argv[2])))
         return 1;
     std::mt19937 random(99);
     for (int step = 1; step <= steps;) {

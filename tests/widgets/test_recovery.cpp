@@ -7,6 +7,7 @@
 #include "notation/lndfile.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QProcess>
 #include <QUndoStack>
 
@@ -17,14 +18,21 @@ TEST_CASE("after kill -9 the next start recovers every edit made before it", "[r
     QDir().mkpath(journals);
     setenv("KG_JOURNAL_DIR", journals.toLocal8Bit().constData(), 1);
 
-    for (int stopAt : {1, 17, 40}) {
+    const QString saved = journals + QStringLiteral("/scores/dance.lnd");
+    QDir().mkpath(journals + QStringLiteral("/scores"));
+    for (int stopAt : {1, 17, 40, 12}) {
+        // The last run saves the score first: its journal is then kept beside the score.
+        const bool besideScore = stopAt == 12;
         QProcess child;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
         child.setProcessEnvironment(env);
         // It makes `stopAt` steps and then sits with the score open and unsaved: killing it
         // then is deterministic (a kill between an edit and its printed line would not be).
-        child.start(QStringLiteral(KG_JOURNAL_CHILD), {QString::number(stopAt)});
+        QStringList arguments{QString::number(stopAt)};
+        if (besideScore)
+            arguments << saved;
+        child.start(QStringLiteral(KG_JOURNAL_CHILD), arguments);
         REQUIRE(child.waitForStarted());
         // Read its steps until `stopAt`, then kill it.
         QString last;
@@ -41,6 +49,10 @@ TEST_CASE("after kill -9 the next start recovers every edit made before it", "[r
         kg::app::MainWindow window;
         const QStringList found = window.recoverableJournals();
         REQUIRE(found.size() == 1);
+        if (besideScore)
+            CHECK(found.front() == journals + QStringLiteral("/scores/.dance.lnd.journal"));
+        else
+            CHECK(QFileInfo(found.front()).absolutePath() == journals);
         REQUIRE(window.recoverJournal(found.front()));
         CHECK(QString::fromStdString(kg::core::contentHash(kg::core::scoreText(window.score()))) ==
               last);
