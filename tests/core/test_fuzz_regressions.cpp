@@ -5,6 +5,7 @@
 
 #include "bvh/bvhreader.h"
 #include "bvh/bvhwriter.h"
+#include "capture/kinectcsv.h"
 #include "notation/lndfile.h"
 #include "translate/conversiontemplate.h"
 #include "translate/mapping.h"
@@ -35,6 +36,9 @@ TEST_CASE("inputs that once failed a fuzzer are refused cleanly", "[fuzz]") {
         } else if (name.rfind("template-", 0) == 0) {
             Result<ConversionTemplate> t = ConversionTemplate::parse(text, name);
             CHECK((t.ok() || !t.error().message.empty()));
+        } else if (name.rfind("kinect-", 0) == 0) {
+            Result<PositionCapture> capture = readKinectCsvText(text, name);
+            CHECK((capture.ok() || !capture.error().message.empty()));
         } else if (name.rfind("mapping-", 0) == 0) {
             Result<JointMapping> mapping = loadMappingFile(entry.path().string());
             CHECK((mapping.ok() || !mapping.error().message.empty()));
