@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <glm/geometric.hpp>
 
 namespace kg::core {
@@ -21,6 +23,13 @@ double warpedTime(double t, double middle) {
     if (middle > 0.5)
         return std::pow(t, std::log(0.5) / std::log(middle));
     return 1.0 - std::pow(1.0 - t, std::log(0.5) / std::log(1.0 - middle));
+}
+
+double blendShare(double t, double middle, int sharpness) {
+    double share = warpedTime(t, middle);
+    for (int i = 0; i < sharpness; ++i)
+        share = smootherStep(share);
+    return share;
 }
 
 glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double t) {
@@ -107,17 +116,29 @@ std::optional<double> blendRoughness(const ColumnPlan& plan, std::size_t after,
     return std::nullopt;
 }
 
-// Writes one blend into plan.pieces[after]: `before` frames before the boundary and
-// `afterFrames` from it, straight or by way of the centre of the source label it lands on.
-// False when that centre is not known.
-bool placeBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c, std::int64_t before,
-                std::int64_t afterFrames, double middle, bool viaCentre) {
+// One way to blend across a boundary: `before` frames before it and `afterFrames` from it, half
+// way at `middle` of the blend, straight or by way of the centre of the source label it lands on,
+// with the smoothstep applied `sharpness` times.
+struct BlendChoice {
+    std::int64_t before = 0, afterFrames = 0;
+    double middle = 0.5;
+    bool viaCentre = false;
+    int sharpness = 1;
+};
+
+constexpr int kMaxSharpness = 5;
+constexpr int kBlendBudget = 160; // candidates tried per boundary, at most
+
+// Writes the blend into plan.pieces[after]. False when the centre it would pass is not known.
+bool placeBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c,
+                const BlendChoice& choice) {
     PlanPiece& q = plan.pieces[after];
-    q.blendFirst = q.first - before;
-    q.blendEnd = q.first + afterFrames;
-    q.blendMiddle = middle;
+    q.blendFirst = q.first - choice.before;
+    q.blendEnd = q.first + choice.afterFrames;
+    q.blendMiddle = choice.middle;
+    q.blendSharpness = choice.sharpness;
     q.viaCentre = false;
-    if (!viaCentre)
+    if (!choice.viaCentre)
         return true;
     const ColumnSource& source = *c.source;
     const auto landing = static_cast<size_t>(
@@ -132,6 +153,58 @@ bool placeBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c, std:
     return true;
 }
 
+// How many frames the blend into q may take before its boundary: what the piece before has left
+// after its own blend; and after it: half of q, so that the blend at q's end has the other half.
+// Neither more than the reach.
+std::int64_t roomBefore(const ColumnPlan& plan, const PlanPiece& p) {
+    return std::min(plan.reach, p.end - std::max(p.first, p.blendEnd));
+}
+std::int64_t roomAfter(const ColumnPlan& plan, const PlanPiece& q) {
+    return std::min(plan.reach, (q.end - q.first) / (q.kind == Kind::Hold ? 4 : 2));
+}
+
+struct ScoredBlend {
+    BlendChoice choice;
+    double roughness = 0;
+};
+
+// Of the blends of one length and sharpness whose labels snap right, the smoothest: splits
+// around the middle, half way in the middle or at the boundary, straight or by the centre.
+// Each candidate tried costs one of `budget`.
+std::optional<ScoredBlend> smoothestOfLength(ColumnPlan& plan, std::size_t after,
+                                             const BlendContext& c, std::int64_t length,
+                                             int sharpness, int& budget) {
+    const PlanPiece& p = plan.pieces[after - 1];
+    const PlanPiece& q = plan.pieces[after];
+    const std::int64_t maxBefore = roomBefore(plan, p);
+    const std::int64_t maxAfter = roomAfter(plan, q);
+    const bool intoSource = q.kind == Kind::Source;
+    const std::int64_t low = std::max<std::int64_t>(0, length - maxAfter);
+    const std::int64_t high = std::min(maxBefore, length);
+    const std::int64_t centreSplit = std::clamp(length / 2, low, high);
+    std::optional<ScoredBlend> best;
+    for (std::int64_t k = 0; k < 5; ++k) {
+        const std::int64_t before = centreSplit + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
+        if (before < low || before > high)
+            continue;
+        const double atBoundary =
+            std::clamp(static_cast<double>(before) / static_cast<double>(length), 0.1, 0.9);
+        for (int variant = 0; variant < 4 && budget > 0; ++variant) {
+            const BlendChoice choice{before, length - before, variant < 2 ? 0.5 : atBoundary,
+                                     variant % 2 == 1, sharpness};
+            if ((choice.viaCentre && !intoSource) || (variant >= 2 && atBoundary == 0.5))
+                continue;
+            --budget;
+            if (!placeBlend(plan, after, c, choice))
+                continue;
+            if (const std::optional<double> rough = blendRoughness(plan, after, c);
+                rough && (!best || *rough < best->roughness))
+                best = ScoredBlend{choice, *rough};
+        }
+    }
+    return best;
+}
+
 } // namespace
 
 void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
@@ -140,51 +213,26 @@ void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
     q.blendFirst = q.blendEnd = q.first;
     if (p.kind == Kind::Source && q.kind == Kind::Source)
         return;
-    // Each blend takes at most half of each piece, so the blends at a piece's two ends never meet.
-    const std::int64_t maxBefore = std::min(plan.reach, (p.end - p.first) / 2);
-    const std::int64_t maxAfter = std::min(plan.reach, (q.end - q.first) / 2);
-    const bool intoSource = q.kind == Kind::Source;
-    // Of the blends whose labels snap right, the smoothest, looking at a bounded number (an
-    // edit's update must stay well under a millisecond): lengths from the longest down, splits
-    // around the middle, half way at the boundary or in the middle, straight or by the centre.
-    struct Choice {
-        std::int64_t before, afterFrames;
-        double middle;
-        bool via;
-    };
-    std::optional<Choice> best;
-    double bestRoughness = 1e300;
-    int budget = 64;
-    for (std::int64_t length = maxBefore + maxAfter; length >= 2 && budget > 0 && !best;
-         length -= std::max<std::int64_t>(1, length / 4)) {
-        const std::int64_t low = std::max<std::int64_t>(0, length - maxAfter);
-        const std::int64_t high = std::min(maxBefore, length);
-        const std::int64_t centreSplit = std::clamp(length / 2, low, high);
-        for (std::int64_t k = 0; k < 5 && budget > 0; ++k) {
-            const std::int64_t before = centreSplit + (k % 2 == 0 ? k / 2 : -(k + 1) / 2);
-            if (before < low || before > high)
-                continue;
-            const double atBoundary =
-                std::clamp(static_cast<double>(before) / static_cast<double>(length), 0.2, 0.8);
-            for (int variant = 0; variant < 4; ++variant) {
-                const Choice choice{before, length - before, variant < 2 ? 0.5 : atBoundary,
-                                    variant % 2 == 1};
-                if ((choice.via && !intoSource) || (variant >= 2 && atBoundary == 0.5))
-                    continue;
-                --budget;
-                if (!placeBlend(plan, after, c, choice.before, choice.afterFrames, choice.middle,
-                                choice.via))
-                    continue;
-                if (const std::optional<double> rough = blendRoughness(plan, after, c);
-                    rough && *rough < bestRoughness) {
-                    best = choice;
-                    bestRoughness = *rough;
-                }
-            }
+    // The longest blend whose labels snap right, looking at a bounded number of candidates (an
+    // edit's update must stay well under a millisecond). Of that length the plain smoothstep when
+    // its ends are as gentle as the capture's own motion, else a sharper one (which leaves and
+    // meets the motion more gently and crosses the sectors faster at the boundary): the smoothest
+    // where it meets the motion.
+    std::optional<ScoredBlend> best;
+    int budget = kBlendBudget;
+    for (std::int64_t length = roomBefore(plan, p) + roomAfter(plan, q);
+         length >= 2 && budget > 0 && !best; length -= std::max<std::int64_t>(1, length / 4)) {
+        for (int sharpness = 1; sharpness <= kMaxSharpness && budget > 0; ++sharpness) {
+            const std::optional<ScoredBlend> found =
+                smoothestOfLength(plan, after, c, length, sharpness, budget);
+            if (found && (!best || found->roughness < best->roughness))
+                best = found;
+            if (best && best->roughness <= c.source->largestChange)
+                break;
         }
     }
     if (best) {
-        placeBlend(plan, after, c, best->before, best->afterFrames, best->middle, best->via);
+        placeBlend(plan, after, c, best->choice);
         return;
     }
     // None fits: the short blend that snaps by construction, half a grid step less a frame either
@@ -192,13 +240,13 @@ void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
     const double gridFrames =
         static_cast<double>(c.settings->framesPerBeat) / c.settings->subdivision;
     const std::int64_t half = std::min({static_cast<std::int64_t>(std::floor((gridFrames - 1) / 2)),
-                                        (p.end - p.first) / 2, (q.end - q.first) / 2});
+                                        roomBefore(plan, p), (q.end - q.first) / 2});
     if (half <= 0) {
         q.blendFirst = q.blendEnd = q.first;
         return;
     }
-    if (!(intoSource && placeBlend(plan, after, c, half, half, 0.5, true)))
-        placeBlend(plan, after, c, half, half, 0.5, false);
+    if (!(q.kind == Kind::Source && placeBlend(plan, after, c, {half, half, 0.5, true, 1})))
+        placeBlend(plan, after, c, {half, half, 0.5, false, 1});
 }
 
 } // namespace kg::core

@@ -16,6 +16,10 @@ double smootherStep(double t);
 // A time warp of [0, 1] onto itself that reaches 0.5 at `middle`: t^k or 1 - (1 - t)^k, so a
 // smoothstep of it still starts and ends with zero velocity and acceleration.
 double warpedTime(double t, double middle);
+// How far through a blend the direction is at time t of it: the smoothstep of the warped time,
+// applied `sharpness` times. Each application flattens both ends (the first frames leave the
+// motion more gently) and steepens the middle (the sectors are crossed in fewer frames).
+double blendShare(double t, double middle, int sharpness);
 // The great-circle turn from unit vector a toward b, the share t of the way.
 glm::dvec3 slerp(const glm::dvec3& a, const glm::dvec3& b, double t);
 

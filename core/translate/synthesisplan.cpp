@@ -108,9 +108,9 @@ glm::dvec3 ColumnPlan::blendDirection(std::size_t after, std::int64_t frame,
                                       const ColumnSource& source) const {
     const PlanPiece& p = pieces[after - 1];
     const PlanPiece& q = pieces[after];
-    const double t = smootherStep(warpedTime((static_cast<double>(frame - q.blendFirst) + 0.5) /
-                                                 static_cast<double>(q.blendEnd - q.blendFirst),
-                                             q.blendMiddle));
+    const double t = blendShare((static_cast<double>(frame - q.blendFirst) + 0.5) /
+                                    static_cast<double>(q.blendEnd - q.blendFirst),
+                                q.blendMiddle, q.blendSharpness);
     const glm::dvec3 from = pieceDirection(p, frame, source);
     const glm::dvec3 to = pieceDirection(q, frame, source);
     if (!q.viaCentre)

@@ -32,6 +32,7 @@ struct PlanPiece {
     bool viaCentre = false;
     glm::dvec3 centre{0, 0, 1};
     double blendMiddle = 0.5; // where in the blend (0..1) it is half way
+    int blendSharpness = 1;   // how many times the smoothstep is applied (see blendShare)
 };
 
 // The per-frame inputs of a column: its source directions in the performer frame (unit vectors).
@@ -39,6 +40,10 @@ struct ColumnSource {
     ColumnKey key;
     std::vector<glm::dvec3> performerDirection; // per frame
     std::vector<SymbolValue> label;             // per frame: the source's label (with hysteresis)
+    // The source's own largest change of angular velocity from one frame to the next (second
+    // difference of the direction): a blend whose ends stay below it moves off as gently as the
+    // capture itself does.
+    double largestChange = 0;
 };
 
 struct ColumnPlan {

@@ -128,6 +128,12 @@ Status Synthesizer::prepare() {
                        : classify.next(c.source.label[f - 1], {p.x, p.y, p.z}, reference[i]);
         }
     }
+    for (Column& c : m_columns) {
+        const std::vector<glm::dvec3>& d = c.source.performerDirection;
+        for (std::size_t f = 2; f < d.size(); ++f)
+            c.source.largestChange =
+                std::max(c.source.largestChange, glm::length(d[f] - 2.0 * d[f - 1] + d[f - 2]));
+    }
     m_frames = clip.frames;
     m_local.resize(skeleton.size());
     m_world.resize(skeleton.size());

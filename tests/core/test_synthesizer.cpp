@@ -11,6 +11,7 @@
 #include "translate/notator.h"
 #include "translate/synthesizer.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <random>
@@ -156,7 +157,9 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
           "[synthesis][shared]") {
     if (kg::test::sharedPath("bvh").empty())
         return;
-    std::mt19937_64 random(20261213);
+    // KG_SYNTHESIS_SEED runs other edits than the recorded ones (docs/synthesis.md).
+    const char* seed = std::getenv("KG_SYNTHESIS_SEED");
+    std::mt19937_64 random(seed ? std::strtoull(seed, nullptr, 10) : 20261213);
     int edits = 0, exactColumns = 0, columns = 0;
     double worstLength = 0, worstJumpRatio = 0;
     for (const std::string& name : propertyFiles()) {
@@ -170,7 +173,8 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                     std::max(sourceJump,
                              glm::length(source[f][n] - 2.0 * source[f - 1][n] + source[f - 2][n]));
         double fileJump = 0;
-        int fileSmooth = 0; // edits whose every edge jump is below the source's largest
+        std::vector<double> fileInside; // per edit, the largest change inside its blends
+        int fileSmooth = 0;             // edits whose every edge jump is below the source's largest
         for (int trial = 0; trial < 250; ++trial) {
             Score edited = fx.notation;
             std::optional<Edit> edit = randomEdit(edited, random);
@@ -293,20 +297,35 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                                 fileJump = std::max(fileJump, jump / sourceJump);
                                 editJump = std::max(editJump, jump / sourceJump);
                             }
+            // Not part of the bar, reported: how hard the motion accelerates inside the blends.
+            double insideJump = 0;
+            for (const auto& [first, end] : fx.synthesizer->touched())
+                for (std::int64_t f = std::max<std::int64_t>(first, 2);
+                     f < std::min<std::int64_t>(end, static_cast<std::int64_t>(synthesized.size()));
+                     ++f)
+                    for (std::size_t n = 0; n < synthesized[0].size(); ++n) {
+                        const auto& x = synthesized;
+                        insideJump = std::max(
+                            insideJump,
+                            glm::length(x[f][n] - 2.0 * x[f - 1][n] + x[f - 2][n]) / sourceJump);
+                    }
+            fileInside.push_back(insideJump);
             ++edits;
             fileSmooth += editJump < 1.0 ? 1 : 0;
+            if (editJump >= 1.0)
+                WARN(name << " trial " << trial << ": " << described << " in column "
+                          << columnKeyText(span.column) << ": a velocity jump of " << editJump
+                          << " times the source's largest change");
         }
         WARN(name << ": " << fileSmooth << " of 250 edits below the source's largest velocity "
                   << "change at every edge; largest velocity jump at a blend edge " << fileJump
                   << " of the source's largest (" << sourceJump << ")");
-        // The bar of issue 4 (below the source's own largest change) holds for every edit at
-        // 120 fps. At 30 fps a quarter beat is 3.75 frames: an edit that turns a one-step symbol
-        // (or a symbol next to one) through several sectors must cross them all within two
-        // frames to notate back, and no blend can then start gently (docs/synthesis.md).
-        if (1.0 / fx.clip.frameTime > 100.0)
-            CHECK(fileJump < 1.0);
-        else
-            CHECK(fileSmooth >= 220);
+        std::sort(fileInside.begin(), fileInside.end());
+        WARN(name << ": inside the blends, the largest frame-to-frame velocity change is "
+                  << fileInside[fileInside.size() / 2] << " times the source's largest (median "
+                  << "over edits), at most " << fileInside.back());
+        // The bar of issue 4: below the source's own largest change, at every edge of every edit.
+        CHECK(fileJump < 1.0);
     }
     WARN(edits << " edits; " << exactColumns << " of " << columns
                << " columns notate back exactly; largest relative "
