@@ -32,6 +32,7 @@ add_library(kgcore STATIC
   translate/performerframe.cpp
   translate/notator.cpp
   translate/conversiontemplate.cpp
+  translate/blendmemo.cpp
   translate/synthesisblend.cpp
   capture/kinectcsv.cpp
   capture/positionskeleton.cpp

@@ -1,5 +1,6 @@
 #include "translate/synthesisblend.h"
 
+#include "translate/blendmemo.h"
 #include "translate/conversiontemplate.h"
 #include "translate/sectors.h"
 
@@ -205,14 +206,10 @@ std::optional<ScoredBlend> smoothestOfLength(ColumnPlan& plan, std::size_t after
     return best;
 }
 
-} // namespace
-
-void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
+// Searches the blend into plan.pieces[after] and writes it into that piece.
+void searchBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
     PlanPiece& q = plan.pieces[after];
     const PlanPiece& p = plan.pieces[after - 1];
-    q.blendFirst = q.blendEnd = q.first;
-    if (p.kind == Kind::Source && q.kind == Kind::Source)
-        return;
     // The longest blend whose labels snap right, looking at a bounded number of candidates (an
     // edit's update must stay well under a millisecond). Of that length the plain smoothstep when
     // its ends are as gentle as the capture's own motion, else a sharper one (which leaves and
@@ -247,6 +244,25 @@ void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
     }
     if (!(q.kind == Kind::Source && placeBlend(plan, after, c, {half, half, 0.5, true, 1})))
         placeBlend(plan, after, c, {half, half, 0.5, false, 1});
+}
+
+} // namespace
+
+void chooseBlend(ColumnPlan& plan, std::size_t after, const BlendContext& c) {
+    PlanPiece& q = plan.pieces[after];
+    q.blendFirst = q.blendEnd = q.first;
+    if (plan.pieces[after - 1].kind == Kind::Source && q.kind == Kind::Source)
+        return;
+    if (!c.memo) {
+        searchBlend(plan, after, c);
+        return;
+    }
+    if (const ChosenBlend* kept = c.memo->find(plan, after, c)) {
+        applyBlend(q, *kept);
+        return;
+    }
+    searchBlend(plan, after, c);
+    c.memo->keepFound(chosenBlend(q));
 }
 
 } // namespace kg::core

@@ -9,6 +9,7 @@
 
 namespace kg::core {
 
+class BlendMemo;
 class SectorClassifier;
 
 // Quintic smoothstep: zero velocity and acceleration at both ends.
@@ -29,6 +30,7 @@ struct BlendContext {
     const SectorClassifier* classify = nullptr;
     const std::vector<Symbol>* symbols = nullptr; // the column's edited symbols, in order
     SymbolValue startValue;                       // what a gap at the very start holds
+    BlendMemo* memo = nullptr;                    // blends chosen before, reused when still right
 };
 
 // How far a blend may reach either side of its boundary: half a beat (in frames, rounded up).

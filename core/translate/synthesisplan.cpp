@@ -1,6 +1,7 @@
 #include "translate/synthesisplan.h"
 
 #include "kinematics/posesolve.h"
+#include "translate/blendmemo.h"
 #include "translate/conversiontemplate.h"
 #include "translate/sectors.h"
 #include "translate/synthesisblend.h"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 
 namespace kg::core {
 namespace {
@@ -152,16 +154,66 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ColumnPlan::touchedRanges() c
     return out;
 }
 
+namespace {
+
+bool sameBlend(const PlanPiece& a, const PlanPiece& b) {
+    return a.blendFirst == b.blendFirst && a.blendEnd == b.blendEnd &&
+           a.blendMiddle == b.blendMiddle && a.blendSharpness == b.blendSharpness &&
+           a.viaCentre == b.viaCentre && a.centre == b.centre;
+}
+
+bool isSource(const PlanPiece& p) {
+    return p.kind == PlanPiece::Kind::Source;
+}
+
+} // namespace
+
+// A frame's direction comes from the piece over it, the blend into that piece and the blend
+// into the next one. Equal pieces at the front and at the back of both plans want the same;
+// two Source pieces that only end (or begin) elsewhere want the source's own directions over
+// the frames they share, outside their blends.
+std::optional<std::pair<std::int64_t, std::int64_t>> framesThatDiffer(const ColumnPlan& a,
+                                                                      const ColumnPlan& b) {
+    const std::vector<PlanPiece>& x = a.pieces;
+    const std::vector<PlanPiece>& y = b.pieces;
+    std::size_t i = 0;
+    while (i < x.size() && i < y.size() && x[i] == y[i])
+        ++i;
+    if (i == x.size() && i == y.size())
+        return std::nullopt;
+    if (i == x.size() || i == y.size()) // cannot happen: both plans cover every frame
+        return std::pair{std::int64_t{0}, std::max(x.back().end, y.back().end)};
+    std::int64_t first = std::min({x[i].first, x[i].blendFirst, y[i].first, y[i].blendFirst});
+    if (isSource(x[i]) && isSource(y[i]) && x[i].first == y[i].first && sameBlend(x[i], y[i])) {
+        first = std::min(x[i].end, y[i].end);
+        for (const std::vector<PlanPiece>* p : {&x, &y})
+            if (i + 1 < p->size())
+                first = std::min(first, (*p)[i + 1].blendFirst);
+    }
+    std::size_t ix = x.size() - 1, iy = y.size() - 1;
+    while (ix > i && iy > i && x[ix] == y[iy])
+        --ix, --iy;
+    // The blend into the piece after the last differing one turns from it.
+    std::int64_t end = std::max(x[ix].end, y[iy].end);
+    if (ix + 1 < x.size())
+        end = std::max({end, x[ix + 1].blendEnd, y[iy + 1].blendEnd});
+    if (isSource(x[ix]) && isSource(y[iy]) && x[ix].end == y[iy].end)
+        end = std::max({x[ix].first, y[iy].first, x[ix].blendEnd, y[iy].blendEnd});
+    return std::pair{std::min(first, end), end};
+}
+
 ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
                       const ScoreColumn* edited, const Score& sourceNotation,
-                      const ConversionTemplate& conversion) {
+                      const ConversionTemplate& conversion, BlendMemo* memo) {
     ColumnPlan plan;
     plan.conversion = &conversion;
     const NotationSettings& settings = sourceNotation.settings;
     const auto frames = static_cast<std::int64_t>(source.performerDirection.size());
     const std::vector<Symbol>& symbols = edited ? edited->symbols : sourceSymbols;
     const SectorClassifier classify(settings);
-    BlendContext context{&source, &settings, &classify, &symbols, {}};
+    BlendContext context{&source, &settings, &classify, &symbols, {}, memo};
+    if (memo)
+        memo->beginPlan();
     plan.reach = blendReach(settings);
     std::int64_t cursor = 0;
     // A blend is chosen once both its pieces are whole: a Source piece grows while the symbols
@@ -244,6 +296,8 @@ ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sou
     }
     addGap(frames);
     settlePending();
+    if (memo)
+        memo->endPlan();
     return plan;
 }
 

@@ -33,6 +33,8 @@ struct PlanPiece {
     glm::dvec3 centre{0, 0, 1};
     double blendMiddle = 0.5; // where in the blend (0..1) it is half way
     int blendSharpness = 1;   // how many times the smoothstep is applied (see blendShare)
+
+    friend bool operator==(const PlanPiece&, const PlanPiece&) = default;
 };
 
 // The per-frame inputs of a column: its source directions in the performer frame (unit vectors).
@@ -65,11 +67,21 @@ struct ColumnPlan {
     std::vector<std::pair<std::int64_t, std::int64_t>> touchedRanges() const;
 };
 
+class BlendMemo;
+
 // The plan of one column. `sourceSymbols` are the source notation's symbols of that column,
 // `edited` the edited score's (or null when the column is absent from it: then all Source).
+// `memo`, when given, keeps the blends chosen and gives back those whose surroundings are as
+// they were (the plan is the same either way, only faster).
 ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
                       const ScoreColumn* edited, const Score& sourceNotation,
-                      const ConversionTemplate& conversion);
+                      const ConversionTemplate& conversion, BlendMemo* memo = nullptr);
+
+// The frames [first, end) where two plans of the same column may want different directions
+// (nullopt when they want the same everywhere): the touched ranges one of them has and the
+// other has not, or has over other pieces.
+std::optional<std::pair<std::int64_t, std::int64_t>> framesThatDiffer(const ColumnPlan& a,
+                                                                      const ColumnPlan& b);
 
 // The first frame whose tick is at or after `tick`.
 std::int64_t firstFrameAt(std::int64_t tick, int framesPerBeat);

@@ -4,6 +4,7 @@
 #include "kinematics/forwardkinematics.h"
 #include "kinematics/posesolve.h"
 #include "kinematics/rotation.h"
+#include "translate/blendmemo.h"
 #include "translate/performerframe.h"
 #include "translate/sectors.h"
 
@@ -20,6 +21,7 @@ struct Synthesizer::Column {
     std::vector<int> drivers; // joints turned to point the segment, root side first
     ColumnSource source;      // the source's directions in the performer frame
     ColumnPlan plan;
+    BlendMemo blends; // the blends of earlier plans, reused where nothing around them changed
     const std::vector<Symbol>* sourceSymbols = nullptr;
 };
 
@@ -151,7 +153,7 @@ Status Synthesizer::synthesize(const Score& edited) {
     m_frames = m_in.source->frames;
     for (Column& c : m_columns)
         c.plan = planColumn(c.source, *c.sourceSymbols, edited.column(c.key), *m_in.sourceNotation,
-                            *m_in.conversion);
+                            *m_in.conversion, &c.blends);
     m_touched.clear();
     for (const Column& c : m_columns)
         for (const auto& range : c.plan.touchedRanges())
@@ -170,6 +172,11 @@ Status Synthesizer::synthesize(const Score& edited) {
     return Done{};
 }
 
+void Synthesizer::forgetBlends() {
+    for (Column& c : m_columns)
+        c.blends.clear();
+}
+
 Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64_t begin,
                            std::int64_t end) {
     auto it = std::find_if(m_columns.begin(), m_columns.end(),
@@ -178,19 +185,20 @@ Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64
         return invalid("the column " + columnKeyText(key) + " is not mapped");
     const int fpb = m_in.sourceNotation->settings.framesPerBeat;
     const auto frames = static_cast<std::int64_t>(m_in.source->frameCount);
-    std::int64_t first = std::max<std::int64_t>(0, firstFrameAt(begin, fpb) - it->plan.reach - 1);
-    std::int64_t last = std::min(frames, firstFrameAt(end, fpb) + it->plan.reach + 1);
-    // A gap that followed the old or follows the new span holds what the span ends with: it
-    // changes too.
-    auto extendOverGap = [&](const ColumnPlan& plan) {
-        for (const PlanPiece& p : plan.pieces)
-            if (p.kind == PlanPiece::Kind::Hold && p.first <= last && p.end > last)
-                last = std::min(frames, p.end + plan.reach + 1);
-    };
-    extendOverGap(it->plan);
-    it->plan = planColumn(it->source, *it->sourceSymbols, edited.column(key), *m_in.sourceNotation,
-                          *m_in.conversion);
-    extendOverGap(it->plan);
+    std::int64_t first = firstFrameAt(begin, fpb) - it->plan.reach - 1;
+    std::int64_t last = firstFrameAt(end, fpb) + it->plan.reach + 1;
+    // Beyond the span and its blends, the frames where the new plan differs from the old: a gap
+    // after the span holds what the span ends with, and a blend's room depends on the blend
+    // before it, so an edit may reach further than its own boundaries.
+    ColumnPlan plan = planColumn(it->source, *it->sourceSymbols, edited.column(key),
+                                 *m_in.sourceNotation, *m_in.conversion, &it->blends);
+    if (const auto differ = framesThatDiffer(it->plan, plan)) {
+        first = std::min(first, differ->first - 1);
+        last = std::max(last, differ->second + 1);
+    }
+    it->plan = std::move(plan);
+    first = std::max<std::int64_t>(0, first);
+    last = std::min(frames, last);
     m_touched = {{first, last}};
     solveRange(first, last);
     return Done{};

@@ -35,6 +35,9 @@ public:
     // and only the frames it can reach (the span, its blends, a gap after it).
     Status update(const Score& edited, const ColumnKey& column, std::int64_t begin,
                   std::int64_t end);
+    // Drops the blends kept from earlier plans, so that the next call chooses every blend anew
+    // (the result is the same; tests use it to check that).
+    void forgetBlends();
 
     // The synthesized channel frames, the source's layout.
     const std::vector<double>& frames() const { return m_frames; }

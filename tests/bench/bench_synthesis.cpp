@@ -90,6 +90,46 @@ void BM_RegenerateAfterOneEdit(benchmark::State& state) {
         micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
 }
 
+// One more edit in a column where every other symbol is already edited (a long editing
+// session): the update call, as in the drag of the editor.
+void BM_RegenerateInEditedColumn(benchmark::State& state) {
+    TenMinutes& t = tenMinutes();
+    core::Score busy = t.notation;
+    core::ScoreColumn& column = *std::max_element(
+        busy.columns.begin(), busy.columns.end(),
+        [](const auto& a, const auto& b) { return a.symbols.size() < b.symbols.size(); });
+    for (std::size_t i = 0; i < column.symbols.size(); i += 2)
+        column.symbols[i].value = {core::Direction::Forward, core::Level::High};
+    (void)t.synthesizer->synthesize(busy);
+    std::mt19937_64 random(7);
+    std::vector<double> micros;
+    for (auto _ : state) {
+        state.PauseTiming();
+        core::Score edited = busy;
+        const core::ScoreColumn& c = *edited.column(column.key);
+        const core::Symbol& s = c.symbols[1 + 2 * (random() % (c.symbols.size() / 2))];
+        const core::Edit edit =
+            core::SetValueEdit{c.key, s.id, {core::Direction::Backward, core::Level::Low}};
+        const core::EditSpan span = core::editSpan(edited, edit);
+        (void)core::applyEdit(edited, edit);
+        state.ResumeTiming();
+        const auto start = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(t.synthesizer->update(edited, span.column, span.begin, span.end));
+        micros.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                .count());
+        state.PauseTiming();
+        (void)t.synthesizer->update(busy, span.column, span.begin, span.end);
+        state.ResumeTiming();
+    }
+    std::sort(micros.begin(), micros.end());
+    state.counters["edited_symbols"] = static_cast<double>((column.symbols.size() + 1) / 2);
+    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
+    state.counters["p99_ms"] =
+        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+    (void)t.synthesizer->synthesize(t.notation);
+}
+
 // Full synthesis with every column's symbols changed (the slowest case), in frames per second.
 void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
     TenMinutes& t = tenMinutes();
@@ -107,4 +147,5 @@ void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(BM_RegenerateAfterOneEdit)->Unit(benchmark::kMillisecond)->Iterations(500);
+BENCHMARK(BM_RegenerateInEditedColumn)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(BM_FullSynthesisEverythingEdited)->Unit(benchmark::kMillisecond)->Iterations(2);

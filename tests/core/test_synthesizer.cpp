@@ -236,6 +236,7 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                                  std::max(span.end, span.begin) + 4 * edited.settings.gridTicks())
                         .ok());
             const std::vector<double> incremental = fx.synthesizer->frames();
+            fx.synthesizer->forgetBlends(); // the full synthesis chooses every blend anew
             REQUIRE(fx.synthesizer->synthesize(edited).ok());
             CHECK(incremental ==
                   fx.synthesizer->frames()); // the incremental path computes the same
@@ -335,6 +336,50 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
     CHECK(edits >= 1000);
     CHECK(worstLength <= 1e-9);
     CHECK(exactColumns == columns);
+}
+
+// The synthesizer keeps the blends it chose and reuses those whose surroundings did not change
+// (core/translate/blendmemo.h): after many edits of one column, as in a long editing session,
+// every update must still equal a synthesis that chooses every blend anew.
+TEST_CASE("after many edits of one column each update equals a fresh synthesis",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    std::mt19937_64 random(7);
+    for (const std::string name :
+         {"bandai2_walk_elderly_004_allpos.bvh", "pymo_av8walk_xyz_120fps.bvh"}) {
+        INFO(name);
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        auto fresh = Synthesizer::create(
+                         {&fx.clip, &fx.skeleton, &fx.notation, &ConversionTemplate::standard()})
+                         .value();
+        const ColumnKey busiest =
+            std::max_element(
+                fx.notation.columns.begin(), fx.notation.columns.end(),
+                [](const auto& a, const auto& b) { return a.symbols.size() < b.symbols.size(); })
+                ->key;
+        Score edited = fx.notation;
+        REQUIRE(fx.synthesizer->synthesize(edited).ok());
+        int applied = 0, differing = 0;
+        for (int draw = 0; applied < 100 && draw < 20000; ++draw) {
+            const std::optional<Edit> edit = randomEdit(edited, random);
+            if (!edit || std::visit([](const auto& e) { return e.column; }, *edit) != busiest)
+                continue;
+            const EditSpan span = editSpan(edited, *edit);
+            if (!applyEdit(edited, *edit))
+                continue;
+            ++applied;
+            REQUIRE(fx.synthesizer
+                        ->update(edited, span.column, span.begin,
+                                 std::max(span.end, span.begin) + 4 * edited.settings.gridTicks())
+                        .ok());
+            fresh->forgetBlends();
+            REQUIRE(fresh->synthesize(edited).ok());
+            differing += fx.synthesizer->frames() == fresh->frames() ? 0 : 1;
+        }
+        CHECK(applied == 100);
+        CHECK(differing == 0);
+    }
 }
 
 TEST_CASE("the exported BVH reads back to the synthesized positions", "[synthesis][shared]") {
