@@ -130,6 +130,51 @@ void BM_RegenerateInEditedColumn(benchmark::State& state) {
     (void)t.synthesizer->synthesize(t.notation);
 }
 
+// A drag as the editor does it: one symbol moved a grid step at a time, each step one update
+// over the union of where it was and where it is (the editor's drag also cuts back what the
+// symbol covers; here it is halved first so that it has room to move).
+void BM_DragSteps(benchmark::State& state) {
+    TenMinutes& t = tenMinutes();
+    (void)t.synthesizer->synthesize(t.notation);
+    std::mt19937_64 random(11);
+    std::vector<double> micros;
+    const std::int64_t grid = t.notation.settings.gridTicks();
+    for (auto _ : state) {
+        state.PauseTiming(); // only the update calls are timed, by the clock below
+        const core::ScoreColumn& column = t.notation.columns[random() % t.notation.columns.size()];
+        if (column.symbols.size() < 3) { // a symbol with neighbours on both sides is dragged
+            state.ResumeTiming();
+            continue;
+        }
+        const core::Symbol s = column.symbols[1 + random() % (column.symbols.size() - 2)];
+        // Columns are full: the symbol is halved first, then moved into the room that leaves.
+        for (int step = 1; step <= 4 && step * grid <= s.duration / 2; ++step) {
+            core::Score moved = t.notation;
+            if (!core::applyEdit(moved,
+                                 core::ResizeEdit{column.key, s.id, s.start, s.duration / 2}) ||
+                !core::applyEdit(moved, core::MoveEdit{column.key, s.id, step * grid}))
+                break;
+            const std::int64_t begin = s.start + (step - 1) * grid, end = s.end() + step * grid;
+            const auto start = std::chrono::steady_clock::now();
+            benchmark::DoNotOptimize(t.synthesizer->update(moved, column.key, begin, end));
+            micros.push_back(
+                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                    .count());
+        }
+        (void)t.synthesizer->update(t.notation, column.key, s.start, s.end() + 4 * grid);
+        state.ResumeTiming();
+    }
+    if (micros.empty()) {
+        state.SkipWithError("no symbol could be moved");
+        return;
+    }
+    std::sort(micros.begin(), micros.end());
+    state.counters["steps"] = static_cast<double>(micros.size());
+    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
+    state.counters["p99_ms"] =
+        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+}
+
 // Full synthesis with every column's symbols changed (the slowest case), in frames per second.
 void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
     TenMinutes& t = tenMinutes();
@@ -148,4 +193,5 @@ void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
 
 BENCHMARK(BM_RegenerateAfterOneEdit)->Unit(benchmark::kMillisecond)->Iterations(500);
 BENCHMARK(BM_RegenerateInEditedColumn)->Unit(benchmark::kMillisecond)->Iterations(100);
+BENCHMARK(BM_DragSteps)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_FullSynthesisEverythingEdited)->Unit(benchmark::kMillisecond)->Iterations(2);
