@@ -22,6 +22,8 @@ struct ChosenBlend {
     int blendSharpness = 1;
     bool viaCentre = false;
     glm::dvec3 centre{0, 0, 1};
+
+    friend bool operator==(const ChosenBlend&, const ChosenBlend&) = default;
 };
 
 ChosenBlend chosenBlend(const PlanPiece& piece);

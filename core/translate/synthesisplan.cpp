@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <limits>
 
 namespace kg::core {
 namespace {
@@ -156,12 +155,6 @@ std::vector<std::pair<std::int64_t, std::int64_t>> ColumnPlan::touchedRanges() c
 
 namespace {
 
-bool sameBlend(const PlanPiece& a, const PlanPiece& b) {
-    return a.blendFirst == b.blendFirst && a.blendEnd == b.blendEnd &&
-           a.blendMiddle == b.blendMiddle && a.blendSharpness == b.blendSharpness &&
-           a.viaCentre == b.viaCentre && a.centre == b.centre;
-}
-
 bool isSource(const PlanPiece& p) {
     return p.kind == PlanPiece::Kind::Source;
 }
@@ -184,7 +177,8 @@ std::optional<std::pair<std::int64_t, std::int64_t>> framesThatDiffer(const Colu
     if (i == x.size() || i == y.size()) // cannot happen: both plans cover every frame
         return std::pair{std::int64_t{0}, std::max(x.back().end, y.back().end)};
     std::int64_t first = std::min({x[i].first, x[i].blendFirst, y[i].first, y[i].blendFirst});
-    if (isSource(x[i]) && isSource(y[i]) && x[i].first == y[i].first && sameBlend(x[i], y[i])) {
+    if (isSource(x[i]) && isSource(y[i]) && x[i].first == y[i].first &&
+        chosenBlend(x[i]) == chosenBlend(y[i])) {
         first = std::min(x[i].end, y[i].end);
         for (const std::vector<PlanPiece>* p : {&x, &y})
             if (i + 1 < p->size())

@@ -58,6 +58,25 @@ TenMinutes& tenMinutes() {
     return t;
 }
 
+// One update call, its time appended to `micros` (microseconds).
+void timedUpdate(core::Synthesizer& synthesizer, const core::Score& edited,
+                 const core::ColumnKey& column, std::int64_t begin, std::int64_t end,
+                 std::vector<double>& micros) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(synthesizer.update(edited, column, begin, end));
+    micros.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count());
+}
+
+// The median and 99th percentile of the timed calls, in milliseconds.
+void reportMillis(benchmark::State& state, std::vector<double>& micros) {
+    std::sort(micros.begin(), micros.end());
+    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
+    state.counters["p99_ms"] =
+        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+}
+
 // One edit as the editor makes it: a symbol's value changed, then the update call.
 void BM_RegenerateAfterOneEdit(benchmark::State& state) {
     TenMinutes& t = tenMinutes();
@@ -74,20 +93,13 @@ void BM_RegenerateAfterOneEdit(benchmark::State& state) {
         const core::EditSpan span = core::editSpan(edited, edit);
         (void)core::applyEdit(edited, edit);
         state.ResumeTiming();
-        const auto start = std::chrono::steady_clock::now();
-        benchmark::DoNotOptimize(t.synthesizer->update(edited, span.column, span.begin, span.end));
-        micros.push_back(
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-                .count());
+        timedUpdate(*t.synthesizer, edited, span.column, span.begin, span.end, micros);
         state.PauseTiming();
         (void)t.synthesizer->update(t.notation, span.column, span.begin,
                                     span.end); // back to the source
         state.ResumeTiming();
     }
-    std::sort(micros.begin(), micros.end());
-    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
-    state.counters["p99_ms"] =
-        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+    reportMillis(state, micros);
 }
 
 // One more edit in a column where every other symbol is already edited (a long editing
@@ -113,20 +125,13 @@ void BM_RegenerateInEditedColumn(benchmark::State& state) {
         const core::EditSpan span = core::editSpan(edited, edit);
         (void)core::applyEdit(edited, edit);
         state.ResumeTiming();
-        const auto start = std::chrono::steady_clock::now();
-        benchmark::DoNotOptimize(t.synthesizer->update(edited, span.column, span.begin, span.end));
-        micros.push_back(
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-                .count());
+        timedUpdate(*t.synthesizer, edited, span.column, span.begin, span.end, micros);
         state.PauseTiming();
         (void)t.synthesizer->update(busy, span.column, span.begin, span.end);
         state.ResumeTiming();
     }
-    std::sort(micros.begin(), micros.end());
     state.counters["edited_symbols"] = static_cast<double>((column.symbols.size() + 1) / 2);
-    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
-    state.counters["p99_ms"] =
-        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+    reportMillis(state, micros);
     (void)t.synthesizer->synthesize(t.notation);
 }
 
@@ -155,11 +160,7 @@ void BM_DragSteps(benchmark::State& state) {
                 !core::applyEdit(moved, core::MoveEdit{column.key, s.id, step * grid}))
                 break;
             const std::int64_t begin = s.start + (step - 1) * grid, end = s.end() + step * grid;
-            const auto start = std::chrono::steady_clock::now();
-            benchmark::DoNotOptimize(t.synthesizer->update(moved, column.key, begin, end));
-            micros.push_back(
-                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-                    .count());
+            timedUpdate(*t.synthesizer, moved, column.key, begin, end, micros);
         }
         (void)t.synthesizer->update(t.notation, column.key, s.start, s.end() + 4 * grid);
         state.ResumeTiming();
@@ -168,11 +169,8 @@ void BM_DragSteps(benchmark::State& state) {
         state.SkipWithError("no symbol could be moved");
         return;
     }
-    std::sort(micros.begin(), micros.end());
     state.counters["steps"] = static_cast<double>(micros.size());
-    state.counters["median_ms"] = micros[micros.size() / 2] / 1000.0;
-    state.counters["p99_ms"] =
-        micros[std::min(micros.size() - 1, micros.size() * 99 / 100)] / 1000.0;
+    reportMillis(state, micros);
 }
 
 // Full synthesis with every column's symbols changed (the slowest case), in frames per second.
