@@ -1,4 +1,11 @@
-find_package(Catch2 2.13 REQUIRED)
+# Catch2 comes with the test packages only (tools/install-packages test): without it the tests are
+# skipped with a message, so the editor builds on the build packages alone. tools/run-tests runs
+# ctest with --no-tests=error, so a test run that built no test fails.
+find_package(Catch2 2.13 QUIET)
+if(NOT Catch2_FOUND)
+  message(STATUS "Catch2 not found (catch2): tests and benchmarks are not built (tools/install-packages test)")
+  return()
+endif()
 include(Catch)
 
 # The real files live outside the repository (never copied in). Without them the tests that
