@@ -19,8 +19,10 @@ endif()
 
 # Warnings are errors on every compiler we build with (gcc and clang).
 add_library(kg_warnings INTERFACE)
+# Aggregates are built with designated initializers that leave defaulted members out
+# ({.clip = ..., .skeleton = ...}): gcc 12 reports each left-out member, so that warning is off.
 target_compile_options(kg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion -Werror)
+                       -Wno-sign-conversion -Wno-missing-field-initializers -Werror)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # gcc 12 reports false -Wrestrict errors inside std::string concatenation at -O3 (gcc bug 105651).
   target_compile_options(kg_warnings INTERFACE -Wno-restrict)

@@ -1,8 +1,11 @@
 # The core library: std, GLM, Eigen and nlohmann_json only. No Qt, ever (CI checks).
+# In the order of the layers, lowest first (tools/cmake/check-layers.cmake).
 add_library(kgcore STATIC
   util/result.cpp
   util/atomicfile.cpp
   util/memoryhint.cpp
+  util/contenthash.cpp
+  util/json.cpp
   bvh/clip.cpp
   bvh/linereader.cpp
   bvh/bvhhierarchy.cpp
@@ -10,16 +13,8 @@ add_library(kgcore STATIC
   bvh/bvhreader.cpp
   bvh/bvhwriter.cpp
   bvh/skeleton.cpp
-  kinematics/forwardkinematics.cpp
-  kinematics/batchkinematics.cpp
-  kinematics/eulerangles.cpp
-  kinematics/posesolve.cpp
-  util/json.cpp
-  translate/columns.cpp
-  translate/mapping.cpp
-  translate/jointnames.cpp
-  translate/mappingsuggest.cpp
-  translate/mappingtopology.cpp
+  notation/columns.cpp
+  notation/jointmapping.cpp
   notation/symbolvalue.cpp
   notation/settings.cpp
   notation/score.cpp
@@ -28,17 +23,26 @@ add_library(kgcore STATIC
   notation/editjournal.cpp
   notation/lndfile.cpp
   notation/suitescore.cpp
-  translate/sectors.cpp
-  translate/performerframe.cpp
-  translate/notator.cpp
-  translate/conversiontemplate.cpp
-  translate/blendmemo.cpp
-  translate/synthesisblend.cpp
+  kinematics/forwardkinematics.cpp
+  kinematics/batchkinematics.cpp
+  kinematics/eulerangles.cpp
+  kinematics/posesolve.cpp
   capture/kinectcsv.cpp
   capture/positionskeleton.cpp
   capture/motionfile.cpp
-  translate/synthesisplan.cpp
-  translate/synthesizer.cpp
+  mapping/resolvedmapping.cpp
+  mapping/jointnames.cpp
+  mapping/mappingsuggest.cpp
+  mapping/mappingtopology.cpp
+  notate/sectors.cpp
+  notate/performerframe.cpp
+  notate/notator.cpp
+  synthesis/conversiontemplate.cpp
+  synthesis/blendmemo.cpp
+  synthesis/synthesisblend.cpp
+  synthesis/synthesisplan.cpp
+  synthesis/synthesizer.cpp
+  synthesis/synthesissetup.cpp
 )
 target_include_directories(kgcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kgcore PUBLIC glm::glm Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE kg_warnings)

@@ -37,3 +37,14 @@ endif()
 if(KG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The layers of core, widgets and app: no include goes up (tools/cmake/check-layers.cmake), and
+# the check does refuse a tree with a back-include.
+add_test(NAME "layers: every include goes down or stays"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/tools/cmake/check-layers.cmake)
+add_test(NAME "layers: a back-include is refused"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/data/layers/backinclude
+                 -P ${CMAKE_SOURCE_DIR}/tools/cmake/check-layers.cmake)
+set_tests_properties("layers: every include goes down or stays" PROPERTIES LABELS core)
+set_tests_properties("layers: a back-include is refused" PROPERTIES LABELS core
+                     PASS_REGULAR_EXPRESSION "bvh may not include synthesis, a layer above it")

@@ -4,7 +4,7 @@
 // that is; presets (built in, or files) load and save; choosing a row highlights its joints in
 // the preview; a wrong choice is explained on its row and OK waits until all are right.
 
-#include "translate/mappingsuggest.h"
+#include "mapping/mappingsuggest.h"
 
 #include <QDialog>
 

@@ -4,6 +4,7 @@
 #include "kinematics/forwardkinematics.h"
 #include "notation/score.h"
 #include "util/atomicfile.h"
+#include "util/contenthash.h"
 
 #include <algorithm>
 

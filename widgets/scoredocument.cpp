@@ -1,8 +1,9 @@
 #include "widgets/scoredocument.h"
 
+#include "notate/notator.h"
 #include "notation/lndfile.h"
-#include "translate/notator.h"
 #include "util/atomicfile.h"
+#include "util/contenthash.h"
 #include "widgets/editcommand.h"
 #include "widgets/motiondocument.h"
 

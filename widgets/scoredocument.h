@@ -5,8 +5,8 @@
 
 #include "notation/editjournal.h"
 #include "notation/scoreedit.h"
-#include "translate/conversiontemplate.h"
-#include "translate/synthesizer.h"
+#include "synthesis/conversiontemplate.h"
+#include "synthesis/synthesizer.h"
 
 #include <QObject>
 #include <QString>

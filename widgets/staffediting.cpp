@@ -6,7 +6,7 @@
 #include "widgets/symbolitem.h"
 #include "widgets/symbolpainter.h"
 
-#include "translate/synthesisplan.h"
+#include "synthesis/synthesisplan.h"
 
 #include <QApplication>
 #include <QClipboard>

@@ -1,5 +1,5 @@
 #pragma once
-// The Labanotation staff of a score as a QGraphicsScene (conventions.md section 9): read bottom
+// The Labanotation staff of a score as a QGraphicsScene (docs/rules.md section 9): read bottom
 // to top, time 0 above the double bar with the starting position below it, the centre line and
 // the two outer lines, bar lines with numbers, beat ticks, columns in section 2's order with
 // their labels, one item per symbol (drawn by symbolpainter), and a playhead.

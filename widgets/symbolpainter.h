@@ -1,5 +1,5 @@
 #pragma once
-// The one painter of Labanotation direction symbols (conventions.md section 9), used by the
+// The one painter of Labanotation direction symbols (docs/rules.md section 9), used by the
 // staff on screen, by export and by the palette, so they always agree.
 
 #include "notation/symbolvalue.h"

@@ -1,6 +1,7 @@
 #pragma once
 // A sheet of all 27 symbols (9 directions by 3 levels) in a right-side and a left-side column,
-// as conventions.md's reference sheet lays them out: for the legend and the golden-image test.
+// laid out as a reference sheet (docs/rules.md section 9): for the legend and the golden-image
+// test.
 
 #include <QImage>
 

@@ -4,7 +4,7 @@
 #include "commands.h"
 #include "loading.h"
 
-#include "translate/mappingsuggest.h"
+#include "mapping/mappingsuggest.h"
 #include "util/atomicfile.h"
 #include "util/json.h"
 

@@ -4,11 +4,12 @@
 #include "commands.h"
 #include "loading.h"
 
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
 #include "notation/lndfile.h"
 #include "notation/scoreedit.h"
-#include "translate/mappingsuggest.h"
-#include "translate/notator.h"
 #include "util/atomicfile.h"
+#include "util/contenthash.h"
 
 #include <algorithm>
 #include <charconv>

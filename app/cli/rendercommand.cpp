@@ -1,19 +1,15 @@
-// render: the staff of a score as SVG, PDF or PNG, without a window. In a build without Qt it
-// says that it is not built in.
+// render: the staff of a score as SVG, PDF or PNG, without a window. The drawing needs Qt, which
+// the other commands must not load (a tiny `info` would spend most of its time loading Qt), so
+// it lives in its own program, kinetograph-render, built beside kinetograph-cli in the Qt build:
+// this command checks the arguments and hands over to it. Without it (a build without Qt) it
+// says that render is not built in.
 
 #include "args.h"
 #include "commands.h"
 
+#include <filesystem>
 #include <iostream>
-
-#ifdef KG_CLI_RENDER
-#include "notation/lndfile.h"
-#include "widgets/staffexport.h"
-
-#include <QApplication>
-#include <cstdlib>
 #include <unistd.h>
-#endif
 
 namespace kg::cli {
 namespace {
@@ -25,42 +21,36 @@ Draws the score's staff (the same drawing as the editor's) into an SVG, PDF or P
 by the extension. Needs no display.
 )";
 
+// kinetograph-render in the folder this program was started from; empty when it is not there.
+std::filesystem::path renderProgram() {
+    std::error_code error;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error)
+        return {};
+    std::filesystem::path program = self.parent_path() / "kinetograph-render";
+    return std::filesystem::exists(program, error) ? program : std::filesystem::path{};
+}
+
 } // namespace
 
 int runRender(const Arguments& argv) {
     Start start = startCommand(argv, {{"-o"}, {}}, "render", kRenderHelp, 1, true);
     if (!start.args)
         return start.exitCode;
-#ifdef KG_CLI_RENDER
-    const Args* args = &*start.args;
-    core::Result<core::Score> score = core::loadScoreFile(args->positionals[0]);
-    if (!score) {
-        std::cerr << score.error().format("error") << "\n";
-        return kBadInput;
+    const std::filesystem::path program = renderProgram();
+    if (program.empty()) {
+        std::cerr << "kinetograph-cli: render is not built in (no kinetograph-render beside this "
+                     "kinetograph-cli: it was built without Qt)\n";
+        return kUsage;
     }
-    if (!std::getenv("QT_QPA_PLATFORM"))
-        setenv("QT_QPA_PLATFORM", "offscreen", 1); // no display needed
-    char runtime[] = "/tmp/kg-runtime-XXXXXX"; // Qt wants a private runtime folder; an empty one
-    const bool ownRuntime = !std::getenv("XDG_RUNTIME_DIR") && ::mkdtemp(runtime);
-    if (ownRuntime)
-        setenv("XDG_RUNTIME_DIR", runtime, 1);
-    int argc = 1;
-    char name[] = "kinetograph-cli";
-    char* argvQt[] = {name, nullptr};
-    QApplication app(argc, argvQt); // the staff is a QGraphicsScene: widgets need a QApplication
-    core::Status written = widgets::exportStaff(*score, QString::fromStdString(*args->value("-o")));
-    if (ownRuntime)
-        ::rmdir(runtime);
-    if (!written) {
-        std::cerr << written.error().format("error") << "\n";
-        return kBadInput;
-    }
-    return kDone;
-#else
-    std::cerr
-        << "kinetograph-cli: render is not built in (this kinetograph-cli was built without Qt)\n";
-    return kUsage;
-#endif
+    std::string programText = program.string();
+    std::string score = start.args->positionals[0];
+    std::string flag = "-o";
+    std::string output = *start.args->value("-o");
+    char* args[] = {programText.data(), score.data(), flag.data(), output.data(), nullptr};
+    ::execv(programText.c_str(), args);
+    std::cerr << "kinetograph-cli: error: could not start " << programText << "\n";
+    return kBadInput;
 }
 
 } // namespace kg::cli

@@ -5,10 +5,10 @@
 #include "loading.h"
 
 #include "bvh/bvhwriter.h"
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
 #include "notation/lndfile.h"
-#include "translate/mappingsuggest.h"
-#include "translate/notator.h"
-#include "translate/synthesizer.h"
+#include "synthesis/synthesissetup.h"
 #include "util/atomicfile.h"
 
 #include <cmath>
@@ -40,13 +40,6 @@ std::string sourcePath(const Args& args, const core::Score& score, const std::st
     return core::locateSource(score, scorePath);
 }
 
-// The source notated with the score's own mapping and settings: the reference for "unchanged".
-core::Result<core::Score> notateSource(const core::Clip& clip, const core::Skeleton& skeleton,
-                                       const core::Score& score) {
-    core::NotatorJob job{&clip, &skeleton, &score.mapping, score.settings, score.source, {}};
-    return job.run();
-}
-
 } // namespace
 
 int runSynthesize(const Arguments& argv) {
@@ -63,23 +56,9 @@ int runSynthesize(const Arguments& argv) {
         return kBadInput;
     }
     const std::string path = sourcePath(*args, *score, scorePath);
-    core::Result<std::string> bytes = core::readWholeFile(path);
-    if (!bytes) {
-        std::cerr << bytes.error().format("error") << "\n";
-        return kBadInput;
-    }
-    if (core::contentHash(*bytes) != score->source.hash && !args->has("--force")) {
-        std::cerr << path
-                  << ": error: this is not the motion the score was made from (its content hash is "
-                  << core::contentHash(*bytes) << ", the score records " << score->source.hash
-                  << "); use --force to synthesize anyway\n";
-        return kBadInput;
-    }
-    core::BvhReadOptions options;
-    options.positionRule = score->mapping.positionRule;
-    core::Result<core::Clip> clip = core::readMotionText(*bytes, path, options);
-    if (!clip) {
-        std::cerr << clip.error().format("error") << "\n";
+    auto source = core::prepareSource(*score, path, args->has("--force"));
+    if (!source) {
+        std::cerr << source.error().format("error") << "\n";
         return kBadInput;
     }
     core::ConversionTemplate conversion = core::ConversionTemplate::standard();
@@ -91,18 +70,14 @@ int runSynthesize(const Arguments& argv) {
         }
         conversion = *loaded;
     }
-    core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
-    core::Result<core::Score> reference = skeleton ? notateSource(*clip, *skeleton, *score)
-                                                   : core::Result<core::Score>(skeleton.error());
-    if (!reference) {
-        std::cerr << path << ": error: " << reference.error().message << "\n";
-        return kBadInput;
-    }
-    auto synthesizer = core::Synthesizer::create({&*clip, &*skeleton, &*reference, &conversion});
-    core::Status done =
-        synthesizer ? (*synthesizer)->synthesize(*score) : core::Status(synthesizer.error());
-    if (!done) {
-        std::cerr << scorePath << ": error: " << done.error().message << "\n";
+    const core::PreparedSource& prepared = **source;
+    auto synthesizer = core::startSynthesizer({.source = &prepared.clip,
+                                               .skeleton = &prepared.skeleton,
+                                               .sourceNotation = &prepared.reference,
+                                               .conversion = &conversion},
+                                              *score);
+    if (!synthesizer) {
+        std::cerr << scorePath << ": error: " << synthesizer.error().message << "\n";
         return kBadInput;
     }
     if (core::Status s = core::writeBvhFile((*synthesizer)->clip(), *output); !s) {
@@ -124,16 +99,20 @@ int runRoundtrip(const Arguments& argv) {
         std::cerr << skeleton.error().format("error") << "\n";
         return kBadInput;
     }
-    core::NotatorJob job{
-        &*clip, &*skeleton, &mapping, core::NotationSettings::defaultsFor(clip->frameTime), {}, {}};
+    const core::NotatorJob job{.clip = &*clip,
+                               .skeleton = &*skeleton,
+                               .mapping = &mapping,
+                               .settings = core::NotationSettings::defaultsFor(clip->frameTime)};
     core::Result<core::Score> score = job.run();
-    auto synthesizer = score ? core::Synthesizer::create({&*clip, &*skeleton, &*score,
-                                                          &core::ConversionTemplate::standard()})
-                             : core::Result<std::unique_ptr<core::Synthesizer>>(score.error());
-    core::Status done =
-        synthesizer ? (*synthesizer)->synthesize(*score) : core::Status(synthesizer.error());
-    if (!done) {
-        std::cerr << args->positionals[0] << ": error: " << done.error().message << "\n";
+    auto synthesizer =
+        score ? core::startSynthesizer({.source = &*clip,
+                                        .skeleton = &*skeleton,
+                                        .sourceNotation = &*score,
+                                        .conversion = &core::ConversionTemplate::standard()},
+                                       *score)
+              : core::Result<std::unique_ptr<core::Synthesizer>>(score.error());
+    if (!synthesizer) {
+        std::cerr << args->positionals[0] << ": error: " << synthesizer.error().message << "\n";
         return kBadInput;
     }
     double largest = 0.0;

@@ -3,7 +3,7 @@
 
 #include "mainwindow.h"
 
-#include "translate/mappingsuggest.h"
+#include "mapping/mappingsuggest.h"
 #include "widgets/mappingdialog.h"
 #include "widgets/settingsdialog.h"
 #include "widgets/skeletonpreview.h"

@@ -4,10 +4,11 @@
 #include "mainwindow.h"
 
 #include "bvh/bvhwriter.h"
+#include "mapping/mappingsuggest.h"
 #include "notation/editjournal.h"
 #include "notation/lndfile.h"
-#include "translate/mappingsuggest.h"
 #include "util/atomicfile.h"
+#include "util/contenthash.h"
 
 #include <QCloseEvent>
 #include <QCoreApplication>

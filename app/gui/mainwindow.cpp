@@ -1,6 +1,6 @@
 #include "mainwindow.h"
 
-#include "translate/synthesisplan.h"
+#include "synthesis/synthesisplan.h"
 #include "widgets/glsupport.h"
 #include "widgets/skeletonpreview.h"
 #include "widgets/staffscene.h"

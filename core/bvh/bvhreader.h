@@ -11,7 +11,7 @@
 namespace kg::core {
 
 struct BvhReadOptions {
-    // nullopt: detect the rule (conventions.md section 1); otherwise apply the one given.
+    // nullopt: detect the rule (docs/rules.md section 1); otherwise apply the one given.
     std::optional<PositionRule> positionRule;
 };
 
@@ -23,7 +23,7 @@ Result<Clip> readBvhFile(const std::string& path, const BvhReadOptions& options 
 Result<Clip> readBvhText(std::string_view text, const std::string& fileName,
                          const BvhReadOptions& options = {});
 
-// Applies the detection of conventions.md section 1 to a clip: Add when the position channels
+// Applies the detection of docs/rules.md section 1 to a clip: Add when the position channels
 // of non-root joints hold values near zero where their OFFSET is not, Replace otherwise.
 PositionRule detectPositionRule(const Clip& clip);
 

@@ -32,7 +32,7 @@ inline int channelAxis(Channel c) {
     return static_cast<int>(c) % 3;
 }
 
-// How position channels combine with the OFFSET (conventions.md section 1).
+// How position channels combine with the OFFSET (docs/rules.md section 1).
 enum class PositionRule : std::uint8_t { Replace, Add };
 std::string_view positionRuleName(PositionRule rule);
 

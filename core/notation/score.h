@@ -1,12 +1,12 @@
 #pragma once
-// The score (LND, conventions.md section 6): where the motion came from, the mapping and the
+// The score (LND, docs/rules.md section 6): where the motion came from, the mapping and the
 // settings it was notated with, the facing per frame, and per column the symbols in time order.
 // A passive model: the editor's document wraps it; edits go through applyEdit (scoreedit.h).
 
+#include "notation/columns.h"
+#include "notation/jointmapping.h"
 #include "notation/settings.h"
 #include "notation/symbolvalue.h"
-#include "translate/columns.h"
-#include "translate/mapping.h"
 
 #include <cstdint>
 #include <optional>
@@ -67,8 +67,5 @@ struct Score {
 // The symbol of `column` covering `tick` (start <= tick < end); null where there is none.
 const Symbol* symbolAt(const ScoreColumn& column, std::int64_t tick);
 const Symbol* findSymbol(const ScoreColumn& column, std::uint64_t id);
-
-// FNV-1a, 64 bits, of the bytes, as "fnv1a64:<16 hex digits>": the source's content hash.
-std::string contentHash(std::string_view bytes);
 
 } // namespace kg::core

@@ -1,5 +1,5 @@
 #pragma once
-// The settings of the notation (conventions.md sections 3 to 5), stored in every score so that a
+// The settings of the notation (docs/rules.md sections 3 to 5), stored in every score so that a
 // score re-notates the same.
 
 #include "util/result.h"
@@ -10,7 +10,7 @@ namespace kg::core {
 
 inline constexpr std::int64_t kTicksPerBeat = 480;
 
-// How directions are measured (conventions.md section 4 and docs/capture.md): against gravity
+// How directions are measured (docs/rules.md section 4 and docs/capture.md): against gravity
 // and the hips' facing (the default), or in a frame that tilts with the torso, forward being the
 // normal of the shoulders and spine-mid plane (the LabanotationSuite's way).
 enum class DirectionFrame : std::uint8_t { Room, Torso };

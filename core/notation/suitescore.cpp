@@ -231,7 +231,7 @@ std::string suiteScoreText(const Score& score, const std::string& name) {
         if (const ScoreColumn* column = score.column(key))
             for (const Symbol& s : column->symbols)
                 if (s.start <= tick)
-                    rest = s.value; // a gap holds the symbol before it (conventions.md 5)
+                    rest = s.value; // a gap holds the symbol before it (docs/rules.md section 5)
         return rest;
     };
     nlohmann::ordered_json keyframes = nlohmann::ordered_json::object();

@@ -1,6 +1,6 @@
 #pragma once
 // A symbol's value: direction (its shape) and level (its shading), written "direction/level"
-// as conventions.md section 4 spells them.
+// as docs/rules.md section 4 spells them.
 
 #include <cstdint>
 #include <optional>

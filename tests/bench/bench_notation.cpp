@@ -4,8 +4,8 @@
 
 #include "bvh/bvhreader.h"
 #include "bvh/skeleton.h"
-#include "translate/mappingsuggest.h"
-#include "translate/notator.h"
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
 #include "util/memoryhint.h"
 
 #include <benchmark/benchmark.h>

@@ -5,10 +5,10 @@
 
 #include "bvh/bvhreader.h"
 #include "bvh/skeleton.h"
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
 #include "notation/scoreedit.h"
-#include "translate/mappingsuggest.h"
-#include "translate/notator.h"
-#include "translate/synthesizer.h"
+#include "synthesis/synthesizer.h"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>

@@ -1,23 +1,23 @@
 add_executable(kgcore_tests
-  test_bvh_real_files.cpp
-  test_bvh_refusals.cpp
-  test_bvh_accept.cpp
-  test_forward_kinematics.cpp
-  test_rotation.cpp
-  test_cli.cpp
-  test_sample.cpp
-  test_mapping.cpp
-  test_notator.cpp
-  test_score.cpp
-  test_cli_notation.cpp
-  test_synthesizer.cpp
-  test_cli_synthesis.cpp
+  bvh/test_bvh_real_files.cpp
+  bvh/test_bvh_refusals.cpp
+  bvh/test_bvh_accept.cpp
+  kinematics/test_forward_kinematics.cpp
+  kinematics/test_rotation.cpp
+  ../app/cli/test_cli.cpp
+  ../tools/samplegen/test_sample.cpp
+  mapping/test_mapping.cpp
+  notate/test_notator.cpp
+  notation/test_score.cpp
+  ../app/cli/test_cli_notation.cpp
+  synthesis/test_synthesizer.cpp
+  ../app/cli/test_cli_synthesis.cpp
   test_hostile.cpp
   test_fuzz_regressions.cpp
-  test_clipboard.cpp
-  test_crashsafe.cpp
-  test_capture.cpp
-  test_suite.cpp
+  notation/test_clipboard.cpp
+  util/test_crashsafe.cpp
+  capture/test_capture.cpp
+  notation/test_suite.cpp
 )
 target_link_libraries(kgcore_tests PRIVATE kgcore kg_testgen kg_test_support Catch2::Catch2WithMain kg_warnings)
 add_dependencies(kgcore_tests kinetograph-cli kg-make-sample)

@@ -6,11 +6,11 @@
 #include "bvh/bvhreader.h"
 #include "bvh/bvhwriter.h"
 #include "capture/kinectcsv.h"
+#include "mapping/mappingsuggest.h"
+#include "mapping/resolvedmapping.h"
+#include "notate/notator.h"
 #include "notation/lndfile.h"
-#include "translate/conversiontemplate.h"
-#include "translate/mapping.h"
-#include "translate/mappingsuggest.h"
-#include "translate/notator.h"
+#include "synthesis/conversiontemplate.h"
 #include "util/atomicfile.h"
 
 using namespace kg::core;

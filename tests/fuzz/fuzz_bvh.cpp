@@ -4,7 +4,7 @@
 #include "bvh/bvhwriter.h"
 #include "bvh/skeleton.h"
 #include "kinematics/forwardkinematics.h"
-#include "translate/mappingsuggest.h"
+#include "mapping/mappingsuggest.h"
 
 #include <cstdlib>
 #include <string_view>

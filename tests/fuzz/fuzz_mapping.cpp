@@ -1,6 +1,6 @@
 // The joint-mapping reader on any bytes: never a crash; what it accepts writes and reads back.
 
-#include "translate/mapping.h"
+#include "mapping/resolvedmapping.h"
 #include "util/json.h"
 
 #include <cstdlib>

@@ -1,6 +1,6 @@
 // The conversion-template reader on any bytes: never a crash.
 
-#include "translate/conversiontemplate.h"
+#include "synthesis/conversiontemplate.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace kg::core;

@@ -5,8 +5,8 @@
 
 #include "bvh/clip.h"
 #include "kinematics/eulerangles.h"
+#include "mapping/resolvedmapping.h"
 #include "notation/score.h"
-#include "translate/mapping.h"
 
 #include <cstdint>
 #include <map>

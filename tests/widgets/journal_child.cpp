@@ -7,6 +7,7 @@
 #include "randomedits.h"
 
 #include "notation/lndfile.h"
+#include "util/contenthash.h"
 
 #include <QApplication>
 #include <QThread>

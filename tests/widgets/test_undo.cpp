@@ -7,7 +7,7 @@
 #include "widgets/motiondocument.h"
 #include "widgets/scoredocument.h"
 
-#include "translate/mappingsuggest.h"
+#include "mapping/mappingsuggest.h"
 
 #include <QFile>
 

@@ -6,11 +6,11 @@
 #include "bvh/skeleton.h"
 #include "capture/kinectcsv.h"
 #include "capture/motionfile.h"
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
+#include "notate/performerframe.h"
+#include "notate/sectors.h"
 #include "notation/suitescore.h"
-#include "translate/mappingsuggest.h"
-#include "translate/notator.h"
-#include "translate/performerframe.h"
-#include "translate/sectors.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,58 @@
+#pragma once
+// The notator (the forward translation, docs/rules.md sections 3 to 5): motion to score. A
+// stateless job over the compiled skeleton and the clip's frames.
+
+#include "bvh/skeleton.h"
+#include "notation/score.h"
+
+#include <functional>
+
+namespace kg::core {
+
+struct NotatorJob {
+    const Clip* clip = nullptr;
+    const Skeleton* skeleton = nullptr; // compiled from *clip
+    const JointMapping* mapping = nullptr;
+    NotationSettings settings; // NotationSettings::defaultsFor(clip->frameTime) usually
+    SourceMotion source;       // recorded in the score (path, hash); frames are taken from the clip
+    // Called now and then with the share done (0 to 1); returning false cancels the job.
+    std::function<bool(double)> progress;
+
+    // Names what is wrong: no clip or skeleton, a skeleton of another clip, bad settings, a
+    // mapping that does not resolve on the clip.
+    Status validate() const;
+    // The score: facing per frame and every mapped column's symbols. Fails as validate() does,
+    // or with "cancelled" when progress() said so.
+    Result<Score> run() const;
+
+    // The labels before segmentation: per mapped column (in staff order), the frames where its
+    // label (with hysteresis) changes. For comparing with other notations frame by frame.
+    struct ColumnLabels;
+    Result<std::vector<ColumnLabels>> labels() const;
+
+private:
+    Status classifyFrames(Score& score, std::vector<ColumnLabels>& columns) const;
+};
+
+// A column's label from `frame` on (until the next change).
+struct LabelChange {
+    std::int64_t frame = 0;
+    SymbolValue value;
+};
+
+struct NotatorJob::ColumnLabels {
+    ColumnKey column;
+    std::vector<LabelChange> changes;
+};
+
+// Label changes to symbols (docs/rules.md section 5): runs of equal labels, boundaries
+// snapped to the grid, zero-length runs dropped, equal neighbours merged. Ids from `nextId` on.
+std::vector<Symbol> segmentChanges(const std::vector<LabelChange>& changes, std::int64_t frames,
+                                   const NotationSettings& settings, std::uint64_t& nextId);
+
+// Labels per frame to symbols (docs/rules.md section 5): runs of equal labels, boundaries
+// snapped to the grid, zero-length runs dropped, equal neighbours merged. Ids from `nextId` on.
+std::vector<Symbol> segmentLabels(const std::vector<SymbolValue>& labels,
+                                  const NotationSettings& settings, std::uint64_t& nextId);
+
+} // namespace kg::core

@@ -1,0 +1,88 @@
+#include "notation/columns.h"
+
+#include <array>
+
+namespace kg::core {
+namespace {
+
+constexpr std::array<std::string_view, 9> kPartNames = {
+    "support", "thigh", "lower_leg", "foot", "upper_arm", "lower_arm", "hand", "torso", "head"};
+constexpr std::array<BodyPart, 7> kSidedParts = {
+    BodyPart::Support,  BodyPart::Thigh,    BodyPart::LowerLeg, BodyPart::Foot,
+    BodyPart::UpperArm, BodyPart::LowerArm, BodyPart::Hand};
+
+bool isSided(BodyPart part) {
+    return part != BodyPart::Torso && part != BodyPart::Head;
+}
+
+} // namespace
+
+bool operator<(const ColumnKey& a, const ColumnKey& b) {
+    return columnKeyText(a) < columnKeyText(b);
+}
+
+std::string_view bodyPartName(BodyPart part) {
+    return kPartNames[static_cast<std::size_t>(part)];
+}
+
+std::string columnKeyText(const ColumnKey& key) {
+    std::string text;
+    if (key.side == Side::Left)
+        text = "L.";
+    else if (key.side == Side::Right)
+        text = "R.";
+    text += bodyPartName(key.part);
+    return text;
+}
+
+std::optional<ColumnKey> parseColumnKey(std::string_view text) {
+    Side side = Side::Centre;
+    if (text.substr(0, 2) == "L.")
+        side = Side::Left;
+    else if (text.substr(0, 2) == "R.")
+        side = Side::Right;
+    std::string_view name = side == Side::Centre ? text : text.substr(2);
+    for (std::size_t i = 0; i < kPartNames.size(); ++i) {
+        if (kPartNames[i] != name)
+            continue;
+        const auto part = static_cast<BodyPart>(i);
+        if (isSided(part) == (side == Side::Centre))
+            return std::nullopt;
+        return ColumnKey{side, part};
+    }
+    return std::nullopt;
+}
+
+const std::vector<ColumnKey>& allColumns() {
+    static const std::vector<ColumnKey> columns = [] {
+        std::vector<ColumnKey> out;
+        for (auto it = kSidedParts.rbegin(); it != kSidedParts.rend(); ++it)
+            out.push_back({Side::Left, *it});
+        for (BodyPart part : kSidedParts)
+            out.push_back({Side::Right, part});
+        out.push_back({Side::Centre, BodyPart::Torso});
+        out.push_back({Side::Centre, BodyPart::Head});
+        return out;
+    }();
+    return columns;
+}
+
+const std::vector<ColumnKey>& mappableColumns() {
+    static const std::vector<ColumnKey> columns = [] {
+        std::vector<ColumnKey> out;
+        for (const ColumnKey& key : allColumns())
+            if (key.part != BodyPart::Support)
+                out.push_back(key);
+        return out;
+    }();
+    return columns;
+}
+
+int staffSlot(const ColumnKey& key) {
+    if (!isSided(key.part))
+        return static_cast<int>(kSidedParts.size()) + (key.part == BodyPart::Torso ? 1 : 2);
+    const int distance = static_cast<int>(key.part) + 1; // support is next to the centre line
+    return key.side == Side::Left ? -distance : distance;
+}
+
+} // namespace kg::core

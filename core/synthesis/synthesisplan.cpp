@@ -1,0 +1,298 @@
+#include "synthesis/synthesisplan.h"
+
+#include "kinematics/posesolve.h"
+#include "notate/sectors.h"
+#include "synthesis/blendmemo.h"
+#include "synthesis/conversiontemplate.h"
+#include "synthesis/synthesisblend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace kg::core {
+namespace {
+
+// The source's own movement may wander this far from the template direction inside a changed
+// symbol: well inside a 45-degree sector even with the 5-degree hysteresis.
+constexpr double kLifeDegrees = 10.0;
+
+bool sameSymbol(const Symbol& a, const Symbol& b) {
+    return a.start == b.start && a.duration == b.duration && a.value == b.value;
+}
+
+// Whether `d` (performer frame, unit) lies in the sector of `value` with more than `margin`
+// degrees to each of its boundaries, so that hysteresis cannot keep an earlier label there.
+bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSettings& settings,
+                double margin) {
+    constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+    const double e = std::asin(std::clamp(d.y, -1.0, 1.0)) * kDegrees;
+    const double place = settings.placeBoundaryDegrees, level = settings.levelBoundaryDegrees;
+    if (value.direction == Direction::Place)
+        return value.level == Level::High
+                   ? e > place + margin
+                   : (value.level == Level::Low ? e < -place - margin : false);
+    const double low =
+        value.level == Level::High ? level : (value.level == Level::Low ? -place : -level);
+    const double high =
+        value.level == Level::High ? place : (value.level == Level::Low ? -level : level);
+    if (e < low + margin || e > high - margin)
+        return false;
+    double off = std::fabs(std::atan2(d.x, d.z) * kDegrees - directionAzimuth(value.direction));
+    off = off > 180.0 ? 360.0 - off : off;
+    return off < 22.5 - margin;
+}
+
+// `d` moved toward the template direction of `value` just far enough to sit well inside its
+// sector (a held direction on a boundary would let hysteresis keep whatever label came before).
+glm::dvec3 intoSector(const glm::dvec3& d, const ColumnKey& key, const SymbolValue& value,
+                      const ConversionTemplate& conversion, const NotationSettings& settings) {
+    const std::optional<glm::dvec3> centre = conversion.direction(key, value);
+    if (!centre)
+        return d;
+    const double margin = settings.hysteresisDegrees + 2.0;
+    for (int step = 0; step <= 10; ++step) {
+        const glm::dvec3 moved = slerp(d, *centre, step / 10.0);
+        if (wellInside(moved, value, settings, margin))
+            return moved;
+    }
+    return *centre;
+}
+
+// The held direction of a gap: the last frame of the piece before it whose plain label is that
+// piece's value (so the gap reads as that symbol held longer), else its template direction;
+// moved toward the template direction as far as needed to sit well inside the sector (a held
+// direction on a boundary would let hysteresis keep whatever label came before it).
+glm::dvec3 lastReached(const PlanPiece& before, const ColumnPlan& plan, const ColumnSource& source,
+                       const SymbolValue& value, const ConversionTemplate& conversion,
+                       const SectorClassifier& classify, const NotationSettings& settings) {
+    const std::optional<glm::dvec3> centre = conversion.direction(source.key, value);
+    glm::dvec3 reached =
+        centre.value_or(source.performerDirection[static_cast<size_t>(before.end - 1)]);
+    for (std::int64_t f = before.end - 1; f >= before.first && f >= before.end - 64; --f) {
+        const glm::dvec3 d =
+            plan.wanted(f, source).value_or(source.performerDirection[static_cast<size_t>(f)]);
+        if (classify.plain({d.x, d.y, d.z}, 1.0) == value) {
+            reached = d;
+            break;
+        }
+    }
+    return intoSector(reached, source.key, value, conversion, settings);
+}
+} // namespace
+
+std::int64_t firstFrameAt(std::int64_t tick, int framesPerBeat) {
+    std::int64_t f = std::max<std::int64_t>(0, tick * framesPerBeat / kTicksPerBeat - 1);
+    while (frameTick(f, framesPerBeat) < tick)
+        ++f;
+    while (f > 0 && frameTick(f - 1, framesPerBeat) >= tick)
+        --f;
+    return f;
+}
+
+glm::dvec3 ColumnPlan::pieceDirection(const PlanPiece& piece, std::int64_t frame,
+                                      const ColumnSource& source) const {
+    const glm::dvec3& src = source.performerDirection[static_cast<size_t>(std::clamp<std::int64_t>(
+        frame, 0, static_cast<std::int64_t>(source.performerDirection.size()) - 1))];
+    if (piece.kind == PlanPiece::Kind::Source)
+        return src;
+    if (piece.kind == PlanPiece::Kind::Hold)
+        return piece.direction;
+    // Target: the source's movement turned into the new sector, kept near its centre.
+    const glm::dvec3 turned = piece.turn * src;
+    const double angle = std::acos(std::clamp(glm::dot(turned, piece.direction), -1.0, 1.0)) *
+                         180.0 / 3.14159265358979323846;
+    return angle <= kLifeDegrees ? turned : slerp(piece.direction, turned, kLifeDegrees / angle);
+}
+
+glm::dvec3 ColumnPlan::blendDirection(std::size_t after, std::int64_t frame,
+                                      const ColumnSource& source) const {
+    const PlanPiece& p = pieces[after - 1];
+    const PlanPiece& q = pieces[after];
+    const double t = blendShare((static_cast<double>(frame - q.blendFirst) + 0.5) /
+                                    static_cast<double>(q.blendEnd - q.blendFirst),
+                                q.blendMiddle, q.blendSharpness);
+    const glm::dvec3 from = pieceDirection(p, frame, source);
+    const glm::dvec3 to = pieceDirection(q, frame, source);
+    if (!q.viaCentre)
+        return slerp(from, to, t);
+    return t < 0.5 ? slerp(from, q.centre, smootherStep(2 * t))
+                   : slerp(q.centre, to, smootherStep(2 * t - 1));
+}
+
+std::optional<glm::dvec3> ColumnPlan::wanted(std::int64_t frame, const ColumnSource& source) const {
+    auto it = std::upper_bound(pieces.begin(), pieces.end(), frame,
+                               [](std::int64_t f, const PlanPiece& p) { return f < p.first; });
+    if (it == pieces.begin())
+        return std::nullopt;
+    const std::size_t i = static_cast<std::size_t>(it - pieces.begin()) - 1;
+    if (i > 0 && frame < pieces[i].blendEnd)
+        return blendDirection(i, frame, source);
+    if (i + 1 < pieces.size() && frame >= pieces[i + 1].blendFirst &&
+        pieces[i + 1].blendFirst < pieces[i + 1].blendEnd)
+        return blendDirection(i + 1, frame, source);
+    if (pieces[i].kind == PlanPiece::Kind::Source)
+        return std::nullopt;
+    return pieceDirection(pieces[i], frame, source);
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> ColumnPlan::touchedRanges() const {
+    std::vector<std::pair<std::int64_t, std::int64_t>> out;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const PlanPiece& p = pieces[i];
+        if (p.kind == PlanPiece::Kind::Source)
+            continue;
+        const std::int64_t first = std::min(p.first, p.blendFirst);
+        const std::int64_t end =
+            i + 1 < pieces.size() ? std::max(p.end, pieces[i + 1].blendEnd) : p.end;
+        if (!out.empty() && first <= out.back().second)
+            out.back().second = std::max(out.back().second, end);
+        else
+            out.push_back({first, end});
+    }
+    return out;
+}
+
+namespace {
+
+bool isSource(const PlanPiece& p) {
+    return p.kind == PlanPiece::Kind::Source;
+}
+
+} // namespace
+
+// A frame's direction comes from the piece over it, the blend into that piece and the blend
+// into the next one. Equal pieces at the front and at the back of both plans want the same;
+// two Source pieces that only end (or begin) elsewhere want the source's own directions over
+// the frames they share, outside their blends.
+std::optional<std::pair<std::int64_t, std::int64_t>> framesThatDiffer(const ColumnPlan& a,
+                                                                      const ColumnPlan& b) {
+    const std::vector<PlanPiece>& x = a.pieces;
+    const std::vector<PlanPiece>& y = b.pieces;
+    std::size_t i = 0;
+    while (i < x.size() && i < y.size() && x[i] == y[i])
+        ++i;
+    if (i == x.size() && i == y.size())
+        return std::nullopt;
+    if (i == x.size() || i == y.size()) // cannot happen: both plans cover every frame
+        return std::pair{std::int64_t{0}, std::max(x.back().end, y.back().end)};
+    std::int64_t first = std::min({x[i].first, x[i].blendFirst, y[i].first, y[i].blendFirst});
+    if (isSource(x[i]) && isSource(y[i]) && x[i].first == y[i].first &&
+        chosenBlend(x[i]) == chosenBlend(y[i])) {
+        first = std::min(x[i].end, y[i].end);
+        for (const std::vector<PlanPiece>* p : {&x, &y})
+            if (i + 1 < p->size())
+                first = std::min(first, (*p)[i + 1].blendFirst);
+    }
+    std::size_t ix = x.size() - 1, iy = y.size() - 1;
+    while (ix > i && iy > i && x[ix] == y[iy])
+        --ix, --iy;
+    // The blend into the piece after the last differing one turns from it.
+    std::int64_t end = std::max(x[ix].end, y[iy].end);
+    if (ix + 1 < x.size())
+        end = std::max({end, x[ix + 1].blendEnd, y[iy + 1].blendEnd});
+    if (isSource(x[ix]) && isSource(y[iy]) && x[ix].end == y[iy].end)
+        end = std::max({x[ix].first, y[iy].first, x[ix].blendEnd, y[iy].blendEnd});
+    return std::pair{std::min(first, end), end};
+}
+
+ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
+                      const ScoreColumn* edited, const Score& sourceNotation,
+                      const ConversionTemplate& conversion, BlendMemo* memo) {
+    ColumnPlan plan;
+    plan.conversion = &conversion;
+    const NotationSettings& settings = sourceNotation.settings;
+    const auto frames = static_cast<std::int64_t>(source.performerDirection.size());
+    const std::vector<Symbol>& symbols = edited ? edited->symbols : sourceSymbols;
+    const SectorClassifier classify(settings);
+    BlendContext context{&source, &settings, &classify, &symbols, {}, memo};
+    if (memo)
+        memo->beginPlan();
+    plan.reach = blendReach(settings);
+    std::int64_t cursor = 0;
+    // A blend is chosen once both its pieces are whole: a Source piece grows while the symbols
+    // after it are unchanged too, so the blend into it waits until something else follows.
+    bool blendPending = false;
+    auto settlePending = [&] {
+        if (blendPending)
+            chooseBlend(plan, plan.pieces.size() - 1, context);
+        blendPending = false;
+    };
+    auto add = [&](PlanPiece piece) {
+        if (piece.end <= piece.first)
+            return;
+        if (!plan.pieces.empty() && piece.kind == PlanPiece::Kind::Source &&
+            plan.pieces.back().kind == PlanPiece::Kind::Source) {
+            plan.pieces.back().end = piece.end;
+            plan.pieces.back().value = piece.value;
+            return;
+        }
+        settlePending();
+        plan.pieces.push_back(piece);
+        if (plan.pieces.size() == 1)
+            context.startValue = piece.value;
+        else if (piece.kind == PlanPiece::Kind::Source)
+            blendPending = true;
+        else
+            chooseBlend(plan, plan.pieces.size() - 1, context);
+    };
+    auto addGap = [&](std::int64_t end) {
+        if (end <= cursor)
+            return;
+        PlanPiece hold{PlanPiece::Kind::Hold,       cursor, end, {}, glm::dmat3(1.0),
+                       source.performerDirection[0]};
+        settlePending(); // the held direction is the one the piece before reaches
+        if (!plan.pieces.empty()) {
+            const PlanPiece& before = plan.pieces.back();
+            // The value the piece before showed: its symbol's value (the last symbol of a Source
+            // run).
+            const Symbol* last = nullptr;
+            for (const Symbol& s : symbols)
+                if (firstFrameAt(s.start, settings.framesPerBeat) < before.end)
+                    last = &s;
+            hold.value = last ? last->value : before.value;
+            hold.direction =
+                lastReached(before, plan, source, hold.value, conversion, classify, settings);
+        } else if (!sourceSymbols.empty()) {
+            // The starting position: frame 0, in the sector the notation gives it (frame 0's own
+            // label may be a run too short to be kept, such as a T-pose's single frame).
+            hold.value = sourceSymbols.front().value;
+            hold.direction =
+                intoSector(hold.direction, source.key, hold.value, conversion, settings);
+        } else {
+            hold.value =
+                classify.plain({hold.direction.x, hold.direction.y, hold.direction.z}, 1.0);
+        }
+        add(hold);
+        cursor = end;
+    };
+    for (const Symbol& s : symbols) {
+        const std::int64_t first = std::min(firstFrameAt(s.start, settings.framesPerBeat), frames);
+        const std::int64_t end = std::min(firstFrameAt(s.end(), settings.framesPerBeat), frames);
+        addGap(first);
+        // The source's symbols are in order of start: the one that could equal s is found.
+        auto same =
+            std::lower_bound(sourceSymbols.begin(), sourceSymbols.end(), s.start,
+                             [](const Symbol& o, std::int64_t start) { return o.start < start; });
+        const bool unchanged = same != sourceSymbols.end() && sameSymbol(*same, s);
+        std::optional<glm::dvec3> templ = conversion.direction(source.key, s.value);
+        if (unchanged || !templ || end <= first) {
+            add({PlanPiece::Kind::Source, first, end, s.value, glm::dmat3(1.0), {0, 0, 1}});
+        } else {
+            glm::dvec3 mean(0.0);
+            for (std::int64_t f = first; f < end; ++f)
+                mean += source.performerDirection[static_cast<size_t>(f)];
+            const glm::dmat3 turn =
+                glm::length(mean) > 1e-9 ? rotationBetween(mean, *templ) : glm::dmat3(1.0);
+            add({PlanPiece::Kind::Target, first, end, s.value, turn, *templ});
+        }
+        cursor = std::max(cursor, end);
+    }
+    addGap(frames);
+    settlePending();
+    if (memo)
+        memo->endPlan();
+    return plan;
+}
+
+} // namespace kg::core

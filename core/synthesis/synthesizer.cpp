@@ -1,0 +1,352 @@
+#include "synthesis/synthesizer.h"
+
+#include "kinematics/eulerangles.h"
+#include "kinematics/forwardkinematics.h"
+#include "kinematics/posesolve.h"
+#include "kinematics/rotation.h"
+#include "notate/performerframe.h"
+#include "notate/sectors.h"
+#include "synthesis/blendmemo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace kg::core {
+
+struct Synthesizer::Column {
+    ColumnKey key;
+    int proximal = -1;
+    int distal = -1;
+    std::vector<int> drivers; // joints turned to point the segment, root side first
+    ColumnSource source;      // the source's directions in the performer frame
+    ColumnPlan plan;
+    BlendMemo blends; // the blends of earlier plans, reused where nothing around them changed
+    const std::vector<Symbol>* sourceSymbols = nullptr;
+};
+
+namespace {
+
+Error invalid(const std::string& why) {
+    return Error{ErrorCode::Invalid, "synthesis: " + why, {}, 0, 0};
+}
+
+} // namespace
+
+Synthesizer::Synthesizer(const SynthesisInput& input) : m_in(input) {}
+Synthesizer::~Synthesizer() = default;
+
+Result<std::unique_ptr<Synthesizer>> Synthesizer::create(const SynthesisInput& input) {
+    if (!input.source || !input.skeleton || !input.sourceNotation || !input.conversion)
+        return invalid("the source clip, its skeleton, its notation and a template are needed");
+    if (input.skeleton->size() != input.source->nodes.size())
+        return invalid("the skeleton was not compiled from the source clip");
+    if (input.sourceNotation->source.frames !=
+            static_cast<std::int64_t>(input.source->frameCount) ||
+        input.sourceNotation->facing.size() != input.source->frameCount)
+        return invalid("the notation is of another motion (" +
+                       std::to_string(input.sourceNotation->source.frames) +
+                       " frames, the source has " + std::to_string(input.source->frameCount) + ")");
+    std::unique_ptr<Synthesizer> s(new Synthesizer(input));
+    if (Status prepared = s->prepare(); !prepared)
+        return prepared.error();
+    return s;
+}
+
+Status Synthesizer::prepare() {
+    const Clip& clip = *m_in.source;
+    const Skeleton& skeleton = *m_in.skeleton;
+    Result<ResolvedMapping> resolved = resolveMapping(m_in.sourceNotation->mapping, clip);
+    if (!resolved)
+        return invalid(resolved.error().message);
+    const std::size_t frames = clip.frameCount;
+    for (const ResolvedMapping::Segment& segment : resolved->segments) {
+        const ScoreColumn* notated = m_in.sourceNotation->column(segment.column);
+        if (!notated)
+            continue;
+        Column column;
+        column.key = segment.column;
+        column.proximal = segment.proximal;
+        column.distal = segment.distal;
+        column.sourceSymbols = &notated->symbols;
+        // Drivers: the proximal joint, whose turn swings the whole segment about its own start
+        // (exact); for the torso the spine joints between pelvis and neck instead, so that a
+        // torso edit spreads over the spine and the pelvis (and the legs on it) stays put.
+        std::vector<int> path;
+        if (segment.column.part == BodyPart::Torso)
+            for (int n = skeleton.nodes[static_cast<size_t>(segment.distal)].parent;
+                 n >= 0 && n != segment.proximal; n = skeleton.nodes[static_cast<size_t>(n)].parent)
+                path.insert(path.begin(), n);
+        if (path.empty())
+            path.push_back(segment.proximal);
+        for (int n : path)
+            if (skeleton.nodes[static_cast<size_t>(n)].rotationCount == 3)
+                column.drivers.push_back(n);
+        m_columns.push_back(std::move(column));
+    }
+    std::sort(m_columns.begin(), m_columns.end(), [](const Column& a, const Column& b) {
+        const int x = a.drivers.empty() ? 1 << 30 : a.drivers.front();
+        const int y = b.drivers.empty() ? 1 << 30 : b.drivers.front();
+        return x < y;
+    });
+    // The source's direction of every column in every frame, in the performer frame.
+    const RoomAxes room(m_in.sourceNotation->mapping.up);
+    std::vector<glm::dvec3> positions(skeleton.size());
+    std::vector<glm::dmat3> rotations(skeleton.size());
+    for (Column& c : m_columns) {
+        c.source.key = c.key;
+        c.source.performerDirection.resize(frames);
+        c.source.label.resize(frames);
+    }
+    if (m_in.sourceNotation->settings.directionFrame == DirectionFrame::Torso) {
+        std::vector<int> parents;
+        for (const SkeletonNode& node : skeleton.nodes)
+            parents.push_back(node.parent);
+        m_torso = torsoJoints(*resolved, parents);
+        if (!m_torso)
+            return invalid("the torso frame needs both upper arms and the torso mapped");
+    }
+    const SectorClassifier classify(m_in.sourceNotation->settings);
+    std::vector<double> reference(m_columns.size(), 1.0);
+    for (std::size_t f = 0; f < frames; ++f) {
+        ForwardKinematicsJob fk{
+            &skeleton, {clip.frame(f), clip.channelCount()}, positions, rotations};
+        (void)fk.run();
+        m_position = positions; // basisFor reads the pose from there
+        const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);
+        for (Column& c : m_columns) {
+            const PerformerBasis b = basisFor(c, roomBasis);
+            const glm::dvec3 d = positions[static_cast<size_t>(c.distal)] -
+                                 positions[static_cast<size_t>(c.proximal)];
+            const double length = glm::length(d);
+            c.source.performerDirection[f] =
+                length > 0 ? b.toPerformer(d / length) : glm::dvec3(0, 0, 0);
+            const std::size_t i = static_cast<std::size_t>(&c - m_columns.data());
+            const glm::dvec3 p = b.toPerformer(d);
+            if (f == 0)
+                reference[i] = length > 0 ? length : 1.0;
+            c.source.label[f] =
+                f == 0 ? classify.plain({p.x, p.y, p.z}, reference[i])
+                       : classify.next(c.source.label[f - 1], {p.x, p.y, p.z}, reference[i]);
+        }
+    }
+    for (Column& c : m_columns) {
+        const std::vector<glm::dvec3>& d = c.source.performerDirection;
+        for (std::size_t f = 2; f < d.size(); ++f)
+            c.source.largestChange =
+                std::max(c.source.largestChange, glm::length(d[f] - 2.0 * d[f - 1] + d[f - 2]));
+    }
+    m_frames = clip.frames;
+    m_local.resize(skeleton.size());
+    m_world.resize(skeleton.size());
+    m_translation.resize(skeleton.size());
+    m_position.resize(skeleton.size());
+    m_modified.resize(skeleton.size());
+    return Done{};
+}
+
+Status Synthesizer::synthesize(const Score& edited) {
+    if (!(edited.settings == m_in.sourceNotation->settings) ||
+        edited.source.frames != m_in.sourceNotation->source.frames)
+        return invalid(
+            "the edited score has other settings or another length than the source's notation");
+    m_frames = m_in.source->frames;
+    for (Column& c : m_columns)
+        c.plan = planColumn(c.source, *c.sourceSymbols, edited.column(c.key), *m_in.sourceNotation,
+                            *m_in.conversion, &c.blends);
+    m_touched.clear();
+    for (const Column& c : m_columns)
+        for (const auto& range : c.plan.touchedRanges())
+            m_touched.push_back(range);
+    std::sort(m_touched.begin(), m_touched.end());
+    std::vector<std::pair<std::int64_t, std::int64_t>> merged;
+    for (const auto& r : m_touched) {
+        if (!merged.empty() && r.first <= merged.back().second)
+            merged.back().second = std::max(merged.back().second, r.second);
+        else
+            merged.push_back(r);
+    }
+    m_touched = merged;
+    for (const auto& [first, end] : m_touched)
+        solveRange(first, end);
+    return Done{};
+}
+
+void Synthesizer::forgetBlends() {
+    for (Column& c : m_columns)
+        c.blends.clear();
+}
+
+Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64_t begin,
+                           std::int64_t end) {
+    auto it = std::find_if(m_columns.begin(), m_columns.end(),
+                           [&](const Column& c) { return c.key == key; });
+    if (it == m_columns.end())
+        return invalid("the column " + columnKeyText(key) + " is not mapped");
+    const int fpb = m_in.sourceNotation->settings.framesPerBeat;
+    const auto frames = static_cast<std::int64_t>(m_in.source->frameCount);
+    std::int64_t first = firstFrameAt(begin, fpb) - it->plan.reach - 1;
+    std::int64_t last = firstFrameAt(end, fpb) + it->plan.reach + 1;
+    // Beyond the span and its blends, the frames where the new plan differs from the old: a gap
+    // after the span holds what the span ends with, and a blend's room depends on the blend
+    // before it, so an edit may reach further than its own boundaries.
+    ColumnPlan plan = planColumn(it->source, *it->sourceSymbols, edited.column(key),
+                                 *m_in.sourceNotation, *m_in.conversion, &it->blends);
+    if (const auto differ = framesThatDiffer(it->plan, plan)) {
+        first = std::min(first, differ->first - 1);
+        last = std::max(last, differ->second + 1);
+    }
+    it->plan = std::move(plan);
+    first = std::max<std::int64_t>(0, first);
+    last = std::min(frames, last);
+    m_touched = {{first, last}};
+    solveRange(first, last);
+    return Done{};
+}
+
+void Synthesizer::solveRange(std::int64_t first, std::int64_t end) {
+    const std::size_t stride = m_in.source->channelCount();
+    for (std::int64_t f = std::max<std::int64_t>(first, 0);
+         f < std::min<std::int64_t>(end, m_in.source->frameCount); ++f) {
+        std::copy_n(m_in.source->frame(static_cast<size_t>(f)), stride,
+                    m_frames.data() + static_cast<size_t>(f) * stride);
+        solveFrame(f);
+    }
+}
+
+void Synthesizer::turnJoint(int joint, const glm::dmat3& worldTurn) {
+    const Skeleton& s = *m_in.skeleton;
+    const int p = s.nodes[static_cast<size_t>(joint)].parent;
+    const glm::dmat3 parent = p < 0 ? glm::dmat3(1.0) : m_world[static_cast<size_t>(p)];
+    m_local[static_cast<size_t>(joint)] =
+        glm::transpose(parent) * (worldTurn * m_world[static_cast<size_t>(joint)]);
+    m_modified[static_cast<size_t>(joint)] = 1;
+    solveFrom(joint);
+}
+
+void Synthesizer::turnToward(const Column& column, const glm::dvec3& target) {
+    auto segment = [&] {
+        return m_position[static_cast<size_t>(column.distal)] -
+               m_position[static_cast<size_t>(column.proximal)];
+    };
+    if (glm::length(segment()) < 1e-12)
+        return;
+    if (column.drivers.size() == 1 && column.drivers.front() == column.proximal) {
+        turnJoint(column.proximal,
+                  rotationBetween(segment(), target)); // the pivot is the start: exact
+        return;
+    }
+    // A chain of pivots (the spine): each takes an equal share of the turn, then a few passes of
+    // cyclic coordinate descent bring the segment onto the target (to 1e-12 radians).
+    const std::size_t n = column.drivers.size();
+    const glm::dmat3 whole = rotationBetween(segment(), target);
+    for (std::size_t k = 0; k < n; ++k)
+        turnJoint(column.drivers[k], partOf(whole, 1.0 / static_cast<double>(n)));
+    for (int pass = 0; pass < 32; ++pass) {
+        const glm::dvec3 d = segment();
+        if (glm::length(glm::cross(glm::normalize(d), target)) < 1e-12 && glm::dot(d, target) > 0)
+            break;
+        const glm::dvec3 start = m_position[static_cast<size_t>(column.proximal)];
+        for (auto it = column.drivers.rbegin(); it != column.drivers.rend(); ++it) {
+            const glm::dvec3 pivot = m_position[static_cast<size_t>(*it)];
+            const glm::dvec3 end = m_position[static_cast<size_t>(column.distal)];
+            const glm::dvec3 goal = start + target * glm::length(end - start);
+            if (glm::length(goal - pivot) < 1e-12 || glm::length(end - pivot) < 1e-12)
+                continue;
+            turnJoint(*it, rotationBetween(end - pivot, goal - pivot));
+        }
+    }
+}
+
+void Synthesizer::solveFrom(int start) {
+    const Skeleton& s = *m_in.skeleton;
+    for (std::size_t n = static_cast<std::size_t>(start); n < s.size(); ++n) {
+        const int p = s.nodes[n].parent;
+        m_world[n] = p < 0 ? m_local[n] : m_world[static_cast<size_t>(p)] * m_local[n];
+        m_position[n] = p < 0 ? m_translation[n]
+                              : m_position[static_cast<size_t>(p)] +
+                                    m_world[static_cast<size_t>(p)] * m_translation[n];
+    }
+}
+
+void Synthesizer::solveFrame(std::int64_t frame) {
+    const Skeleton& s = *m_in.skeleton;
+    const std::size_t f = static_cast<std::size_t>(frame);
+    // Which columns want a direction here? None: the source row stays as copied.
+    std::vector<std::optional<glm::dvec3>> wanted(m_columns.size());
+    bool any = false;
+    for (std::size_t c = 0; c < m_columns.size(); ++c) {
+        wanted[c] = m_columns[c].plan.wanted(frame, m_columns[c].source);
+        any = any || wanted[c].has_value();
+    }
+    if (!any)
+        return;
+    const double* row = m_in.source->frame(f);
+    const bool add = s.positionRule == PositionRule::Add;
+    for (std::size_t n = 0; n < s.size(); ++n) {
+        const SkeletonNode& node = s.nodes[n];
+        glm::dvec3 t = node.offset;
+        for (int axis = 0; axis < 3; ++axis)
+            if (const int ch = node.positionChannel[static_cast<size_t>(axis)]; ch >= 0)
+                t[axis] = add ? t[axis] + row[ch] : row[ch];
+        m_translation[n] = t;
+        glm::dmat3 local(1.0);
+        for (std::uint8_t k = 0; k < node.rotationCount; ++k)
+            rotateLocal(local, node.rotationAxis[k], row[node.rotationChannel[k]]);
+        m_local[n] = local;
+        m_modified[n] = 0;
+    }
+    solveFrom(0);
+    const RoomAxes room(m_in.sourceNotation->mapping.up);
+    const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);
+    auto ancestorModified = [&](int node) {
+        for (int n = node; n >= 0; n = s.nodes[static_cast<size_t>(n)].parent)
+            if (m_modified[static_cast<size_t>(n)])
+                return true;
+        return false;
+    };
+    for (std::size_t c = 0; c < m_columns.size(); ++c) {
+        const Column& column = m_columns[c];
+        if (column.drivers.empty())
+            continue;
+        if (!wanted[c] && !ancestorModified(column.drivers.front()))
+            continue;
+        // Changed: the wanted direction; otherwise its source direction, kept absolute.
+        const glm::dvec3 performer = wanted[c] ? *wanted[c] : column.source.performerDirection[f];
+        if (glm::length(performer) < 1e-12)
+            continue;
+        // In the torso frame, the torso as the columns before this one left it.
+        const glm::dvec3 target = glm::normalize(basisFor(column, roomBasis).toWorld(performer));
+        turnToward(column, target);
+    }
+    // Back to channels, each modified joint in its own order, nearest the source's angles.
+    double* out = m_frames.data() + f * m_in.source->channelCount();
+    for (std::size_t n = 0; n < s.size(); ++n) {
+        if (!m_modified[n])
+            continue;
+        const SkeletonNode& node = s.nodes[n];
+        Angles reference{};
+        for (int k = 0; k < 3; ++k)
+            reference[static_cast<size_t>(k)] = row[node.rotationChannel[static_cast<size_t>(k)]];
+        const Angles angles = eulerFromMatrix(m_local[n], node.rotationAxis, reference);
+        for (int k = 0; k < 3; ++k)
+            out[node.rotationChannel[static_cast<size_t>(k)]] = angles[static_cast<size_t>(k)];
+    }
+}
+
+PerformerBasis Synthesizer::basisFor(const Column& column, const PerformerBasis& roomBasis) const {
+    if (!m_torso || column.key.part == BodyPart::Torso)
+        return roomBasis;
+    return torsoBasis(m_position[static_cast<size_t>(m_torso->leftShoulder)],
+                      m_position[static_cast<size_t>(m_torso->rightShoulder)],
+                      m_position[static_cast<size_t>(m_torso->spineMiddle)], roomBasis);
+}
+
+Clip Synthesizer::clip() const {
+    Clip out = *m_in.source;
+    out.frames = m_frames;
+    out.warnings.clear();
+    return out;
+}
+
+} // namespace kg::core

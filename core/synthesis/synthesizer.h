@@ -1,0 +1,72 @@
+#pragma once
+// The synthesizer (the backward translation, docs/rules.md section 7): an edited score and its
+// source become channel frames. Unchanged symbols copy the source bit for bit; changed and
+// inserted ones follow the conversion template (keeping some of the source's own movement);
+// gaps hold the last direction reached; blends across boundaries keep velocity continuous.
+// Other columns keep their source world direction; unmapped joints their local rotations.
+
+#include "bvh/skeleton.h"
+#include "notate/performerframe.h"
+#include "notation/score.h"
+#include "synthesis/conversiontemplate.h"
+#include "synthesis/synthesisplan.h"
+
+#include <memory>
+
+namespace kg::core {
+
+struct SynthesisInput {
+    const Clip* source = nullptr;
+    const Skeleton* skeleton = nullptr;    // compiled from *source
+    const Score* sourceNotation = nullptr; // the source notated (the reference for "unchanged")
+    const ConversionTemplate* conversion = nullptr;
+};
+
+class Synthesizer {
+public:
+    // Checks the input (ErrorCode::Invalid naming what is wrong) and prepares the source's
+    // directions; the inputs must outlive the synthesizer.
+    static Result<std::unique_ptr<Synthesizer>> create(const SynthesisInput& input);
+    ~Synthesizer();
+
+    // Synthesizes the whole clip from `edited` (same columns and settings as the source notation).
+    Status synthesize(const Score& edited);
+    // After an edit of `column` that changed ticks [begin, end): recomputes that column's plan
+    // and only the frames it can reach (the span, its blends, a gap after it).
+    Status update(const Score& edited, const ColumnKey& column, std::int64_t begin,
+                  std::int64_t end);
+    // Drops the blends kept from earlier plans, so that the next call chooses every blend anew
+    // (the result is the same; tests use it to check that).
+    void forgetBlends();
+
+    // The synthesized channel frames, the source's layout.
+    const std::vector<double>& frames() const { return m_frames; }
+    // The frames the last synthesize() or update() computed rather than copied, as ranges.
+    const std::vector<std::pair<std::int64_t, std::int64_t>>& touched() const { return m_touched; }
+    // The synthesized clip: the source with these frames.
+    Clip clip() const;
+
+private:
+    struct Column;
+    explicit Synthesizer(const SynthesisInput& input);
+    Status prepare();
+    void solveRange(std::int64_t first, std::int64_t end);
+    void solveFrame(std::int64_t frame);
+    // The frame `column` is measured in, for the pose in m_position.
+    PerformerBasis basisFor(const Column& column, const PerformerBasis& roomBasis) const;
+    void solveFrom(int node); // world transforms of node and all after it
+    void turnJoint(int joint, const glm::dmat3& worldTurn);
+    void turnToward(const Column& column, const glm::dvec3& target);
+
+    SynthesisInput m_in;
+    std::vector<Column> m_columns;      // in the order their first driver appears (parents first)
+    std::optional<TorsoJoints> m_torso; // set when directions are measured in the torso frame
+    std::vector<double> m_frames;
+    std::vector<std::pair<std::int64_t, std::int64_t>> m_touched;
+    // Per-frame workspace.
+    std::vector<glm::dmat3> m_local, m_world;
+    std::vector<glm::dvec3> m_translation, m_position;
+    std::vector<char> m_modified;
+};
+
+} // namespace kg::core

@@ -1,0 +1,230 @@
+// Joint mapping: name reading, suggestions against reviewed expectations for every human
+// skeleton of ../shared/bvh, the topology fallback, resolving, and preset files.
+
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+#include "mapping/jointnames.h"
+#include "mapping/mappingsuggest.h"
+#include "util/atomicfile.h"
+#include "util/json.h"
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+using namespace kg::core;
+
+namespace {
+
+Clip chainClip(const std::vector<std::pair<std::string, int>>& joints) {
+    // joints: (name, parent index), each one unit above its parent (only the names matter here).
+    std::string text = "HIERARCHY\n";
+    std::vector<std::vector<int>> children(joints.size());
+    for (std::size_t i = 1; i < joints.size(); ++i)
+        children[static_cast<size_t>(joints[i].second)].push_back(static_cast<int>(i));
+    std::function<void(int)> emit = [&](int i) {
+        text += i == 0 ? "ROOT " : "JOINT ";
+        text += joints[static_cast<size_t>(i)].first;
+        text += "\n{\nOFFSET 0 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+        if (children[static_cast<size_t>(i)].empty())
+            text += "End Site\n{\nOFFSET 0 1 0\n}\n";
+        for (int c : children[static_cast<size_t>(i)])
+            emit(c);
+        text += "}\n";
+    };
+    emit(0);
+    text += "MOTION\nFrames: 0\nFrame Time: 0.1\n";
+    return readBvhText(text, "names.bvh").value();
+}
+
+// "j<index>": the anonymous names of the topology test.
+std::string anonymousName(int index) {
+    std::string name = "j";
+    name += std::to_string(index);
+    return name;
+}
+
+} // namespace
+
+TEST_CASE("joint names are read as side and body word", "[mapping]") {
+    struct Case {
+        const char* name;
+        Side side;
+        const char* word;
+        int index;
+    };
+    const Case cases[] = {
+        {"mixamorig:LeftForeArm", Side::Left, "forearm", -1},
+        {"UpperArm_L", Side::Left, "upperarm", -1},
+        {"lShldr", Side::Left, "shldr", -1},
+        {"ShoulderLeft", Side::Left, "shoulder", -1},
+        {"upperleg01.L", Side::Left, "upperleg", 1},
+        {"RHipJoint", Side::Right, "hipjoint", -1},
+        {"LowerBack", Side::Centre, "lowerback", -1},
+        {"Spine1", Side::Centre, "spine", 1},
+        {"r_elbow", Side::Right, "elbow", -1},
+        {"Hand.R", Side::Right, "hand", -1},
+        {"toe1-1.L", Side::Left, "toe1", 1},
+        {"RightHand_End", Side::Right, "handend", -1},
+        {"Character1:RightUpLeg", Side::Right, "upleg", -1},
+        {"Bip01 L Thigh", Side::Left, "thigh", -1},
+    };
+    for (const Case& c : cases) {
+        INFO(c.name);
+        JointName name = parseJointName(c.name);
+        CHECK(name.side == c.side);
+        CHECK(name.word == c.word);
+        CHECK(name.index == c.index);
+    }
+}
+
+TEST_CASE("the suggestion for every human skeleton equals its reviewed mapping",
+          "[mapping][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    int checked = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
+        const std::string stem = entry.path().stem().string();
+        INFO(stem);
+        nlohmann::json expected = nlohmann::json::parse(kg::test::slurp(entry.path().string()));
+        JointMapping want = mappingFromJson(expected, entry.path().string()).value();
+        Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+        MappingSuggestion got = suggestMapping(clip);
+        CHECK(got.mapping == want);
+        CHECK(got.family == expected["suggestion"]["family"]);
+        std::vector<std::string> unmapped;
+        for (const ColumnKey& key : got.unmapped)
+            unmapped.push_back(columnKeyText(key));
+        CHECK(unmapped == expected["suggestion"]["unmapped"].get<std::vector<std::string>>());
+        CHECK(got.sure == expected["suggestion"]["sure"].get<bool>());
+        if (got.sure)
+            CHECK(resolveMapping(got.mapping, clip).ok());
+        ++checked;
+    }
+    CHECK(checked == 18);
+}
+
+TEST_CASE("the suggestion reads Kinect and HumanIK names", "[mapping]") {
+    Clip kinect = chainClip({{"SpineBase", -1},    {"SpineMid", 0},    {"SpineShoulder", 1},
+                             {"Neck", 2},          {"Head", 3},        {"ShoulderLeft", 2},
+                             {"ElbowLeft", 5},     {"WristLeft", 6},   {"HandLeft", 7},
+                             {"ShoulderRight", 2}, {"ElbowRight", 9},  {"WristRight", 10},
+                             {"HandRight", 11},    {"HipLeft", 0},     {"KneeLeft", 13},
+                             {"AnkleLeft", 14},    {"FootLeft", 15},   {"HipRight", 0},
+                             {"KneeRight", 17},    {"AnkleRight", 18}, {"FootRight", 19}});
+    MappingSuggestion k = suggestMapping(kinect);
+    CHECK(k.family == "Kinect");
+    CHECK(k.unmapped.empty());
+    CHECK(k.mapping.columns.at({Side::Left, BodyPart::UpperArm}) ==
+          SegmentJoints{"ShoulderLeft", "ElbowLeft"});
+    CHECK(k.mapping.columns.at({Side::Right, BodyPart::Foot}) ==
+          SegmentJoints{"AnkleRight", "FootRight"});
+    CHECK(k.mapping.columns.at({Side::Centre, BodyPart::Head}) ==
+          SegmentJoints{"Neck", "Head_End"});
+    CHECK(k.mapping.leftHip == "HipLeft");
+    JointMapping preset =
+        loadMappingFile(std::string(KG_SOURCE_DIR) + "/templates/mappings/kinect.json").value();
+    CHECK(resolveMapping(preset, kinect).ok());
+}
+
+TEST_CASE("where names say nothing, the hierarchy's shape maps the limbs", "[mapping][shared]") {
+    std::string path = kg::test::sharedPath("bvh/cmu31_xia_angry_13_120fps.bvh");
+    if (path.empty())
+        return;
+    Clip named = readBvhFile(path).value();
+    Clip anonymous = named;
+    for (std::size_t i = 0; i < anonymous.nodes.size(); ++i)
+        if (!anonymous.nodes[i].endSite)
+            anonymous.nodes[i].name = anonymousName(static_cast<int>(i));
+    MappingSuggestion got = suggestMapping(anonymous);
+    CHECK_FALSE(got.sure);
+    CHECK(got.byTopology.size() == 14);
+    CHECK(got.confidence == Approx(0.5));
+    // The legs and the left arm land on the joints the names would have given, sides included.
+    auto joint = [&](const std::string& name) { return anonymousName(findNode(named, name)); };
+    CHECK(got.mapping.columns.at({Side::Left, BodyPart::Thigh}) ==
+          SegmentJoints{joint("LeftUpLeg"), joint("LeftLeg")});
+    CHECK(got.mapping.columns.at({Side::Right, BodyPart::LowerLeg}) ==
+          SegmentJoints{joint("RightLeg"), joint("RightFoot")});
+    CHECK(got.mapping.columns.at({Side::Left, BodyPart::UpperArm}) ==
+          SegmentJoints{joint("LeftArm"), joint("LeftForeArm")});
+    CHECK(resolveMapping(got.mapping, anonymous).ok());
+}
+
+TEST_CASE("resolving names what is wrong", "[mapping]") {
+    Clip clip = chainClip(
+        {{"Hips", -1}, {"LeftUpLeg", 0}, {"LeftLeg", 1}, {"RightUpLeg", 0}, {"RightLeg", 3}});
+    JointMapping mapping;
+    mapping.columns[{Side::Left, BodyPart::Thigh}] = {"LeftUpLeg", "LeftLeg"};
+    mapping.columns[{Side::Right, BodyPart::Thigh}] = {"RightUpLeg", "RightLeg"};
+    Result<ResolvedMapping> ok = resolveMapping(mapping, clip);
+    REQUIRE(ok.ok());
+    CHECK(ok->leftHip == findNode(clip, "LeftUpLeg"));
+    CHECK(ok->rightHip == findNode(clip, "RightUpLeg"));
+    CHECK(ok->segments.size() == 2);
+
+    JointMapping crossed = mapping;
+    crossed.columns[{Side::Left, BodyPart::Thigh}] = {"LeftUpLeg", "RightLeg"};
+    CHECK(resolveMapping(crossed, clip).error().message ==
+          "L.thigh: 'RightLeg' does not descend from 'LeftUpLeg'");
+    JointMapping missing = mapping;
+    missing.columns[{Side::Right, BodyPart::Thigh}] = {"RightUpLeg", "RightKnee"};
+    CHECK(resolveMapping(missing, clip).error().message ==
+          "R.thigh distal: the clip has no joint 'RightKnee'");
+    JointMapping sameHips = mapping;
+    sameHips.leftHip = sameHips.rightHip = "Hips";
+    CHECK(resolveMapping(sameHips, clip).error().message ==
+          "the left and right hips are the same joint");
+    JointMapping endSite = mapping;
+    endSite.columns[{Side::Left, BodyPart::LowerLeg}] = {"LeftLeg", "LeftLeg_End"};
+    CHECK(resolveMapping(endSite, clip).ok());
+}
+
+TEST_CASE("every preset in templates/mappings loads, and saving reads back the same", "[mapping]") {
+    int presets = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(KG_SOURCE_DIR) + "/templates/mappings")) {
+        INFO(entry.path().string());
+        Result<JointMapping> preset = loadMappingFile(entry.path().string());
+        REQUIRE(preset.ok());
+        CHECK(preset->columns.size() >= 12); // Bandai Namco's hands have no length to map
+        CHECK_FALSE(preset->name.empty());
+        const std::string copy = kg::test::tempPath(".json");
+        REQUIRE(saveMappingFile(*preset, copy).ok());
+        CHECK(loadMappingFile(copy).value() == *preset);
+        std::filesystem::remove(copy);
+        ++presets;
+    }
+    CHECK(presets == 8);
+}
+
+TEST_CASE("a wrong preset is refused with a message naming the place", "[mapping]") {
+    auto refuse = [](const std::string& text) {
+        Result<nlohmann::json> json = parseJson(text, "preset.json");
+        if (!json)
+            return json.error().format();
+        Result<JointMapping> mapping = mappingFromJson(*json, "preset.json");
+        REQUIRE_FALSE(mapping.ok());
+        return mapping.error().format();
+    };
+    const std::string head = R"({"format": "kinetograph-mapping", "version": 1, "up_axis": "Y", )";
+    CHECK(refuse("{\n  \"format\": \"kinetograph-mapping\",\n  \"version\": 1,,\n}") ==
+          "preset.json:3:16: JSON: syntax error while parsing object key - unexpected ','; "
+          "expected string literal");
+    CHECK(refuse(R"({"format": "something-else", "version": 1})") ==
+          "preset.json: /format: is \"something-else\", expected \"kinetograph-mapping\"");
+    CHECK(refuse(R"({"format": "kinetograph-mapping", "version": 7})") ==
+          "preset.json: /version: version 7 is not supported (this program reads 1 to 1; a newer "
+          "Kinetograph wrote it?)");
+    CHECK(refuse(head + R"("columns": {"L.wing": {"proximal": "a", "distal": "b"}}})") ==
+          "preset.json: /columns/L.wing: unknown column \"L.wing\"");
+    CHECK(refuse(head + R"("columns": {"torso": {"proximal": "Hips"}}})") ==
+          "preset.json: /columns/torso: missing \"distal\"");
+    CHECK(
+        refuse(
+            R"({"format": "kinetograph-mapping", "version": 1, "up_axis": "X", "columns": {}})") ==
+        "preset.json: /up_axis: must be \"Y\" or \"Z\", not \"X\"");
+    CHECK(refuse(head + R"("columns": []})") == "preset.json: /columns: must be an object");
+}

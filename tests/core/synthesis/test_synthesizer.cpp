@@ -1,0 +1,456 @@
+// The synthesizer's properties (issue 4) over real files and random edits, and the template file.
+
+#include "testsupport.h"
+
+#include "bvh/bvhreader.h"
+#include "bvh/bvhwriter.h"
+#include "bvh/skeleton.h"
+#include "kinematics/forwardkinematics.h"
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
+#include "notation/scoreedit.h"
+#include "synthesis/synthesizer.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <random>
+#include <sstream>
+
+using namespace kg::core;
+
+namespace {
+
+struct Fixture {
+    Clip clip;
+    Skeleton skeleton;
+    JointMapping mapping;
+    Score notation;
+    std::unique_ptr<Synthesizer> synthesizer;
+
+    explicit Fixture(const std::string& path) {
+        clip = readBvhFile(path).value();
+        skeleton = compileSkeleton(clip).value();
+        mapping = suggestMapping(clip).mapping;
+        notation = notate(clip);
+        synthesizer =
+            Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
+                .value();
+    }
+    Score notate(const Clip& c) const {
+        const Skeleton sk = compileSkeleton(c).value();
+        NotatorJob job{&c, &sk, &mapping, NotationSettings::defaultsFor(c.frameTime), {}, {}};
+        return job.run().value();
+    }
+};
+
+std::vector<std::string> propertyFiles() {
+    return {"cmu31_01_01_hops_zyx.bvh", "bandai2_walk_elderly_004_allpos.bvh",
+            "pymo_av8walk_xyz_120fps.bvh", "mocapbank_19j_zxy_crlf.bvh"};
+}
+
+// The edited score as it must notate back: a gap reads as the symbol before it held longer; a
+// gap at the very start holds the starting position (the source's first symbol).
+std::vector<std::tuple<std::int64_t, std::int64_t, SymbolValue>>
+expectedSymbols(const ScoreColumn& column, const ScoreColumn& source, std::int64_t end) {
+    std::vector<std::tuple<std::int64_t, std::int64_t, SymbolValue>> out;
+    auto append = [&](std::int64_t a, std::int64_t b, const SymbolValue& v) {
+        if (!out.empty() && std::get<2>(out.back()) == v)
+            std::get<1>(out.back()) = b;
+        else
+            out.push_back({a, b, v});
+    };
+    std::int64_t cursor = 0;
+    for (const Symbol& s : column.symbols) {
+        if (s.start > cursor) {
+            if (out.empty())
+                append(0, s.start, source.symbols.front().value);
+            else
+                std::get<1>(out.back()) = s.start;
+        }
+        append(s.start, s.end(), s.value);
+        cursor = s.end();
+    }
+    if (out.empty())
+        append(0, end, source.symbols.front().value);
+    std::get<1>(out.back()) = end;
+    return out;
+}
+
+std::vector<std::tuple<std::int64_t, std::int64_t, SymbolValue>>
+actualSymbols(const ScoreColumn& column) {
+    std::vector<std::tuple<std::int64_t, std::int64_t, SymbolValue>> out;
+    for (const Symbol& s : column.symbols)
+        out.push_back({s.start, s.end(), s.value});
+    return out;
+}
+
+// A random edit of the kinds the editor makes, on the grid; nullopt when the dice gave one
+// that cannot apply (then another is drawn).
+std::optional<Edit> randomEdit(const Score& score, std::mt19937_64& random) {
+    const ScoreColumn& column = score.columns[random() % score.columns.size()];
+    if (column.symbols.empty())
+        return std::nullopt;
+    const Symbol& s = column.symbols[random() % column.symbols.size()];
+    const std::int64_t grid = score.settings.gridTicks();
+    SymbolValue value{static_cast<Direction>(random() % 9), static_cast<Level>(random() % 3)};
+    if (value.direction == Direction::Place && value.level == Level::Middle)
+        value.level = Level::High; // place/middle keeps the source's direction: not a real change
+    switch (random() % 5) {
+    case 0:
+        return SetValueEdit{column.key, s.id, value};
+    case 1:
+        return MoveEdit{column.key, s.id, grid * (static_cast<std::int64_t>(random() % 5) - 2)};
+    case 2: { // shorten (or keep) it, its end on the grid
+        const std::int64_t end =
+            s.end() / grid * grid - grid * static_cast<std::int64_t>(random() % 3);
+        return ResizeEdit{column.key, s.id, s.start, std::max<std::int64_t>(grid, end - s.start)};
+    }
+    case 3:
+        return DeleteEdit{column.key, s.id};
+    default: {
+        // Insert into the symbol's place after shortening it: a new value for its second half.
+        const std::int64_t half = s.duration / 2 / grid * grid;
+        if (half < grid || s.end() - s.start - half < grid)
+            return std::nullopt;
+        return ResizeEdit{column.key, s.id, s.start, half};
+    }
+    }
+}
+
+double height(const std::vector<glm::dvec3>& p, UpAxis up) {
+    double low = 1e300, high = -1e300;
+    for (const glm::dvec3& x : p) {
+        low = std::min(low, up == UpAxis::Y ? x.y : x.z);
+        high = std::max(high, up == UpAxis::Y ? x.y : x.z);
+    }
+    return high - low;
+}
+
+std::vector<std::vector<glm::dvec3>> positions(const Clip& clip) {
+    const Skeleton s = compileSkeleton(clip).value();
+    std::vector<std::vector<glm::dvec3>> out(clip.frameCount, std::vector<glm::dvec3>(s.size()));
+    std::vector<glm::dmat3> r(s.size());
+    for (std::size_t f = 0; f < clip.frameCount; ++f)
+        (void)ForwardKinematicsJob{&s, {clip.frame(f), clip.channelCount()}, out[f], r}.run();
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("an unedited score gives back every channel of every frame bit for bit",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    for (const std::string& name : propertyFiles()) {
+        INFO(name);
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        REQUIRE(fx.synthesizer->synthesize(fx.notation).ok());
+        REQUIRE(fx.synthesizer->frames().size() == fx.clip.frames.size());
+        CHECK(std::memcmp(fx.synthesizer->frames().data(), fx.clip.frames.data(),
+                          fx.clip.frames.size() * sizeof(double)) == 0);
+        CHECK(fx.synthesizer->touched().empty());
+    }
+}
+
+TEST_CASE("random edits: the motion notates back to the edited score and nothing else moves",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // KG_SYNTHESIS_SEED runs other edits than the recorded ones (docs/synthesis.md).
+    const char* seed = std::getenv("KG_SYNTHESIS_SEED");
+    std::mt19937_64 random(seed ? std::strtoull(seed, nullptr, 10) : 20261213);
+    int edits = 0, exactColumns = 0, columns = 0;
+    double worstLength = 0, worstJumpRatio = 0;
+    for (const std::string& name : propertyFiles()) {
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        const auto source = positions(fx.clip);
+        // The source's own largest frame-to-frame change of velocity, over every node.
+        double sourceJump = 0;
+        for (std::size_t f = 2; f < source.size(); ++f)
+            for (std::size_t n = 0; n < source[f].size(); ++n)
+                sourceJump =
+                    std::max(sourceJump,
+                             glm::length(source[f][n] - 2.0 * source[f - 1][n] + source[f - 2][n]));
+        double fileJump = 0;
+        std::vector<double> fileInside; // per edit, the largest change inside its blends
+        int fileSmooth = 0;             // edits whose every edge jump is below the source's largest
+        for (int trial = 0; trial < 250; ++trial) {
+            Score edited = fx.notation;
+            std::optional<Edit> edit = randomEdit(edited, random);
+            if (!edit) {
+                --trial;
+                continue;
+            }
+            const EditSpan span = editSpan(edited, *edit);
+            std::string described = std::visit(
+                [&](const auto& e) {
+                    std::ostringstream t;
+                    const Symbol* sym = findSymbol(*edited.column(e.column), [&] {
+                        if constexpr (requires { e.id; })
+                            return e.id;
+                        else
+                            return std::uint64_t{0};
+                    }());
+                    if (sym)
+                        t << "symbol " << sym->start << "+" << sym->duration << " "
+                          << valueText(sym->value);
+                    if constexpr (requires { e.value; })
+                        t << " set " << valueText(e.value);
+                    if constexpr (requires { e.delta; })
+                        t << " move " << e.delta;
+                    if constexpr (requires { e.duration; })
+                        t << " resize " << e.start << "+" << e.duration;
+                    return t.str();
+                },
+                *edit);
+            if (!applyEdit(edited, *edit)) {
+                --trial;
+                continue;
+            }
+            // Half the inserts: put a new symbol in the room a shortened one left.
+            if (std::holds_alternative<ResizeEdit>(*edit) && trial % 2 == 0) {
+                const ResizeEdit& r = std::get<ResizeEdit>(*edit);
+                const ScoreColumn& column = *edited.column(r.column);
+                const Symbol* s = findSymbol(column, r.id);
+                std::int64_t next = edited.endTick();
+                for (const Symbol& other : column.symbols)
+                    if (other.start >= s->end())
+                        next = std::min(next, other.start);
+                const std::int64_t room = next - s->end();
+                if (room >= edited.settings.gridTicks())
+                    REQUIRE(applyEdit(edited, InsertEdit{r.column,
+                                                         {0,
+                                                          s->end(),
+                                                          room,
+                                                          {Direction::Forward, Level::High},
+                                                          std::nullopt}})
+                                .ok());
+            }
+            INFO(name << " trial " << trial << " edit kind " << edit->index() << " column "
+                      << columnKeyText(span.column) << " " << described);
+            fx.synthesizer->synthesize(
+                fx.notation); // back to the source, then the incremental path
+            REQUIRE(fx.synthesizer
+                        ->update(edited, span.column, span.begin,
+                                 std::max(span.end, span.begin) + 4 * edited.settings.gridTicks())
+                        .ok());
+            const std::vector<double> incremental = fx.synthesizer->frames();
+            fx.synthesizer->forgetBlends(); // the full synthesis chooses every blend anew
+            REQUIRE(fx.synthesizer->synthesize(edited).ok());
+            CHECK(incremental ==
+                  fx.synthesizer->frames()); // the incremental path computes the same
+            // Outside what the synthesizer touched, every channel is the source's, bit for bit.
+            const std::size_t stride = fx.clip.channelCount();
+            std::vector<bool> inside(fx.clip.frameCount, false);
+            for (const auto& [first, end] : fx.synthesizer->touched())
+                for (std::int64_t f = first;
+                     f < end && f < static_cast<std::int64_t>(fx.clip.frameCount); ++f)
+                    inside[static_cast<size_t>(f)] = true;
+            bool outsideIdentical = true;
+            for (std::size_t f = 0; f < fx.clip.frameCount; ++f)
+                if (!inside[f])
+                    outsideIdentical = outsideIdentical &&
+                                       std::memcmp(fx.synthesizer->frames().data() + f * stride,
+                                                   fx.clip.frame(f), stride * sizeof(double)) == 0;
+            CHECK(outsideIdentical);
+            const Clip result = fx.synthesizer->clip();
+            const Score back = fx.notate(result);
+            for (const ScoreColumn& column : edited.columns) {
+                ++columns;
+                const auto want =
+                    expectedSymbols(column, *fx.notation.column(column.key), edited.endTick());
+                const auto got = actualSymbols(*back.column(column.key));
+                if (want == got) {
+                    ++exactColumns;
+                } else {
+                    std::ostringstream text;
+                    for (auto& [a, b, v] : want)
+                        text << a << "-" << b << " " << valueText(v) << ", ";
+                    text << " GOT ";
+                    for (auto& [a, b, v] : got)
+                        text << a << "-" << b << " " << valueText(v) << ", ";
+                    WARN(name << " trial " << trial << ": " << described << ": column "
+                              << columnKeyText(column.key)
+                              << " does not notate back: " << text.str());
+                }
+            }
+            // Segment lengths, and velocity at the edges of the touched frames.
+            const auto synthesized = positions(result);
+            for (std::size_t f = 0; f < synthesized.size(); f += 7)
+                for (std::size_t n = 1; n < synthesized[f].size(); ++n) {
+                    const int p = fx.clip.nodes[n].parent;
+                    const double a = glm::distance(source[f][n], source[f][static_cast<size_t>(p)]);
+                    const double b =
+                        glm::distance(synthesized[f][n], synthesized[f][static_cast<size_t>(p)]);
+                    worstLength = std::max(worstLength, std::abs(a - b) / std::max(a, 1e-9));
+                }
+            double editJump = 0;
+            for (const auto& [first, end] : fx.synthesizer->touched())
+                for (std::int64_t edge : {first, end})
+                    if (edge >= 2 && edge + 1 < static_cast<std::int64_t>(synthesized.size()))
+                        for (std::int64_t f : {edge, edge + 1})
+                            for (std::size_t n = 0; n < synthesized[0].size(); ++n) {
+                                const auto& x = synthesized;
+                                const double jump =
+                                    glm::length(x[f][n] - 2.0 * x[f - 1][n] + x[f - 2][n]);
+                                worstJumpRatio = std::max(worstJumpRatio, jump / sourceJump);
+                                fileJump = std::max(fileJump, jump / sourceJump);
+                                editJump = std::max(editJump, jump / sourceJump);
+                            }
+            // Not part of the bar, reported: how hard the motion accelerates inside the blends.
+            double insideJump = 0;
+            for (const auto& [first, end] : fx.synthesizer->touched())
+                for (std::int64_t f = std::max<std::int64_t>(first, 2);
+                     f < std::min<std::int64_t>(end, static_cast<std::int64_t>(synthesized.size()));
+                     ++f)
+                    for (std::size_t n = 0; n < synthesized[0].size(); ++n) {
+                        const auto& x = synthesized;
+                        insideJump = std::max(
+                            insideJump,
+                            glm::length(x[f][n] - 2.0 * x[f - 1][n] + x[f - 2][n]) / sourceJump);
+                    }
+            fileInside.push_back(insideJump);
+            ++edits;
+            fileSmooth += editJump < 1.0 ? 1 : 0;
+            if (editJump >= 1.0)
+                WARN(name << " trial " << trial << ": " << described << " in column "
+                          << columnKeyText(span.column) << ": a velocity jump of " << editJump
+                          << " times the source's largest change");
+        }
+        WARN(name << ": " << fileSmooth << " of 250 edits below the source's largest velocity "
+                  << "change at every edge; largest velocity jump at a blend edge " << fileJump
+                  << " of the source's largest (" << sourceJump << ")");
+        std::sort(fileInside.begin(), fileInside.end());
+        WARN(name << ": inside the blends, the largest frame-to-frame velocity change is "
+                  << fileInside[fileInside.size() / 2] << " times the source's largest (median "
+                  << "over edits), at most " << fileInside.back());
+        // The bar of issue 4: below the source's own largest change, at every edge of every edit.
+        CHECK(fileJump < 1.0);
+    }
+    WARN(edits << " edits; " << exactColumns << " of " << columns
+               << " columns notate back exactly; largest relative "
+               << "segment length change " << worstLength
+               << "; largest velocity jump at a blend edge " << worstJumpRatio
+               << " of the source's largest");
+    CHECK(edits >= 1000);
+    CHECK(worstLength <= 1e-9);
+    CHECK(exactColumns == columns);
+}
+
+// The synthesizer keeps the blends it chose and reuses those whose surroundings did not change
+// (core/synthesis/blendmemo.h): after many edits of one column, as in a long editing session,
+// every update must still equal a synthesis that chooses every blend anew.
+TEST_CASE("after many edits of one column each update equals a fresh synthesis",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    std::mt19937_64 random(7);
+    for (const std::string name :
+         {"bandai2_walk_elderly_004_allpos.bvh", "pymo_av8walk_xyz_120fps.bvh"}) {
+        INFO(name);
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        auto fresh = Synthesizer::create(
+                         {&fx.clip, &fx.skeleton, &fx.notation, &ConversionTemplate::standard()})
+                         .value();
+        const ColumnKey busiest =
+            std::max_element(
+                fx.notation.columns.begin(), fx.notation.columns.end(),
+                [](const auto& a, const auto& b) { return a.symbols.size() < b.symbols.size(); })
+                ->key;
+        Score edited = fx.notation;
+        REQUIRE(fx.synthesizer->synthesize(edited).ok());
+        int applied = 0, differing = 0;
+        for (int draw = 0; applied < 100 && draw < 20000; ++draw) {
+            const std::optional<Edit> edit = randomEdit(edited, random);
+            if (!edit || std::visit([](const auto& e) { return e.column; }, *edit) != busiest)
+                continue;
+            const EditSpan span = editSpan(edited, *edit);
+            if (!applyEdit(edited, *edit))
+                continue;
+            ++applied;
+            REQUIRE(fx.synthesizer
+                        ->update(edited, span.column, span.begin,
+                                 std::max(span.end, span.begin) + 4 * edited.settings.gridTicks())
+                        .ok());
+            fresh->forgetBlends();
+            REQUIRE(fresh->synthesize(edited).ok());
+            differing += fx.synthesizer->frames() == fresh->frames() ? 0 : 1;
+        }
+        CHECK(applied == 100);
+        CHECK(differing == 0);
+    }
+}
+
+TEST_CASE("the exported BVH reads back to the synthesized positions", "[synthesis][shared]") {
+    std::string path = kg::test::sharedPath("bvh/cmu31_01_01_hops_zyx.bvh");
+    if (path.empty())
+        return;
+    Fixture fx(path);
+    Score edited = fx.notation;
+    const ScoreColumn& arm = *edited.column({Side::Right, BodyPart::UpperArm});
+    REQUIRE(
+        applyEdit(edited, SetValueEdit{arm.key, arm.symbols[1].id, {Direction::Right, Level::High}})
+            .ok());
+    REQUIRE(fx.synthesizer->synthesize(edited).ok());
+    const Clip result = fx.synthesizer->clip();
+    const std::string file = kg::test::tempPath(".bvh");
+    REQUIRE(writeBvhFile(result, file).ok());
+    const Clip back = readBvhFile(file).value();
+    CHECK(sameContent(back, result));
+    CHECK(back.frameTimeText == fx.clip.frameTimeText);
+    const auto a = positions(result), b = positions(back);
+    double worst = 0;
+    for (std::size_t f = 0; f < a.size(); ++f)
+        for (std::size_t n = 0; n < a[f].size(); ++n)
+            worst = std::max(worst, glm::distance(a[f][n], b[f][n]));
+    CHECK(worst <= 1e-6 * height(a[0], UpAxis::Y));
+    std::filesystem::remove(file);
+}
+
+TEST_CASE("the default template file equals the built-in one, and wrong lines are named",
+          "[synthesis]") {
+    Result<ConversionTemplate> file =
+        ConversionTemplate::load(std::string(KG_SOURCE_DIR) + "/templates/default.template");
+    REQUIRE(file.ok());
+    for (const ColumnKey& key : mappableColumns())
+        for (int d = 0; d < 9; ++d)
+            for (int l = 0; l < 3; ++l) {
+                const SymbolValue v{static_cast<Direction>(d), static_cast<Level>(l)};
+                auto x = file->direction(key, v),
+                     y = ConversionTemplate::standard().direction(key, v);
+                REQUIRE(x.has_value() == y.has_value());
+                if (x)
+                    CHECK(glm::distance(*x, *y) < 1e-5);
+            }
+    CHECK_FALSE(file->direction(kg::core::ColumnKey{Side::Left, BodyPart::Hand},
+                                {Direction::Place, Level::Middle}));
+    auto refuse = [](const std::string& text) {
+        return ConversionTemplate::parse(text, "t.template").error().format();
+    };
+    CHECK(refuse("") == "t.template:1:1: empty template: expected 'kinetograph-template 1'");
+    CHECK(refuse("kinetograph-template 2\n") ==
+          "t.template:1:22: template version 2 is not supported (this program reads 1)");
+    CHECK(refuse("kinetograph-template 1\nforward/middle 0 0\n") ==
+          "t.template:2:1: expected [COLUMN] direction/level x y z, found 3 words");
+    CHECK(refuse("kinetograph-template 1\n# note\nforward/middle 0 zero 1\n") ==
+          "t.template:3:18: 'zero' is not a number");
+    CHECK(refuse("kinetograph-template 1\nL.wing forward/middle 0 0 1\n") ==
+          "t.template:2:1: unknown column 'L.wing'");
+    CHECK(refuse("kinetograph-template 1\nup/high 0 0 1\n") ==
+          "t.template:2:1: 'up/high' is not a direction/level");
+    CHECK(refuse("kinetograph-template 1\nforward/middle 0 0 0\n") ==
+          "t.template:2:16: the direction has no length");
+    CHECK(refuse("kinetograph-template 1\nforward/middle 0 0 1\n").find("no general row for") !=
+          std::string::npos);
+    const std::string perColumn =
+        kg::test::slurp(std::string(KG_SOURCE_DIR) + "/templates/default.template") +
+        "L.upper_arm forward/high 0 1 1\n";
+    ConversionTemplate custom = ConversionTemplate::parse(perColumn, "t").value();
+    CHECK(glm::distance(*custom.direction({Side::Left, BodyPart::UpperArm},
+                                          {Direction::Forward, Level::High}),
+                        glm::normalize(glm::dvec3(0, 1, 1))) < 1e-12);
+    CHECK(glm::distance(*custom.direction({Side::Right, BodyPart::UpperArm},
+                                          {Direction::Forward, Level::High}),
+                        glm::normalize(glm::dvec3(0, 0.70711, 0.70711))) < 1e-12);
+}

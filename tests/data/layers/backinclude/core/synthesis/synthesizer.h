@@ -1,0 +1,2 @@
+#pragma once
+#include "bvh/clip.h"
