@@ -258,16 +258,19 @@ void MappingDialog::highlightRow(int row) {
 
 bool MappingDialog::loadPreset(const QString& path) {
     QFile file(path);
-    core::Result<core::JointMapping> loaded =
-        core::Error{core::ErrorCode::Io, "cannot read the preset", path.toStdString(), 0, 0};
+    core::Result<core::JointMapping> loaded = core::Error{.code = core::ErrorCode::Io,
+                                                          .message = "cannot read the preset",
+                                                          .file = path.toStdString()};
     if (file.open(QIODevice::ReadOnly)) {
         const QByteArray bytes = file.readAll();
         const nlohmann::json json = nlohmann::json::parse(
             bytes.constData(), bytes.constData() + bytes.size(), nullptr, false);
-        loaded = json.is_discarded()
-                     ? core::Result<core::JointMapping>(core::Error{
-                           core::ErrorCode::Invalid, "not JSON", path.toStdString(), 0, 0})
-                     : core::mappingFromJson(json, path.toStdString());
+        loaded =
+            json.is_discarded()
+                ? core::Result<core::JointMapping>(core::Error{.code = core::ErrorCode::Invalid,
+                                                               .message = "not JSON",
+                                                               .file = path.toStdString()})
+                : core::mappingFromJson(json, path.toStdString());
     }
     if (!loaded) {
         m_problem->setText(QString::fromStdString(loaded.error().format()));

@@ -1,9 +1,7 @@
 #include "widgets/scoredocument.h"
 
-#include "notate/notator.h"
 #include "notation/lndfile.h"
 #include "util/atomicfile.h"
-#include "util/contenthash.h"
 #include "widgets/editcommand.h"
 #include "widgets/motiondocument.h"
 
@@ -21,7 +19,7 @@ ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
     connect(&motion, &MotionDocument::clipChanged, this, &ScoreDocument::clear);
     connect(&m_undo, &QUndoStack::indexChanged, this, [this](int index) {
         if (!m_pushing)
-            (void)m_journal.appendIndex(index);
+            noteJournal(m_journal.appendIndex(index));
     });
 }
 
@@ -34,10 +32,9 @@ void ScoreDocument::restartJournal() {
     if (m_journalPath.isEmpty() || !m_synth)
         return;
     removeJournal();
-    // A journal that cannot be written only costs the recovery; editing goes on.
-    (void)m_journal.open(
+    noteJournal(m_journal.open(
         journalFileFor().toStdString(),
-        {m_path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())}, m_score);
+        {m_path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())}, m_score));
     placeJournal();
 }
 
@@ -55,13 +52,40 @@ QString ScoreDocument::journalFileFor() const {
 void ScoreDocument::placeJournal() {
     if (m_journal.path().empty())
         return;
-    (void)m_journal.moveTo(journalFileFor().toStdString()); // where it is stays valid otherwise
+    // Where the journal is stays valid when it cannot be moved: only said on the console.
+    if (core::Status moved = m_journal.moveTo(journalFileFor().toStdString()); !moved)
+        qInfo("edit journal stays at %s: %s", m_journal.path().c_str(),
+              moved.error().message.c_str());
     const QString link = m_journalPath + QStringLiteral("-at");
     const QString at = QString::fromStdString(m_journal.path());
     if (at == m_journalPath)
         QFile::remove(link);
     else
-        (void)core::writeFileAtomically(link.toStdString(), at.toStdString());
+        noteJournal(core::writeFileAtomically(link.toStdString(), at.toStdString()));
+}
+
+void ScoreDocument::noteJournal(const core::Status& written) {
+    // A journal that cannot be written only costs the recovery: editing goes on, and the
+    // first problem is kept (journalProblem()) and said once on the console.
+    if (written || !m_journalProblem.isEmpty())
+        return;
+    m_journalProblem = QString::fromStdString(written.error().format());
+    qWarning("edit journal: %s", qPrintable(m_journalProblem));
+}
+
+void ScoreDocument::takeBack(const std::vector<core::Edit>& inverses) {
+    // The inverse of an edit just made cannot be refused; if it ever were, say so.
+    for (auto it = inverses.rbegin(); it != inverses.rend(); ++it)
+        if (core::Result<core::Edit> undone = core::applyEdit(m_score, *it); !undone)
+            qCritical("taking an edit back failed: %s", undone.error().message.c_str());
+}
+
+void ScoreDocument::resynthesize(const core::EditSpan& span) {
+    core::Status updated = m_synth->update(m_score, span.column, span.begin, span.end);
+    if (!updated) // never expected: the whole motion again is always possible
+        updated = m_synth->synthesize(m_score);
+    if (!updated)
+        qCritical("synthesis failed: %s", updated.error().message.c_str());
 }
 
 void ScoreDocument::removeJournal() {
@@ -73,12 +97,13 @@ void ScoreDocument::removeJournal() {
 core::Status ScoreDocument::notate(const core::JointMapping& mapping,
                                    const core::NotationSettings& settings,
                                    const Progress& progress) {
-    core::NotatorJob job{&m_motion.clip(),
-                         &m_motion.skeleton(),
-                         &mapping,
-                         settings,
-                         {m_motion.path().toStdString(), m_motion.contentHash(), 0, {}, 0.0},
-                         progress};
+    const core::NotatorJob job{
+        .clip = &m_motion.clip(),
+        .skeleton = &m_motion.skeleton(),
+        .mapping = &mapping,
+        .settings = settings,
+        .source = {.path = m_motion.path().toStdString(), .hash = m_motion.contentHash()},
+        .progress = progress};
     core::Result<core::Score> source = job.run();
     if (!source)
         return source.error();
@@ -92,9 +117,8 @@ core::Status ScoreDocument::notate(const core::JointMapping& mapping,
 
 core::Status ScoreDocument::adopt(core::Score edited, const QString& path,
                                   const Progress& progress) {
-    core::NotatorJob job{&m_motion.clip(), &m_motion.skeleton(), &edited.mapping,
-                         edited.settings,  edited.source,        progress};
-    core::Result<core::Score> source = job.run();
+    core::Result<core::Score> source =
+        core::notateReference(m_motion.clip(), m_motion.skeleton(), edited, progress);
     if (!source)
         return source.error();
     if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
@@ -110,13 +134,15 @@ core::Status ScoreDocument::start(core::Score source, core::Score edited) {
     auto previousScore = std::move(m_score);
     m_source = std::move(source);
     m_score = std::move(edited);
-    auto synth = core::Synthesizer::create(
-        {&m_motion.clip(), &m_motion.skeleton(), &m_source, &m_conversion});
-    core::Status done = synth ? (*synth)->synthesize(m_score) : core::Status(synth.error());
-    if (!done) {
+    auto synth = core::startSynthesizer({.source = &m_motion.clip(),
+                                         .skeleton = &m_motion.skeleton(),
+                                         .sourceNotation = &m_source,
+                                         .conversion = &m_conversion},
+                                        m_score);
+    if (!synth) {
         m_source = std::move(previousSource);
         m_score = std::move(previousScore);
-        return done;
+        return synth.error();
     }
     m_synth = std::move(synth).value();
     m_motion.setEditedFrames(&m_synth->frames());
@@ -177,8 +203,7 @@ bool ScoreDocument::edit(std::vector<core::Edit> edits, const QString& text) {
         inverses.push_back(std::move(inverse).value());
     }
     const bool refused = inverses.size() != edits.size();
-    for (auto it = inverses.rbegin(); it != inverses.rend(); ++it)
-        (void)core::applyEdit(m_score, *it);
+    takeBack(inverses);
     m_score.nextId = nextId;
     if (refused)
         return false;
@@ -186,7 +211,7 @@ bool ScoreDocument::edit(std::vector<core::Edit> edits, const QString& text) {
     m_pushing = true;
     m_undo.push(command); // runs redo(), which gives inserted symbols their ids
     m_pushing = false;
-    (void)m_journal.appendDo(command->edits());
+    noteJournal(m_journal.appendDo(command->edits()));
     return true;
 }
 
@@ -238,8 +263,7 @@ core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<cor
         const core::EditSpan span = core::editSpan(m_score, e);
         core::Result<core::Edit> inverse = core::applyEdit(m_score, e);
         if (!inverse) {
-            for (auto it = inverses.rbegin(); it != inverses.rend(); ++it)
-                (void)core::applyEdit(m_score, *it);
+            takeBack(inverses);
             return inverse.error();
         }
         inverses.push_back(std::move(inverse).value());
@@ -255,7 +279,7 @@ core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<cor
     }
     spans.clear();
     for (const auto& [column, span] : byColumn) {
-        (void)m_synth->update(m_score, span.column, span.begin, span.end);
+        resynthesize(span);
         spans.push_back(span);
     }
     if (m_pending) { // inside a gesture step: announced once at its end

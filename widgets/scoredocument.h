@@ -6,7 +6,7 @@
 #include "notation/editjournal.h"
 #include "notation/scoreedit.h"
 #include "synthesis/conversiontemplate.h"
-#include "synthesis/synthesizer.h"
+#include "synthesis/synthesissetup.h"
 
 #include <QObject>
 #include <QString>
@@ -46,6 +46,8 @@ public:
     // next start finds it from the application's journal folder.
     void setJournalPath(const QString& path) { m_journalPath = path; }
     QString journalPath() const { return QString::fromStdString(m_journal.path()); }
+    // Why the journal could not be written (the first time it failed); empty while it works.
+    QString journalProblem() const { return m_journalProblem; }
 
     bool hasScore() const { return m_synth != nullptr; }
     const core::Score& score() const { return m_score; }
@@ -94,6 +96,9 @@ private:
     QString journalFileFor() const; // where the journal of the score at m_path belongs
     void placeJournal();            // moves it there, and notes where it is
     void removeJournal();
+    void noteJournal(const core::Status& written);
+    void takeBack(const std::vector<core::Edit>& inverses); // undoes trial edits, last first
+    void resynthesize(const core::EditSpan& span);
     bool replaceGestureStep(std::vector<core::Edit> edits, const QString& text);
 
     MotionDocument& m_motion;
@@ -108,6 +113,7 @@ private:
     int m_gestureBase = 0;                                // the undo index the gesture started from
     std::optional<std::vector<core::EditSpan>> m_pending; // spans a gesture step changed
     QString m_journalPath;
+    QString m_journalProblem;
     core::EditJournal m_journal;
     bool m_pushing = false; // a push moves the undo index too: journalled as "do", not "index"
 };

@@ -14,7 +14,8 @@ namespace kg::widgets {
 namespace {
 
 core::Error failure(const QString& path, const QString& why) {
-    return core::Error{core::ErrorCode::Io, why.toStdString(), path.toStdString(), 0, 0};
+    return core::Error{
+        .code = core::ErrorCode::Io, .message = why.toStdString(), .file = path.toStdString()};
 }
 
 } // namespace

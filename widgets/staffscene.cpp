@@ -100,7 +100,7 @@ void StaffScene::rebuild() {
     m_left = columnCentre({core::Side::Left, core::BodyPart::Hand}) - kColumnWidth / 2;
     m_right = columnCentre({core::Side::Centre, core::BodyPart::Head}) + kColumnWidth / 2;
     const double top = yOfTick(m_score->endTick());
-    addStaffLines(m_left, m_right, top);
+    addStaffLines(m_left, top);
     for (const core::ScoreColumn& column : m_score->columns)
         addColumn(column);
     QPen playhead(QColor(220, 40, 40), 2);
@@ -112,7 +112,7 @@ void StaffScene::rebuild() {
                         -top + kStartHeight + kLabelHeight + 60));
 }
 
-void StaffScene::addStaffLines(double left, double right, double top) {
+void StaffScene::addStaffLines(double left, double top) {
     QPen staff(kStaffLine, 1.5);
     const double outer = 4 * kColumnWidth; // between the leg columns and the upper body's
     for (double x : {0.0, -outer, outer})
@@ -137,7 +137,6 @@ void StaffScene::addStaffLines(double left, double right, double top) {
     }
     QGraphicsTextItem* first = addText(QStringLiteral("1"), small);
     first->setPos(left - 34, -10);
-    (void)right;
 }
 
 void StaffScene::addColumn(const core::ScoreColumn& column) {

@@ -101,7 +101,7 @@ private:
     };
 
     void rebuild();
-    void addStaffLines(double left, double right, double top);
+    void addStaffLines(double left, double top);
     void addColumn(const core::ScoreColumn& column);
     void addColumnSymbols(const core::ScoreColumn& column);
     SymbolItem* newSymbolItem(const core::ScoreColumn& column, const core::Symbol& symbol,

@@ -133,8 +133,11 @@ int runNotate(const Arguments& argv) {
         std::cerr << (skeleton ? bytes.error() : skeleton.error()).format("error") << "\n";
         return kBadInput;
     }
-    core::NotatorJob job{
-        &*clip, &*skeleton, &*mapping, settings, {path, core::contentHash(*bytes), 0, "", 0.0}, {}};
+    const core::NotatorJob job{.clip = &*clip,
+                               .skeleton = &*skeleton,
+                               .mapping = &*mapping,
+                               .settings = settings,
+                               .source = {.path = path, .hash = core::contentHash(*bytes)}};
     core::Result<core::Score> score = job.run();
     if (!score) {
         std::cerr << path << ": error: " << score.error().message << "\n";
@@ -196,11 +199,8 @@ std::optional<Operation> splitOperation(const std::string& option, const std::st
 // The edit for one operation, or an error message.
 core::Result<core::Edit> buildEdit(const core::Score& score, const Operation& op) {
     auto fail = [&](const std::string& why) {
-        return core::Error{core::ErrorCode::Invalid,
-                           op.option + " " + op.column + "@" + op.where + ": " + why,
-                           {},
-                           0,
-                           0};
+        return core::Error{.code = core::ErrorCode::Invalid,
+                           .message = op.option + " " + op.column + "@" + op.where + ": " + why};
     };
     std::optional<core::ColumnKey> key = core::parseColumnKey(op.column);
     if (!key)

@@ -7,8 +7,8 @@
 #include "mapping/mappingsuggest.h"
 #include "notation/editjournal.h"
 #include "notation/lndfile.h"
+#include "synthesis/synthesissetup.h"
 #include "util/atomicfile.h"
-#include "util/contenthash.h"
 
 #include <QCloseEvent>
 #include <QCoreApplication>
@@ -112,10 +112,10 @@ bool MainWindow::openSourceOf(const core::Score& score, const QString& scorePath
     if (!bytes && score.source.path == "kinetograph_sample.bvh") { // the bundled sample
         QFile sample(kSampleResource);
         if (sample.open(QIODevice::ReadOnly) &&
-            core::contentHash(sample.readAll().toStdString()) == score.source.hash)
+            core::isRecordedSource(score, sample.readAll().toStdString()))
             return openSampleMotion();
     }
-    if (!bytes || core::contentHash(*bytes) != score.source.hash) {
+    if (!bytes || !core::isRecordedSource(score, *bytes)) {
         showError(tr("Cannot open %1").arg(QFileInfo(scorePath).fileName()),
                   bytes ? tr("%1 is not the motion this score was made from (its content "
                              "differs from the one recorded).")

@@ -140,8 +140,11 @@ void MainWindow::createMotionMenu() {
     QMenu* conversion = motion->addMenu(tr("&Conversion Template"));
     conversion->addAction(tr("&Load Template..."), this, &MainWindow::loadConversionTemplate);
     conversion->addAction(tr("Use the &Built-in Template"), this, [this] {
-        (void)m_scoreDocument.setConversion(core::ConversionTemplate::standard(),
-                                            QStringLiteral("default"));
+        if (core::Status set = m_scoreDocument.setConversion(core::ConversionTemplate::standard(),
+                                                             QStringLiteral("default"));
+            !set)
+            showError(tr("Cannot use the built-in template"),
+                      QString::fromStdString(set.error().message));
     });
     motion->addAction(tr("&Re-notate"), this, [this] {
         if (m_document.hasClip() && confirmDiscard())

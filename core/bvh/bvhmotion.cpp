@@ -197,7 +197,10 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
         ++frame;
     }
     if (lines.readFailed())
-        return Error{ErrorCode::Io, "read error", file, lines.lineNumber(), 0};
+        return Error{.code = ErrorCode::Io,
+                     .message = "read error",
+                     .file = file,
+                     .line = lines.lineNumber()};
     if (frame < clip.frameCount)
         return syntaxError(file, lines.lineNumber() + 1, 1,
                            "expected " + std::to_string(clip.frameCount) + " frames, found " +

@@ -12,7 +12,11 @@ namespace kg::core {
 namespace bvhparse {
 
 Error syntaxError(const std::string& file, int line, int column, std::string message) {
-    return Error{ErrorCode::Syntax, std::move(message), file, line, column};
+    return Error{.code = ErrorCode::Syntax,
+                 .message = std::move(message),
+                 .file = file,
+                 .line = line,
+                 .column = column};
 }
 
 std::string_view trim(std::string_view text) {
@@ -131,8 +135,9 @@ Result<Clip> readBvhText(std::string_view text, const std::string& fileName,
 Result<Clip> readBvhFile(const std::string& path, const BvhReadOptions& options) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file)
-        return Error{ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path, 0,
-                     0};
+        return Error{.code = ErrorCode::Io,
+                     .message = std::string("cannot open: ") + std::strerror(errno),
+                     .file = path};
     LineReader lines(file);
     Result<Clip> result = readFrom(lines, path, options);
     std::fclose(file);

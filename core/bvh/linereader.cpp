@@ -1,5 +1,6 @@
 #include "bvh/linereader.h"
 
+#include <algorithm>
 #include <cstring>
 #include <sys/stat.h>
 
@@ -22,10 +23,15 @@ std::size_t findLineEnd(std::string_view text) {
 LineReader::LineReader(std::string_view text) : m_text(text) {}
 
 LineReader::LineReader(std::FILE* file, std::size_t chunkSize) : m_file(file), m_eof(false) {
-    m_buffer.reserve(chunkSize);
     struct stat info {};
     if (::fstat(::fileno(file), &info) == 0 && info.st_size > 0)
         m_fileBytesLeft = static_cast<std::size_t>(info.st_size);
+    // A small file gets a buffer its size (plus one byte, to see the end at once): clearing a
+    // whole chunk of memory took most of the time of a command on a tiny file.
+    constexpr std::size_t kSmallest = 4096;
+    if (m_fileBytesLeft > 0 && m_fileBytesLeft < chunkSize)
+        chunkSize = std::max(kSmallest, m_fileBytesLeft + 1);
+    m_buffer.reserve(chunkSize);
 }
 
 std::size_t LineReader::bytesLeftEstimate() const {

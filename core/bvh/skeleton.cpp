@@ -4,12 +4,9 @@ namespace kg::core {
 namespace {
 
 Error structureError(const Clip& clip, std::size_t node, const std::string& why) {
-    return Error{ErrorCode::Structure,
-                 "node " + std::to_string(node) + " ('" + clip.displayName(static_cast<int>(node)) +
-                     "'): " + why,
-                 {},
-                 0,
-                 0};
+    return Error{.code = ErrorCode::Structure,
+                 .message = "node " + std::to_string(node) + " ('" +
+                            clip.displayName(static_cast<int>(node)) + "'): " + why};
 }
 
 } // namespace

@@ -34,7 +34,11 @@ struct CapturedFrame {
 };
 
 Error syntax(const std::string& file, int line, int column, std::string message) {
-    return Error{ErrorCode::Syntax, std::move(message), file, line, column};
+    return Error{.code = ErrorCode::Syntax,
+                 .message = std::move(message),
+                 .file = file,
+                 .line = line,
+                 .column = column};
 }
 
 // One line: a timestamp and 25 joints (x, y, z, state); a trailing comma is allowed.
@@ -115,9 +119,10 @@ Status fillUntracked(std::vector<CapturedFrame>& frames, PositionCapture& out,
             out.inferredSamples += frames[f].state[j] == 1 ? 1 : 0;
         }
         if (tracked.empty())
-            return Error{ErrorCode::Value,
-                         std::string(kinectJointNames()[j]) + " is not tracked in any frame", file,
-                         0, 0};
+            return Error{.code = ErrorCode::Value,
+                         .message =
+                             std::string(kinectJointNames()[j]) + " is not tracked in any frame",
+                         .file = file};
         std::size_t next = 0;
         for (std::size_t f = 0; f < frames.size(); ++f) {
             while (next < tracked.size() && tracked[next] < f)
@@ -164,11 +169,11 @@ Status resample(const std::vector<CapturedFrame>& frames, PositionCapture& out,
         static_cast<double>(frames.back().time) - static_cast<double>(frames.front().time);
     const double gridFrames = std::round(total / step) + 1;
     if (gridFrames > 20.0 * static_cast<double>(frames.size()) + 100.0)
-        return Error{ErrorCode::Value,
-                     "the timestamps are too irregular for an even frame rate (" +
-                         std::to_string(frames.size()) + " lines would need " +
-                         std::to_string(static_cast<long long>(gridFrames)) + " frames)",
-                     file, 0, 0};
+        return Error{.code = ErrorCode::Value,
+                     .message = "the timestamps are too irregular for an even frame rate (" +
+                                std::to_string(frames.size()) + " lines would need " +
+                                std::to_string(static_cast<long long>(gridFrames)) + " frames)",
+                     .file = file};
     out.frameCount = static_cast<std::size_t>(gridFrames);
     out.positions.resize(out.frameCount * kKinectJoints);
     std::size_t k = 0, gaps = 0;
@@ -241,10 +246,11 @@ Result<PositionCapture> readKinectCsvText(std::string_view text, const std::stri
         frames.push_back(*frame);
     }
     if (frames.size() < 2)
-        return Error{ErrorCode::Structure,
-                     "a capture needs at least two frames, this one has " +
-                         std::to_string(frames.size()),
-                     fileName, lines.lineNumber(), 0};
+        return Error{.code = ErrorCode::Structure,
+                     .message = "a capture needs at least two frames, this one has " +
+                                std::to_string(frames.size()),
+                     .file = fileName,
+                     .line = lines.lineNumber()};
     PositionCapture out;
     out.capturedFrames = frames.size();
     if (Status filled = fillUntracked(frames, out, fileName); !filled)

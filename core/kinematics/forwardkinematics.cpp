@@ -8,7 +8,7 @@ namespace kg::core {
 namespace {
 
 Error invalid(const std::string& why) {
-    return Error{ErrorCode::Invalid, "forward kinematics: " + why, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = "forward kinematics: " + why};
 }
 
 // The node's translation from its parent: OFFSET, with position channels replacing or added.

@@ -76,7 +76,7 @@ public:
         out.family = family();
         const int pelvis = find(Role::Pelvis, Side::Centre, -1);
         for (Side side : {Side::Left, Side::Right}) {
-            legs(side, pelvis, out.mapping);
+            legs(side, out.mapping);
             arms(side, out.mapping);
         }
         spineAndHead(pelvis, out.mapping);
@@ -161,9 +161,10 @@ private:
         return farthestChild ? farthest : -1;
     }
 
-    // Past joints at the very place of `joint` (CMU's LeftFingerBase sits on LeftHand): the first
-    // descendant that is away from it, following the farthest child each time.
-    int awayFrom(int joint, int end) const {
+    // Past joints at the very place of the one before `end` (CMU's LeftFingerBase sits on
+    // LeftHand): the first joint from `end` down that is away from it, following the farthest
+    // child each time.
+    int awayFrom(int end) const {
         while (end >= 0 && glm::length(m_clip.nodes[static_cast<size_t>(end)].offset) == 0.0) {
             int next = -1;
             double length = -1.0;
@@ -179,7 +180,6 @@ private:
                 break;
             end = next;
         }
-        (void)joint;
         return end;
     }
 
@@ -211,14 +211,13 @@ private:
             mapping.columns[key] = {nameOf(proximal), nameOf(distal)};
     }
 
-    void legs(Side side, int pelvis, JointMapping& mapping) const {
+    void legs(Side side, JointMapping& mapping) const {
         const int hip = find(Role::Hip, side, -1);
         const int knee = find(Role::Knee, side, hip);
         const int ankle = find(Role::Ankle, side, knee);
-        (void)pelvis;
         put(mapping, {side, BodyPart::Thigh}, hip, knee);
         put(mapping, {side, BodyPart::LowerLeg}, knee, ankle);
-        put(mapping, {side, BodyPart::Foot}, ankle, awayFrom(ankle, endBelow(ankle, Role::Toe)));
+        put(mapping, {side, BodyPart::Foot}, ankle, awayFrom(endBelow(ankle, Role::Toe)));
     }
 
     void arms(Side side, JointMapping& mapping) const {
@@ -227,8 +226,7 @@ private:
         const int wrist = find(Role::Wrist, side, elbow);
         put(mapping, {side, BodyPart::UpperArm}, shoulder, elbow);
         put(mapping, {side, BodyPart::LowerArm}, elbow, wrist);
-        put(mapping, {side, BodyPart::Hand}, wrist,
-            awayFrom(wrist, endBelow(wrist, Role::HandEnd)));
+        put(mapping, {side, BodyPart::Hand}, wrist, awayFrom(endBelow(wrist, Role::HandEnd)));
     }
 
     void spineAndHead(int pelvis, JointMapping& mapping) const {

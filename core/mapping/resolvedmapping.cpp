@@ -12,7 +12,7 @@ bool descends(const Clip& clip, int node, int ancestor) {
 }
 
 Error mappingError(const std::string& message) {
-    return Error{ErrorCode::Invalid, message, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = message};
 }
 
 Result<int> requireNode(const Clip& clip, const std::string& name, const std::string& what) {

@@ -12,7 +12,7 @@ namespace kg::core {
 namespace {
 
 Error invalid(const std::string& why) {
-    return Error{ErrorCode::Invalid, "notation: " + why, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = "notation: " + why};
 }
 
 struct Run {
@@ -149,7 +149,7 @@ Status NotatorJob::classifyFrames(Score& score, std::vector<ColumnLabels>& colum
     for (std::size_t batch = 0; batch < frames; batch += BatchForwardKinematics::kLanes) {
         if (progress && batch % 4096 == 0 &&
             !progress(static_cast<double>(batch) / static_cast<double>(frames)))
-            return Error{ErrorCode::Invalid, "notation: cancelled", {}, 0, 0};
+            return Error{.code = ErrorCode::Invalid, .message = "notation: cancelled"};
         const std::size_t lanes =
             std::min<std::size_t>(BatchForwardKinematics::kLanes, frames - batch);
         const double* rows[BatchForwardKinematics::kLanes];

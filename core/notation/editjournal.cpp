@@ -16,7 +16,7 @@ namespace kg::core {
 namespace {
 
 Error journalError(const std::string& path, int line, const std::string& why) {
-    return Error{ErrorCode::Structure, why, path, line, 0};
+    return Error{.code = ErrorCode::Structure, .message = why, .file = path, .line = line};
 }
 
 struct EditWriter {
@@ -105,8 +105,9 @@ Status EditJournal::open(const std::string& path, const JournalHeader& header, c
         return s;
     m_fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (m_fd < 0)
-        return Error{ErrorCode::Io, std::string("cannot open the journal: ") + std::strerror(errno),
-                     path, 0, 0};
+        return Error{.code = ErrorCode::Io,
+                     .message = std::string("cannot open the journal: ") + std::strerror(errno),
+                     .file = path};
     m_path = path;
     return Done{};
 }
@@ -117,7 +118,7 @@ Status EditJournal::appendLine(const std::string& line) {
     // One write of the whole line: a kill leaves it whole or (rarely) torn at the end.
     const std::string text = line + "\n";
     if (::write(m_fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
-        return Error{ErrorCode::Io, "cannot write the journal", m_path, 0, 0};
+        return Error{.code = ErrorCode::Io, .message = "cannot write the journal", .file = m_path};
     return Done{};
 }
 
@@ -155,8 +156,9 @@ Status EditJournal::moveTo(const std::string& path) {
         return s;
     const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (fd < 0)
-        return Error{ErrorCode::Io, std::string("cannot open the journal: ") + std::strerror(errno),
-                     path, 0, 0};
+        return Error{.code = ErrorCode::Io,
+                     .message = std::string("cannot open the journal: ") + std::strerror(errno),
+                     .file = path};
     ::close(m_fd);
     ::unlink(m_path.c_str());
     m_fd = fd;

@@ -44,7 +44,7 @@ std::vector<Edit> clearEdits(const Score& score, const ColumnKey& key, std::int6
 namespace {
 
 Error refuse(const std::string& message) {
-    return Error{ErrorCode::Invalid, message, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = message};
 }
 
 } // namespace

@@ -7,7 +7,7 @@ namespace kg::core {
 namespace {
 
 Error refuse(const std::string& message) {
-    return Error{ErrorCode::Invalid, message, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = message};
 }
 
 std::string where(const ColumnKey& key, std::uint64_t id) {

@@ -6,7 +6,7 @@
 namespace kg::core {
 namespace {
 Error invalid(const std::string& message) {
-    return Error{ErrorCode::Invalid, message, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = message};
 }
 } // namespace
 

@@ -32,7 +32,11 @@ std::vector<Word> words(std::string_view line) {
 }
 
 Error lineError(const std::string& file, int line, int column, const std::string& message) {
-    return Error{ErrorCode::Syntax, message, file, line, column};
+    return Error{.code = ErrorCode::Syntax,
+                 .message = message,
+                 .file = file,
+                 .line = line,
+                 .column = column};
 }
 
 } // namespace

@@ -28,7 +28,7 @@ struct Synthesizer::Column {
 namespace {
 
 Error invalid(const std::string& why) {
-    return Error{ErrorCode::Invalid, "synthesis: " + why, {}, 0, 0};
+    return Error{.code = ErrorCode::Invalid, .message = "synthesis: " + why};
 }
 
 } // namespace

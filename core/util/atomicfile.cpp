@@ -11,7 +11,8 @@ namespace kg::core {
 namespace {
 
 Error ioError(const std::string& path, const std::string& what) {
-    return Error{ErrorCode::Io, what + ": " + std::strerror(errno), path, 0, 0};
+    return Error{
+        .code = ErrorCode::Io, .message = what + ": " + std::strerror(errno), .file = path};
 }
 
 bool writeAll(int fd, std::string_view content) {

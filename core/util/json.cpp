@@ -26,7 +26,11 @@ Error syntaxAt(std::string_view text, const std::string& file, std::size_t byte,
     }
     const std::size_t colon = what.find(": ", what.find("parse error"));
     const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-    return Error{ErrorCode::Syntax, "JSON: " + reason, file, line, column};
+    return Error{.code = ErrorCode::Syntax,
+                 .message = "JSON: " + reason,
+                 .file = file,
+                 .line = line,
+                 .column = column};
 }
 
 } // namespace
@@ -42,7 +46,8 @@ Result<nlohmann::json> parseJson(std::string_view text, const std::string& file,
     } catch (const nlohmann::json::parse_error& e) {
         return syntaxAt(text, file, e.byte, e.what());
     } catch (const nlohmann::json::exception& e) { // e.g. a number too large for a double
-        return Error{ErrorCode::Syntax, std::string("JSON: ") + e.what(), file, 0, 0};
+        return Error{
+            .code = ErrorCode::Syntax, .message = std::string("JSON: ") + e.what(), .file = file};
     }
 }
 
@@ -50,15 +55,17 @@ Result<nlohmann::json> parseJsonFile(const std::string& path,
                                      const nlohmann::json::parser_callback_t& callback) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        return Error{ErrorCode::Io, std::string("cannot open: ") + std::strerror(errno), path, 0,
-                     0};
+        return Error{.code = ErrorCode::Io,
+                     .message = std::string("cannot open: ") + std::strerror(errno),
+                     .file = path};
     try {
         return nlohmann::json::parse(in, callback);
     } catch (const nlohmann::json::parse_error& e) {
         Result<std::string> text = readWholeFile(path); // only to say where
         return syntaxAt(text ? *text : std::string(), path, e.byte, e.what());
     } catch (const nlohmann::json::exception& e) {
-        return Error{ErrorCode::Syntax, std::string("JSON: ") + e.what(), path, 0, 0};
+        return Error{
+            .code = ErrorCode::Syntax, .message = std::string("JSON: ") + e.what(), .file = path};
     }
 }
 
@@ -67,8 +74,9 @@ std::string dumpJson(const nlohmann::json& json, int indent, char indentChar) {
 }
 
 Error jsonError(const std::string& file, const std::string& path, const std::string& message) {
-    return Error{ErrorCode::Value, (path.empty() ? std::string("/") : path) + ": " + message, file,
-                 0, 0};
+    return Error{.code = ErrorCode::Value,
+                 .message = (path.empty() ? std::string("/") : path) + ": " + message,
+                 .file = file};
 }
 
 Result<std::string> requireString(const nlohmann::json& object, const char* key,

@@ -69,7 +69,8 @@ Gesture notate(const std::string& csv, DirectionFrame frame, double hysteresis) 
     g.settings = NotationSettings::defaultsFor(g.clip.frameTime);
     g.settings.directionFrame = frame;
     g.settings.hysteresisDegrees = hysteresis;
-    const NotatorJob job{&g.clip, &g.skeleton, &g.mapping, g.settings, {}, {}};
+    const NotatorJob job{
+        .clip = &g.clip, .skeleton = &g.skeleton, .mapping = &g.mapping, .settings = g.settings};
     g.score = job.run().value();
     const std::vector<NotatorJob::ColumnLabels> columns = job.labels().value();
     for (const NotatorJob::ColumnLabels& c : columns) {
