@@ -36,6 +36,7 @@ add_library(kgcore STATIC
   mapping/mappingtopology.cpp
   notate/sectors.cpp
   notate/performerframe.cpp
+  notate/framelabeller.cpp
   notate/notator.cpp
   synthesis/conversiontemplate.cpp
   synthesis/blendmemo.cpp

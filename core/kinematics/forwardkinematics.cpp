@@ -1,6 +1,6 @@
 #include "kinematics/forwardkinematics.h"
 
-#include "kinematics/rotation.h"
+#include "kinematics/localtransform.h"
 
 #include <string>
 
@@ -9,50 +9,6 @@ namespace {
 
 Error invalid(const std::string& why) {
     return Error{.code = ErrorCode::Invalid, .message = "forward kinematics: " + why};
-}
-
-// The node's translation from its parent: OFFSET, with position channels replacing or added.
-[[gnu::always_inline]] inline glm::dvec3 localTranslation(const SkeletonNode& node, bool add,
-                                                          const double* row) {
-    glm::dvec3 t = node.offset;
-    if (!node.hasPosition)
-        return t;
-    for (int axis = 0; axis < 3; ++axis) {
-        const int channel = node.positionChannel[static_cast<size_t>(axis)];
-        if (channel >= 0)
-            t[axis] = add ? t[axis] + row[channel] : row[channel];
-    }
-    return t;
-}
-
-// The three-rotation layouts, each with its axes fixed at compile time (nearly every joint of
-// every file has one of them); other layouts go one axis at a time.
-[[gnu::always_inline]] inline glm::dmat3 localRotation(const SkeletonNode& node,
-                                                       const double* row) {
-    const std::array<std::uint8_t, 3>& axis = node.rotationAxis;
-    if (node.rotationCount == 3) {
-        double sine[3], cosine[3];
-        for (std::size_t k = 0; k < 3; ++k)
-            sinCosDegrees(row[node.rotationChannel[k]], sine[k], cosine[k]);
-        switch (axis[0] * 9 + axis[1] * 3 + axis[2]) {
-        case 0 * 9 + 1 * 3 + 2:
-            return threeAxisRotation<0, 1, 2>(sine, cosine);
-        case 0 * 9 + 2 * 3 + 1:
-            return threeAxisRotation<0, 2, 1>(sine, cosine);
-        case 1 * 9 + 0 * 3 + 2:
-            return threeAxisRotation<1, 0, 2>(sine, cosine);
-        case 1 * 9 + 2 * 3 + 0:
-            return threeAxisRotation<1, 2, 0>(sine, cosine);
-        case 2 * 9 + 0 * 3 + 1:
-            return threeAxisRotation<2, 0, 1>(sine, cosine);
-        default:
-            return threeAxisRotation<2, 1, 0>(sine, cosine);
-        }
-    }
-    glm::dmat3 local(1.0);
-    for (std::uint8_t k = 0; k < node.rotationCount; ++k)
-        rotateLocal(local, axis[k], row[node.rotationChannel[k]]);
-    return local;
 }
 
 // One pass over the nodes in declaration order. Built twice (baseline x86-64 and x86-64-v3
@@ -103,6 +59,49 @@ Status ForwardKinematicsJob::run() const {
         return s;
     solvePass(*skeleton, channels.data(), positions.data(), rotations.data());
     return Done{};
+}
+
+Status LocalToWorldJob::validate() const {
+    if (!skeleton)
+        return invalid("no skeleton");
+    const std::size_t n = skeleton->size();
+    if (localRotations.size() != n || localTranslations.size() != n || positions.size() != n ||
+        rotations.size() != n)
+        return invalid("every span must hold one entry per node (" + std::to_string(n) + ")");
+    if (from < 0 || static_cast<std::size_t>(from) > n)
+        return invalid("the first node " + std::to_string(from) + " is not a node");
+    return Done{};
+}
+
+Status LocalToWorldJob::run() const {
+    if (Status s = validate(); !s)
+        return s;
+    solve();
+    return Done{};
+}
+
+void LocalToWorldJob::solve() const {
+    const std::vector<SkeletonNode>& nodes = skeleton->nodes;
+    for (std::size_t n = static_cast<std::size_t>(from); n < nodes.size(); ++n) {
+        const int p = nodes[n].parent;
+        if (p < 0) {
+            rotations[n] = localRotations[n];
+            positions[n] = localTranslations[n];
+            continue;
+        }
+        const glm::dmat3& parent = rotations[static_cast<std::size_t>(p)];
+        rotations[n] = parent * localRotations[n];
+        positions[n] = positions[static_cast<std::size_t>(p)] + parent * localTranslations[n];
+    }
+}
+
+void localTransforms(const Skeleton& skeleton, std::span<const double> channels,
+                     std::span<glm::dmat3> rotations, std::span<glm::dvec3> translations) {
+    const bool add = skeleton.positionRule == PositionRule::Add;
+    for (std::size_t n = 0; n < skeleton.nodes.size(); ++n) {
+        translations[n] = localTranslation(skeleton.nodes[n], add, channels.data());
+        rotations[n] = localRotation(skeleton.nodes[n], channels.data());
+    }
 }
 
 } // namespace kg::core

@@ -25,4 +25,31 @@ struct ForwardKinematicsJob {
     Status run() const;
 };
 
+// The local transforms of one frame: each node's rotation and translation (OFFSET, or its
+// position channels) from its parent. `channels`: one frame row; the outputs hold one entry
+// per node (caller-owned).
+void localTransforms(const Skeleton& skeleton, std::span<const double> channels,
+                     std::span<glm::dmat3> rotations, std::span<glm::dvec3> translations);
+
+// Local transforms to world ones (ozz's LocalToModelJob), from node `from` on: the nodes before
+// it are taken as they stand in the outputs, so after changing one joint's local rotation the
+// world transforms are brought up to date from that joint alone (declaration order puts every
+// descendant after it).
+struct LocalToWorldJob {
+    const Skeleton* skeleton = nullptr;
+    std::span<const glm::dmat3> localRotations;
+    std::span<const glm::dvec3> localTranslations;
+    int from = 0;                    // the first node solved
+    std::span<glm::dvec3> positions; // caller-owned, one per node; world positions
+    std::span<glm::dmat3> rotations; // caller-owned, one per node; world rotations
+
+    // Names what is wrong with the inputs (ErrorCode::Invalid), or Done.
+    Status validate() const;
+    // Fills the outputs of nodes from `from` on; allocates nothing. Fails as validate() does.
+    Status run() const;
+    // run() without validate(), for a caller that validated this job once and calls it in a
+    // loop (the synthesizer, many times a frame); the same result.
+    void solve() const;
+};
+
 } // namespace kg::core

@@ -1,8 +1,6 @@
 #include "notate/notator.h"
 
-#include "kinematics/batchkinematics.h"
-#include "notate/performerframe.h"
-#include "notate/sectors.h"
+#include "notate/framelabeller.h"
 
 #include <array>
 #include <cmath>
@@ -84,7 +82,7 @@ Status NotatorJob::validate() const {
 Result<Score> NotatorJob::run() const {
     Score score;
     std::vector<ColumnLabels> columns;
-    if (Status s = classifyFrames(score, columns); !s)
+    if (Status s = classifyFrames(score, columns, nullptr); !s)
         return s.error();
     const auto frames = static_cast<std::int64_t>(clip->frameCount);
     for (const ColumnLabels& c : columns)
@@ -98,98 +96,71 @@ Result<Score> NotatorJob::run() const {
 Result<std::vector<NotatorJob::ColumnLabels>> NotatorJob::labels() const {
     Score score;
     std::vector<ColumnLabels> columns;
-    if (Status s = classifyFrames(score, columns); !s)
+    if (Status s = classifyFrames(score, columns, nullptr); !s)
         return s.error();
     return columns;
 }
 
-Status NotatorJob::classifyFrames(Score& score, std::vector<ColumnLabels>& columns) const {
-    if (Status s = validate(); !s)
+Result<std::vector<ColumnTrace>> NotatorJob::trace() const {
+    Score score;
+    std::vector<ColumnLabels> columns;
+    std::vector<ColumnTrace> traces;
+    if (Status s = classifyFrames(score, columns, &traces); !s)
         return s.error();
-    const ResolvedMapping resolved = resolveMapping(*mapping, *clip).value();
-    const RoomAxes room(mapping->up);
-    const std::size_t frames = clip->frameCount;
-    const std::size_t stride = clip->channelCount();
+    return traces;
+}
+
+void ColumnTrace::record(std::size_t frame, const ColumnMeasure& measure) {
+    const double length = glm::length(measure.performer);
+    performerDirection[frame] = length > 0 ? measure.performer / length : glm::dvec3(0.0);
+    label[frame] = measure.label;
+}
+
+void NotatorJob::describeSource(Score& score) const {
     score.source = source;
-    score.source.frames = static_cast<std::int64_t>(frames);
+    score.source.frames = static_cast<std::int64_t>(clip->frameCount);
     score.source.frameTimeText = clip->frameTimeText;
     score.source.frameTime = clip->frameTime;
     score.mapping = *mapping;
     score.settings = settings;
-    score.facing.resize(frames);
-    std::array<PerformerBasis, 8> facingBases; // the room frame for each facing k
-    for (int k = 0; k < 8; ++k)
-        facingBases[static_cast<std::size_t>(k)] = facingBasis(room, k);
-    std::optional<TorsoJoints> torso;
-    if (settings.directionFrame == DirectionFrame::Torso) {
-        std::vector<int> parents;
-        for (const SkeletonNode& node : skeleton->nodes)
-            parents.push_back(node.parent);
-        torso = torsoJoints(resolved, parents);
-        if (!torso)
-            return invalid("the torso frame needs both upper arms and the torso mapped");
-    }
+    score.facing.resize(clip->frameCount);
+}
 
-    // Only the mapped joints and the hips are solved (with their ancestors), four frames at a time.
-    std::vector<int> wanted;
-    for (const ResolvedMapping::Segment& segment : resolved.segments)
-        wanted.insert(wanted.end(), {segment.proximal, segment.distal});
-    const bool hasHips = resolved.leftHip >= 0;
-    if (hasHips)
-        wanted.insert(wanted.end(), {resolved.leftHip, resolved.rightHip});
-    if (torso)
-        wanted.push_back(torso->spineMiddle);
-    BatchForwardKinematics kinematics(*skeleton, wanted);
-    // Per column, the frames where the label changes (the runs), and the label now.
-    std::vector<std::vector<LabelChange>> changes(resolved.segments.size());
-    std::vector<SymbolValue> current(resolved.segments.size());
-    std::vector<double> referenceLength(resolved.segments.size(), 1.0);
-    const SectorClassifier classify(settings);
-    FacingTracker facing(room, settings.facingHysteresisDegrees);
-    for (std::size_t batch = 0; batch < frames; batch += BatchForwardKinematics::kLanes) {
-        if (progress && batch % 4096 == 0 &&
-            !progress(static_cast<double>(batch) / static_cast<double>(frames)))
-            return Error{.code = ErrorCode::Invalid, .message = "notation: cancelled"};
-        const std::size_t lanes =
-            std::min<std::size_t>(BatchForwardKinematics::kLanes, frames - batch);
-        const double* rows[BatchForwardKinematics::kLanes];
-        for (std::size_t lane = 0; lane < lanes; ++lane)
-            rows[lane] = clip->frames.data() + (batch + lane) * stride;
-        kinematics.run(std::span<const double* const>(rows, lanes));
+Status NotatorJob::classifyFrames(Score& score, std::vector<ColumnLabels>& columns,
+                                  std::vector<ColumnTrace>* traces) const {
+    if (Status s = validate(); !s)
+        return s.error();
+    Result<FrameLabeller> labeller = FrameLabeller::create(*clip, *skeleton, *mapping, settings);
+    if (!labeller)
+        return labeller.error();
+    describeSource(score);
+    const std::vector<ResolvedMapping::Segment>& segments = labeller->segments();
+    const std::size_t frames = clip->frameCount;
+    // Per column, the frames where the label changes (the runs).
+    std::vector<std::vector<LabelChange>> changes(segments.size());
+    if (traces)
+        for (const ResolvedMapping::Segment& segment : segments)
+            traces->push_back({segment.column, std::vector<glm::dvec3>(frames),
+                               std::vector<SymbolValue>(frames)});
+    while (const std::size_t lanes = labeller->next()) {
+        const std::size_t start = labeller->batchStart();
+        if (progress && start % 4096 == 0 &&
+            !progress(static_cast<double>(start) / static_cast<double>(frames)))
+            return invalid("cancelled");
         for (std::size_t lane = 0; lane < lanes; ++lane) {
-            const std::size_t f = batch + lane;
-            const int l = static_cast<int>(lane);
-            const int k = hasHips ? facing.next(kinematics.position(resolved.leftHip, l),
-                                                kinematics.position(resolved.rightHip, l), f == 0)
-                                  : 0;
-            score.facing[f] = static_cast<std::uint8_t>(k);
-            const PerformerBasis& roomBasis = facingBases[static_cast<std::size_t>(k)];
-            const PerformerBasis torsoFrame =
-                torso ? torsoBasis(kinematics.position(torso->leftShoulder, l),
-                                   kinematics.position(torso->rightShoulder, l),
-                                   kinematics.position(torso->spineMiddle, l), roomBasis)
-                      : roomBasis;
-            for (std::size_t s = 0; s < resolved.segments.size(); ++s) {
-                const glm::dvec3 d = kinematics.position(resolved.segments[s].distal, l) -
-                                     kinematics.position(resolved.segments[s].proximal, l);
-                const bool torsoColumn = resolved.segments[s].column.part == BodyPart::Torso;
-                const glm::dvec3 p = (torsoColumn ? roomBasis : torsoFrame).toPerformer(d);
-                const PerformerVector v{p.x, p.y, p.z};
-                SymbolValue label;
-                if (f == 0) {
-                    referenceLength[s] = glm::length(d) > 0.0 ? glm::length(d) : 1.0;
-                    label = classify.plain(v, referenceLength[s]);
-                } else {
-                    label = classify.next(current[s], v, referenceLength[s]);
-                }
-                if (f == 0 || !(label == current[s]))
-                    changes[s].push_back({static_cast<std::int64_t>(f), label});
-                current[s] = label;
+            const std::size_t f = start + lane;
+            score.facing[f] = static_cast<std::uint8_t>(labeller->facing(lane));
+            for (std::size_t s = 0; s < segments.size(); ++s) {
+                const ColumnMeasure& m = labeller->measure(lane, s);
+                if (m.changed)
+                    changes[s].push_back({static_cast<std::int64_t>(f), m.label});
+                if (traces)
+                    (*traces)[s].record(f, m);
             }
         }
     }
-    for (std::size_t s = 0; s < resolved.segments.size(); ++s)
-        columns.push_back({resolved.segments[s].column, std::move(changes[s])});
+    for (std::size_t s = 0; s < segments.size(); ++s)
+        columns.push_back({segments[s].column, std::move(changes[s])});
     return Done{};
 }
 

@@ -6,8 +6,21 @@
 #include "notation/score.h"
 
 #include <functional>
+#include <glm/vec3.hpp>
+#include <vector>
 
 namespace kg::core {
+
+struct ColumnMeasure;
+
+// A column's measure in every frame of the source.
+struct ColumnTrace {
+    ColumnKey column;
+    std::vector<glm::dvec3> performerDirection; // per frame: unit, in the performer frame (zero
+                                                // where the segment has no length)
+    std::vector<SymbolValue> label;             // per frame, with hysteresis
+    void record(std::size_t frame, const ColumnMeasure& measure);
+};
 
 struct NotatorJob {
     const Clip* clip = nullptr;
@@ -29,9 +42,14 @@ struct NotatorJob {
     // label (with hysteresis) changes. For comparing with other notations frame by frame.
     struct ColumnLabels;
     Result<std::vector<ColumnLabels>> labels() const;
+    // What the notation measured in every frame of every mapped column (staff order): the
+    // source's directions and labels, for the synthesizer. Fails as run() does.
+    Result<std::vector<ColumnTrace>> trace() const;
 
 private:
-    Status classifyFrames(Score& score, std::vector<ColumnLabels>& columns) const;
+    void describeSource(Score& score) const; // the score's source, mapping, settings and facing
+    Status classifyFrames(Score& score, std::vector<ColumnLabels>& columns,
+                          std::vector<ColumnTrace>* traces) const;
 };
 
 // A column's label from `frame` on (until the next change).

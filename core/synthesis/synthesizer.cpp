@@ -4,6 +4,7 @@
 #include "kinematics/forwardkinematics.h"
 #include "kinematics/posesolve.h"
 #include "kinematics/rotation.h"
+#include "notate/notator.h"
 #include "notate/performerframe.h"
 #include "notate/sectors.h"
 #include "synthesis/blendmemo.h"
@@ -54,94 +55,91 @@ Result<std::unique_ptr<Synthesizer>> Synthesizer::create(const SynthesisInput& i
 }
 
 Status Synthesizer::prepare() {
-    const Clip& clip = *m_in.source;
-    const Skeleton& skeleton = *m_in.skeleton;
-    Result<ResolvedMapping> resolved = resolveMapping(m_in.sourceNotation->mapping, clip);
+    Result<ResolvedMapping> resolved = resolveMapping(m_in.sourceNotation->mapping, *m_in.source);
     if (!resolved)
         return invalid(resolved.error().message);
-    const std::size_t frames = clip.frameCount;
-    for (const ResolvedMapping::Segment& segment : resolved->segments) {
-        const ScoreColumn* notated = m_in.sourceNotation->column(segment.column);
-        if (!notated)
-            continue;
-        Column column;
-        column.key = segment.column;
-        column.proximal = segment.proximal;
-        column.distal = segment.distal;
-        column.sourceSymbols = &notated->symbols;
-        // Drivers: the proximal joint, whose turn swings the whole segment about its own start
-        // (exact); for the torso the spine joints between pelvis and neck instead, so that a
-        // torso edit spreads over the spine and the pelvis (and the legs on it) stays put.
-        std::vector<int> path;
-        if (segment.column.part == BodyPart::Torso)
-            for (int n = skeleton.nodes[static_cast<size_t>(segment.distal)].parent;
-                 n >= 0 && n != segment.proximal; n = skeleton.nodes[static_cast<size_t>(n)].parent)
-                path.insert(path.begin(), n);
-        if (path.empty())
-            path.push_back(segment.proximal);
-        for (int n : path)
-            if (skeleton.nodes[static_cast<size_t>(n)].rotationCount == 3)
-                column.drivers.push_back(n);
-        m_columns.push_back(std::move(column));
-    }
+    for (const ResolvedMapping::Segment& segment : resolved->segments)
+        if (const ScoreColumn* notated = m_in.sourceNotation->column(segment.column))
+            m_columns.push_back(columnFor(segment, notated->symbols));
     std::sort(m_columns.begin(), m_columns.end(), [](const Column& a, const Column& b) {
         const int x = a.drivers.empty() ? 1 << 30 : a.drivers.front();
         const int y = b.drivers.empty() ? 1 << 30 : b.drivers.front();
         return x < y;
     });
-    // The source's direction of every column in every frame, in the performer frame.
-    const RoomAxes room(m_in.sourceNotation->mapping.up);
-    std::vector<glm::dvec3> positions(skeleton.size());
-    std::vector<glm::dmat3> rotations(skeleton.size());
-    for (Column& c : m_columns) {
-        c.source.key = c.key;
-        c.source.performerDirection.resize(frames);
-        c.source.label.resize(frames);
-    }
     if (m_in.sourceNotation->settings.directionFrame == DirectionFrame::Torso) {
         std::vector<int> parents;
-        for (const SkeletonNode& node : skeleton.nodes)
+        for (const SkeletonNode& node : m_in.skeleton->nodes)
             parents.push_back(node.parent);
         m_torso = torsoJoints(*resolved, parents);
         if (!m_torso)
             return invalid("the torso frame needs both upper arms and the torso mapped");
     }
-    const SectorClassifier classify(m_in.sourceNotation->settings);
-    std::vector<double> reference(m_columns.size(), 1.0);
-    for (std::size_t f = 0; f < frames; ++f) {
-        ForwardKinematicsJob fk{
-            &skeleton, {clip.frame(f), clip.channelCount()}, positions, rotations};
-        (void)fk.run();
-        m_position = positions; // basisFor reads the pose from there
-        const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);
-        for (Column& c : m_columns) {
-            const PerformerBasis b = basisFor(c, roomBasis);
-            const glm::dvec3 d = positions[static_cast<size_t>(c.distal)] -
-                                 positions[static_cast<size_t>(c.proximal)];
-            const double length = glm::length(d);
-            c.source.performerDirection[f] =
-                length > 0 ? b.toPerformer(d / length) : glm::dvec3(0, 0, 0);
-            const std::size_t i = static_cast<std::size_t>(&c - m_columns.data());
-            const glm::dvec3 p = b.toPerformer(d);
-            if (f == 0)
-                reference[i] = length > 0 ? length : 1.0;
-            c.source.label[f] =
-                f == 0 ? classify.plain({p.x, p.y, p.z}, reference[i])
-                       : classify.next(c.source.label[f - 1], {p.x, p.y, p.z}, reference[i]);
-        }
-    }
+    if (Status measured = measureSource(); !measured)
+        return measured;
+    m_frames = m_in.source->frames;
+    const std::size_t nodes = m_in.skeleton->size();
+    m_local.resize(nodes);
+    m_world.resize(nodes);
+    m_translation.resize(nodes);
+    m_position.resize(nodes);
+    m_modified.resize(nodes);
+    m_toWorld = {.skeleton = m_in.skeleton,
+                 .localRotations = m_local,
+                 .localTranslations = m_translation,
+                 .positions = m_position,
+                 .rotations = m_world};
+    if (Status ready = m_toWorld.validate(); !ready)
+        return invalid(ready.error().message);
+    return Done{};
+}
+
+Synthesizer::Column Synthesizer::columnFor(const ResolvedMapping::Segment& segment,
+                                           const std::vector<Symbol>& notated) const {
+    const Skeleton& skeleton = *m_in.skeleton;
+    Column column;
+    column.key = segment.column;
+    column.proximal = segment.proximal;
+    column.distal = segment.distal;
+    column.sourceSymbols = &notated;
+    // Drivers: the proximal joint, whose turn swings the whole segment about its own start
+    // (exact); for the torso the spine joints between pelvis and neck instead, so that a
+    // torso edit spreads over the spine and the pelvis (and the legs on it) stays put.
+    std::vector<int> path;
+    if (segment.column.part == BodyPart::Torso)
+        for (int n = skeleton.nodes[static_cast<size_t>(segment.distal)].parent;
+             n >= 0 && n != segment.proximal; n = skeleton.nodes[static_cast<size_t>(n)].parent)
+            path.insert(path.begin(), n);
+    if (path.empty())
+        path.push_back(segment.proximal);
+    for (int n : path)
+        if (skeleton.nodes[static_cast<size_t>(n)].rotationCount == 3)
+            column.drivers.push_back(n);
+    return column;
+}
+
+Status Synthesizer::measureSource() {
+    // The source's direction and label of every column in every frame, as the notator measures
+    // them (the same measurement that made the source's notation).
+    const NotatorJob job{.clip = m_in.source,
+                         .skeleton = m_in.skeleton,
+                         .mapping = &m_in.sourceNotation->mapping,
+                         .settings = m_in.sourceNotation->settings};
+    Result<std::vector<ColumnTrace>> traces = job.trace();
+    if (!traces)
+        return invalid(traces.error().message);
     for (Column& c : m_columns) {
+        auto trace = std::find_if(traces->begin(), traces->end(),
+                                  [&](const ColumnTrace& t) { return t.column == c.key; });
+        if (trace == traces->end())
+            return invalid("the notator measured no " + columnKeyText(c.key));
+        c.source.key = c.key;
+        c.source.performerDirection = std::move(trace->performerDirection);
+        c.source.label = std::move(trace->label);
         const std::vector<glm::dvec3>& d = c.source.performerDirection;
         for (std::size_t f = 2; f < d.size(); ++f)
             c.source.largestChange =
                 std::max(c.source.largestChange, glm::length(d[f] - 2.0 * d[f - 1] + d[f - 2]));
     }
-    m_frames = clip.frames;
-    m_local.resize(skeleton.size());
-    m_world.resize(skeleton.size());
-    m_translation.resize(skeleton.size());
-    m_position.resize(skeleton.size());
-    m_modified.resize(skeleton.size());
     return Done{};
 }
 
@@ -259,14 +257,9 @@ void Synthesizer::turnToward(const Column& column, const glm::dvec3& target) {
 }
 
 void Synthesizer::solveFrom(int start) {
-    const Skeleton& s = *m_in.skeleton;
-    for (std::size_t n = static_cast<std::size_t>(start); n < s.size(); ++n) {
-        const int p = s.nodes[n].parent;
-        m_world[n] = p < 0 ? m_local[n] : m_world[static_cast<size_t>(p)] * m_local[n];
-        m_position[n] = p < 0 ? m_translation[n]
-                              : m_position[static_cast<size_t>(p)] +
-                                    m_world[static_cast<size_t>(p)] * m_translation[n];
-    }
+    LocalToWorldJob job = m_toWorld;
+    job.from = start;
+    job.solve(); // validated once, in prepare()
 }
 
 void Synthesizer::solveFrame(std::int64_t frame) {
@@ -282,20 +275,8 @@ void Synthesizer::solveFrame(std::int64_t frame) {
     if (!any)
         return;
     const double* row = m_in.source->frame(f);
-    const bool add = s.positionRule == PositionRule::Add;
-    for (std::size_t n = 0; n < s.size(); ++n) {
-        const SkeletonNode& node = s.nodes[n];
-        glm::dvec3 t = node.offset;
-        for (int axis = 0; axis < 3; ++axis)
-            if (const int ch = node.positionChannel[static_cast<size_t>(axis)]; ch >= 0)
-                t[axis] = add ? t[axis] + row[ch] : row[ch];
-        m_translation[n] = t;
-        glm::dmat3 local(1.0);
-        for (std::uint8_t k = 0; k < node.rotationCount; ++k)
-            rotateLocal(local, node.rotationAxis[k], row[node.rotationChannel[k]]);
-        m_local[n] = local;
-        m_modified[n] = 0;
-    }
+    localTransforms(s, {row, m_in.source->channelCount()}, m_local, m_translation);
+    std::fill(m_modified.begin(), m_modified.end(), 0);
     solveFrom(0);
     const RoomAxes room(m_in.sourceNotation->mapping.up);
     const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);

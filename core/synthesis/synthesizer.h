@@ -6,6 +6,7 @@
 // Other columns keep their source world direction; unmapped joints their local rotations.
 
 #include "bvh/skeleton.h"
+#include "kinematics/forwardkinematics.h"
 #include "notate/performerframe.h"
 #include "notation/score.h"
 #include "synthesis/conversiontemplate.h"
@@ -50,6 +51,9 @@ private:
     struct Column;
     explicit Synthesizer(const SynthesisInput& input);
     Status prepare();
+    Column columnFor(const ResolvedMapping::Segment& segment,
+                     const std::vector<Symbol>& notated) const;
+    Status measureSource(); // the source's directions and labels, every column and frame
     void solveRange(std::int64_t first, std::int64_t end);
     void solveFrame(std::int64_t frame);
     // The frame `column` is measured in, for the pose in m_position.
@@ -67,6 +71,7 @@ private:
     std::vector<glm::dmat3> m_local, m_world;
     std::vector<glm::dvec3> m_translation, m_position;
     std::vector<char> m_modified;
+    LocalToWorldJob m_toWorld; // over the workspace above, validated once
 };
 
 } // namespace kg::core
