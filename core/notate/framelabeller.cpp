@@ -27,7 +27,7 @@ std::vector<int> wantedJoints(const ResolvedMapping& mapping,
 
 Result<FrameLabeller> FrameLabeller::create(const Clip& clip, const Skeleton& skeleton,
                                             const JointMapping& mapping,
-                                            const NotationSettings& settings) {
+                                            const NotationSettings& settings, bool keepTraces) {
     Result<ResolvedMapping> resolved = resolveMapping(mapping, clip);
     if (!resolved)
         return invalid(resolved.error().message);
@@ -40,7 +40,12 @@ Result<FrameLabeller> FrameLabeller::create(const Clip& clip, const Skeleton& sk
         if (!torso)
             return invalid("the torso frame needs both upper arms and the torso mapped");
     }
-    return FrameLabeller(clip, skeleton, std::move(resolved).value(), settings, torso);
+    FrameLabeller labeller(clip, skeleton, std::move(resolved).value(), settings, torso);
+    if (keepTraces)
+        for (const ResolvedMapping::Segment& segment : labeller.segments())
+            labeller.m_traces.push_back({segment.column, std::vector<glm::dvec3>(clip.frameCount),
+                                         std::vector<SymbolValue>(clip.frameCount)});
+    return labeller;
 }
 
 FrameLabeller::FrameLabeller(const Clip& clip, const Skeleton& skeleton, ResolvedMapping mapping,
@@ -49,56 +54,64 @@ FrameLabeller::FrameLabeller(const Clip& clip, const Skeleton& skeleton, Resolve
       m_kinematics(skeleton, wantedJoints(m_mapping, m_torso)), m_classify(settings),
       m_facingTracker(RoomAxes(m_mapping.up), settings.facingHysteresisDegrees),
       m_referenceLength(m_mapping.segments.size(), 1.0), m_current(m_mapping.segments.size()),
-      m_measures(kLanes * m_mapping.segments.size()) {
+      m_facingOut(clip.frameCount), m_changes(m_mapping.segments.size()) {
     const RoomAxes room(m_mapping.up);
     for (int k = 0; k < 8; ++k)
         m_facingBases[static_cast<std::size_t>(k)] = facingBasis(room, k);
 }
 
-std::size_t FrameLabeller::next() {
+Status FrameLabeller::run(const std::function<bool(double)>& progress) {
+    constexpr std::size_t kLanes = BatchForwardKinematics::kLanes;
     const std::size_t frames = m_clip->frameCount;
-    if (m_next >= frames)
-        return 0;
-    m_start = m_next;
-    const std::size_t lanes = std::min(kLanes, frames - m_start);
-    const double* rows[kLanes];
-    for (std::size_t lane = 0; lane < lanes; ++lane)
-        rows[lane] = m_clip->frame(m_start + lane);
-    m_kinematics.run(std::span<const double* const>(rows, lanes));
-    for (std::size_t lane = 0; lane < lanes; ++lane)
-        measureFrame(lane);
-    m_next = m_start + lanes;
-    return lanes;
+    for (std::size_t batch = 0; batch < frames; batch += kLanes) {
+        if (progress && batch % 4096 == 0 &&
+            !progress(static_cast<double>(batch) / static_cast<double>(frames)))
+            return invalid("cancelled");
+        const std::size_t lanes = std::min(kLanes, frames - batch);
+        const double* rows[kLanes];
+        for (std::size_t lane = 0; lane < lanes; ++lane)
+            rows[lane] = m_clip->frame(batch + lane);
+        m_kinematics.run(std::span<const double* const>(rows, lanes));
+        for (std::size_t lane = 0; lane < lanes; ++lane)
+            measureFrame(batch + lane, static_cast<int>(lane));
+    }
+    return Done{};
 }
 
-void FrameLabeller::measureFrame(std::size_t lane) {
-    const bool first = m_start + lane == 0;
-    const int l = static_cast<int>(lane);
-    auto at = [&](int node) { return m_kinematics.position(node, l); };
+void FrameLabeller::measureFrame(std::size_t f, int lane) {
+    auto at = [&](int node) { return m_kinematics.position(node, lane); };
     const int k = m_mapping.leftHip >= 0
-                      ? m_facingTracker.next(at(m_mapping.leftHip), at(m_mapping.rightHip), first)
+                      ? m_facingTracker.next(at(m_mapping.leftHip), at(m_mapping.rightHip), f == 0)
                       : 0;
-    m_facing[lane] = k;
+    m_facingOut[f] = static_cast<std::uint8_t>(k);
     const PerformerBasis& roomBasis = m_facingBases[static_cast<std::size_t>(k)];
     const PerformerBasis torsoFrame =
         m_torso ? torsoBasis(at(m_torso->leftShoulder), at(m_torso->rightShoulder),
                              at(m_torso->spineMiddle), roomBasis)
                 : roomBasis;
-    for (std::size_t s = 0; s < m_mapping.segments.size(); ++s) {
+    const bool tracing = !m_traces.empty();
+    const std::size_t columns = m_mapping.segments.size();
+    for (std::size_t s = 0; s < columns; ++s) {
         const ResolvedMapping::Segment& segment = m_mapping.segments[s];
         const glm::dvec3 d = at(segment.distal) - at(segment.proximal);
         const bool torsoColumn = segment.column.part == BodyPart::Torso;
-        ColumnMeasure& m = m_measures[lane * m_mapping.segments.size() + s];
-        m.performer = (torsoColumn ? roomBasis : torsoFrame).toPerformer(d);
-        const PerformerVector v{m.performer.x, m.performer.y, m.performer.z};
-        if (first) {
+        const glm::dvec3 p = (torsoColumn ? roomBasis : torsoFrame).toPerformer(d);
+        const PerformerVector v{p.x, p.y, p.z};
+        SymbolValue label;
+        if (f == 0) {
             m_referenceLength[s] = glm::length(d) > 0.0 ? glm::length(d) : 1.0;
-            m.label = m_classify.plain(v, m_referenceLength[s]);
+            label = m_classify.plain(v, m_referenceLength[s]);
         } else {
-            m.label = m_classify.next(m_current[s], v, m_referenceLength[s]);
+            label = m_classify.next(m_current[s], v, m_referenceLength[s]);
         }
-        m.changed = first || !(m.label == m_current[s]);
-        m_current[s] = m.label;
+        if (f == 0 || !(label == m_current[s]))
+            m_changes[s].push_back({static_cast<std::int64_t>(f), label});
+        m_current[s] = label;
+        if (tracing) {
+            const double length = glm::length(p);
+            m_traces[s].performerDirection[f] = length > 0 ? p / length : glm::dvec3(0.0);
+            m_traces[s].label[f] = label;
+        }
     }
 }
 

@@ -1,54 +1,61 @@
 #pragma once
 // The notator's measurement, frame after frame from frame 0: the performer's facing, and for
-// every mapped column its segment in the performer frame and its label with hysteresis
-// (docs/rules.md sections 3 and 4). The notator turns the label changes into symbols; the
-// synthesizer keeps the directions and labels of the source as what "unchanged" means. One
-// measurement for both, so they can never disagree.
+// every mapped column its label with hysteresis (docs/rules.md sections 3 and 4), kept as the
+// frames where it changes; on request also the column's direction in the performer frame and
+// its label in every frame. The notator turns the label changes into symbols; the synthesizer
+// keeps the source's directions and labels as what "unchanged" means. One measurement for both,
+// so they can never disagree.
 
 #include "kinematics/batchkinematics.h"
 #include "notate/performerframe.h"
 #include "notation/settings.h"
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
 namespace kg::core {
 
-// One column in one frame.
-struct ColumnMeasure {
-    glm::dvec3 performer{0.0}; // the segment (distal minus proximal) in the performer frame
-    SymbolValue label;
-    bool changed = false; // the label differs from the previous frame's (always, in frame 0)
+// A column's label from `frame` on (until the next change).
+struct LabelChange {
+    std::int64_t frame = 0;
+    SymbolValue value;
+};
+
+// A column's measure in every frame of the source.
+struct ColumnTrace {
+    ColumnKey column;
+    std::vector<glm::dvec3> performerDirection; // per frame: unit, in the performer frame (zero
+                                                // where the segment has no length)
+    std::vector<SymbolValue> label;             // per frame, with hysteresis
 };
 
 class FrameLabeller {
 public:
-    static constexpr std::size_t kLanes = BatchForwardKinematics::kLanes;
-
     // Checks that the mapping resolves on the clip and, for the torso frame, that the upper arms
     // and the torso are mapped (ErrorCode::Invalid naming what is missing). The clip and the
-    // skeleton compiled from it must outlive the labeller.
+    // skeleton compiled from it must outlive the labeller. `keepTraces`: fill traces() too.
     static Result<FrameLabeller> create(const Clip& clip, const Skeleton& skeleton,
                                         const JointMapping& mapping,
-                                        const NotationSettings& settings);
+                                        const NotationSettings& settings, bool keepTraces);
 
-    // The mapped columns, in staff order: measure()'s second index.
+    // Measures every frame. `progress` (may be empty) is called now and then with the share
+    // done; when it returns false the run stops with "notation: cancelled".
+    Status run(const std::function<bool(double)>& progress);
+
+    // The mapped columns, in staff order: the index of changes() and traces().
     const std::vector<ResolvedMapping::Segment>& segments() const { return m_mapping.segments; }
-    // Measures the next up to kLanes frames; returns how many (0 after the last frame).
-    std::size_t next();
-    // The first frame of the batch next() measured last.
-    std::size_t batchStart() const { return m_start; }
-    // Of frame batchStart() + lane: the quantised facing (0..7) and a column's measure.
-    int facing(std::size_t lane) const { return m_facing[lane]; }
-    const ColumnMeasure& measure(std::size_t lane, std::size_t segment) const {
-        return m_measures[lane * m_mapping.segments.size() + segment];
-    }
+    // After run(): the quantised facing of every frame (0..7), each column's label changes, and
+    // (when kept) each column's trace.
+    std::vector<std::uint8_t>& facing() { return m_facingOut; }
+    std::vector<std::vector<LabelChange>>& changes() { return m_changes; }
+    std::vector<ColumnTrace>& traces() { return m_traces; }
 
 private:
     FrameLabeller(const Clip& clip, const Skeleton& skeleton, ResolvedMapping mapping,
                   const NotationSettings& settings, std::optional<TorsoJoints> torso);
-    void measureFrame(std::size_t lane);
+    void measureFrame(std::size_t frame, int lane);
 
     const Clip* m_clip;
     ResolvedMapping m_mapping;
@@ -59,9 +66,9 @@ private:
     FacingTracker m_facingTracker;
     std::vector<double> m_referenceLength; // per column: its length in frame 0
     std::vector<SymbolValue> m_current;    // per column: the label of the last frame measured
-    std::vector<ColumnMeasure> m_measures; // lane * columns + column
-    std::array<int, kLanes> m_facing{};
-    std::size_t m_start = 0, m_next = 0;
+    std::vector<std::uint8_t> m_facingOut;
+    std::vector<std::vector<LabelChange>> m_changes;
+    std::vector<ColumnTrace> m_traces; // empty unless kept
 };
 
 } // namespace kg::core

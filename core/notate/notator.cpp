@@ -110,12 +110,6 @@ Result<std::vector<ColumnTrace>> NotatorJob::trace() const {
     return traces;
 }
 
-void ColumnTrace::record(std::size_t frame, const ColumnMeasure& measure) {
-    const double length = glm::length(measure.performer);
-    performerDirection[frame] = length > 0 ? measure.performer / length : glm::dvec3(0.0);
-    label[frame] = measure.label;
-}
-
 void NotatorJob::describeSource(Score& score) const {
     score.source = source;
     score.source.frames = static_cast<std::int64_t>(clip->frameCount);
@@ -123,44 +117,25 @@ void NotatorJob::describeSource(Score& score) const {
     score.source.frameTime = clip->frameTime;
     score.mapping = *mapping;
     score.settings = settings;
-    score.facing.resize(clip->frameCount);
 }
 
 Status NotatorJob::classifyFrames(Score& score, std::vector<ColumnLabels>& columns,
                                   std::vector<ColumnTrace>* traces) const {
     if (Status s = validate(); !s)
         return s.error();
-    Result<FrameLabeller> labeller = FrameLabeller::create(*clip, *skeleton, *mapping, settings);
+    Result<FrameLabeller> labeller =
+        FrameLabeller::create(*clip, *skeleton, *mapping, settings, traces != nullptr);
     if (!labeller)
         return labeller.error();
+    if (Status s = labeller->run(progress); !s)
+        return s;
     describeSource(score);
+    score.facing = std::move(labeller->facing());
     const std::vector<ResolvedMapping::Segment>& segments = labeller->segments();
-    const std::size_t frames = clip->frameCount;
-    // Per column, the frames where the label changes (the runs).
-    std::vector<std::vector<LabelChange>> changes(segments.size());
-    if (traces)
-        for (const ResolvedMapping::Segment& segment : segments)
-            traces->push_back({segment.column, std::vector<glm::dvec3>(frames),
-                               std::vector<SymbolValue>(frames)});
-    while (const std::size_t lanes = labeller->next()) {
-        const std::size_t start = labeller->batchStart();
-        if (progress && start % 4096 == 0 &&
-            !progress(static_cast<double>(start) / static_cast<double>(frames)))
-            return invalid("cancelled");
-        for (std::size_t lane = 0; lane < lanes; ++lane) {
-            const std::size_t f = start + lane;
-            score.facing[f] = static_cast<std::uint8_t>(labeller->facing(lane));
-            for (std::size_t s = 0; s < segments.size(); ++s) {
-                const ColumnMeasure& m = labeller->measure(lane, s);
-                if (m.changed)
-                    changes[s].push_back({static_cast<std::int64_t>(f), m.label});
-                if (traces)
-                    (*traces)[s].record(f, m);
-            }
-        }
-    }
     for (std::size_t s = 0; s < segments.size(); ++s)
-        columns.push_back({segments[s].column, std::move(changes[s])});
+        columns.push_back({segments[s].column, std::move(labeller->changes()[s])});
+    if (traces)
+        *traces = std::move(labeller->traces());
     return Done{};
 }
 

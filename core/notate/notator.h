@@ -3,6 +3,7 @@
 // stateless job over the compiled skeleton and the clip's frames.
 
 #include "bvh/skeleton.h"
+#include "notate/framelabeller.h"
 #include "notation/score.h"
 
 #include <functional>
@@ -10,17 +11,6 @@
 #include <vector>
 
 namespace kg::core {
-
-struct ColumnMeasure;
-
-// A column's measure in every frame of the source.
-struct ColumnTrace {
-    ColumnKey column;
-    std::vector<glm::dvec3> performerDirection; // per frame: unit, in the performer frame (zero
-                                                // where the segment has no length)
-    std::vector<SymbolValue> label;             // per frame, with hysteresis
-    void record(std::size_t frame, const ColumnMeasure& measure);
-};
 
 struct NotatorJob {
     const Clip* clip = nullptr;
@@ -50,12 +40,6 @@ private:
     void describeSource(Score& score) const; // the score's source, mapping, settings and facing
     Status classifyFrames(Score& score, std::vector<ColumnLabels>& columns,
                           std::vector<ColumnTrace>* traces) const;
-};
-
-// A column's label from `frame` on (until the next change).
-struct LabelChange {
-    std::int64_t frame = 0;
-    SymbolValue value;
 };
 
 struct NotatorJob::ColumnLabels {
