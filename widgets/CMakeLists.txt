@@ -10,13 +10,14 @@ add_library(kgwidgets STATIC
   symbolpainter.cpp
   symbolsheet.cpp
   staffscene.cpp
-  staffediting.cpp
+  staffedittool.cpp
   symbolitem.cpp
   symbolpalette.cpp
   mappingdialog.cpp
   settingsdialog.cpp
   staffview.cpp
   staffexport.cpp
+  recovery.cpp
 )
 target_include_directories(kgwidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kgwidgets PUBLIC kgcore Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Svg PRIVATE kg_warnings)

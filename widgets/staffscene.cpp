@@ -1,12 +1,15 @@
 #include "widgets/staffscene.h"
 
 #include "widgets/scoredocument.h"
+#include "widgets/staffedittool.h"
 #include "widgets/symbolitem.h"
 #include "widgets/symbolpainter.h"
 
 #include <QGraphicsItem>
+#include <QGraphicsSceneDragDropEvent>
 #include <QGraphicsSceneHelpEvent>
 #include <QGraphicsSceneMouseEvent>
+#include <QKeyEvent>
 #include <QPainter>
 #include <QToolTip>
 
@@ -15,6 +18,8 @@
 #include <unordered_map>
 
 namespace kg::widgets {
+
+const QString StaffScene::kValueMimeType = QStringLiteral("application/x-kinetograph-value");
 namespace {
 
 const QColor kStaffLine(40, 40, 40);
@@ -54,7 +59,13 @@ void StaffScene::setScore(const core::Score* score) {
 void StaffScene::setDocument(ScoreDocument* document) {
     if (m_document)
         disconnect(m_document, nullptr, this, nullptr);
+    delete m_tool;
+    m_tool = nullptr;
     m_document = document;
+    if (!document)
+        return setScore(nullptr);
+    m_tool = new StaffEditTool(*this, *document);
+    connect(m_tool, &StaffEditTool::editRefused, this, &StaffScene::editRefused);
     auto reset = [this] { setScore(m_document->hasScore() ? &m_document->score() : nullptr); };
     connect(document, &ScoreDocument::scoreReset, this, reset);
     connect(document, &ScoreDocument::scoreEdited, this,
@@ -88,7 +99,8 @@ void StaffScene::setPlayheadTick(std::int64_t tick) {
 }
 
 void StaffScene::rebuild() {
-    m_drag.reset();
+    if (m_tool)
+        m_tool->cancelDrag(); // its items are gone
     m_restoringSelection = true; // clear() deselects: keep the selection for the new items
     clear();
     m_restoringSelection = false;
@@ -294,6 +306,82 @@ SymbolItem* StaffScene::symbolItemAt(const QPointF& scenePos) const {
         if (item->type() == SymbolItem::Type && (item->flags() & QGraphicsItem::ItemIsSelectable))
             return static_cast<SymbolItem*>(item);
     return nullptr;
+}
+
+// The input goes to the editing tool first; what it does not take is the scene's.
+
+void StaffScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+    if (m_tool && m_tool->mousePressEvent(event))
+        return;
+    const QPointF p = event->scenePos();
+    if (m_score && event->button() == Qt::LeftButton && p.y() <= 0 && p.x() >= m_left - 40 &&
+        p.x() <= m_right + 40)
+        emit seekRequested(std::clamp<std::int64_t>(tickAtY(p.y()), 0, m_score->endTick()));
+    QGraphicsScene::mousePressEvent(event); // clears the selection; the view's rubber band
+}
+
+void StaffScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
+    if (!m_tool || !m_tool->mouseMoveEvent(event))
+        QGraphicsScene::mouseMoveEvent(event);
+}
+
+void StaffScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
+    if (!m_tool || !m_tool->mouseReleaseEvent(event))
+        QGraphicsScene::mouseReleaseEvent(event);
+}
+
+void StaffScene::keyPressEvent(QKeyEvent* event) {
+    if (!m_tool || !m_tool->keyPressEvent(event))
+        QGraphicsScene::keyPressEvent(event);
+}
+
+void StaffScene::contextMenuEvent(QGraphicsSceneContextMenuEvent* event) {
+    if (m_tool)
+        m_tool->contextMenuEvent(event);
+}
+
+void StaffScene::dragEnterEvent(QGraphicsSceneDragDropEvent* event) {
+    if (m_tool)
+        m_tool->dragEnterEvent(event);
+    else
+        event->ignore();
+}
+
+void StaffScene::dragMoveEvent(QGraphicsSceneDragDropEvent* event) {
+    if (m_tool)
+        m_tool->dragMoveEvent(event);
+    else
+        event->ignore();
+}
+
+void StaffScene::dropEvent(QGraphicsSceneDragDropEvent* event) {
+    if (m_tool)
+        m_tool->dropEvent(event);
+}
+
+void StaffScene::deleteSelection() {
+    if (m_tool)
+        m_tool->deleteSelection();
+}
+
+void StaffScene::copySelection() {
+    if (m_tool)
+        m_tool->copySelection();
+}
+
+void StaffScene::cutSelection() {
+    if (m_tool)
+        m_tool->cutSelection();
+}
+
+void StaffScene::paste() {
+    if (m_tool)
+        m_tool->paste();
+}
+
+void StaffScene::setSelectionValue(const core::SymbolValue& value) {
+    if (m_tool)
+        m_tool->setSelectionValue(value);
 }
 
 } // namespace kg::widgets

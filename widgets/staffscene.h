@@ -4,11 +4,9 @@
 // the two outer lines, bar lines with numbers, beat ticks, columns in section 2's order with
 // their labels, one item per symbol (drawn by symbolpainter), and a playhead.
 //
-// Given a ScoreDocument it is also the editor of the score: select (click, Shift+click, rubber
-// band in the view), drag to move, drag an end to stretch (snapping to the grid; Ctrl places
-// freely on the frame grid), keys, context menu, palette drops, copy and paste. Every change is
-// an undoable edit of the document (staffediting.cpp). A dragged symbol wins: what its new span
-// covers is cut back, and the span it leaves becomes a hold (a gap in the column).
+// Given a ScoreDocument, the scene hands its input to a StaffEditTool, which edits the score
+// through the document; the scene itself only draws, selects (and the view's rubber band) and
+// seeks when the staff is clicked outside a symbol.
 
 #include "notation/scoreclipboard.h"
 
@@ -19,11 +17,11 @@
 #include <set>
 
 class QGraphicsLineItem;
-class QMenu;
 
 namespace kg::widgets {
 
 class ScoreDocument;
+class StaffEditTool;
 class SymbolItem;
 
 class StaffScene : public QGraphicsScene {
@@ -56,8 +54,13 @@ public:
     QString toolTipAt(const QPointF& scenePos) const;
     // The rectangle a symbol is drawn in (empty when it is not on the staff).
     QRectF symbolRect(const core::SymbolRef& ref) const;
+    // The symbol item under a scene point, if any.
+    SymbolItem* symbolItemAt(const QPointF& scenePos) const;
+    // The editing tool (null without a document).
+    StaffEditTool* tool() const { return m_tool; }
 
-    // Selection and the editing commands of the Edit menu (no-ops without a document).
+    // Selection, and the editing commands of the Edit menu (the tool's; no-ops without a
+    // document).
     std::vector<core::SymbolRef> selection() const;
     void select(const std::vector<core::SymbolRef>& refs);
     void selectAll();
@@ -90,16 +93,6 @@ protected:
     void helpEvent(QGraphicsSceneHelpEvent* event) override;
 
 private:
-    struct Drag {
-        int grip = 0; // SymbolItem::Grip
-        core::SymbolRef grabbed;
-        std::int64_t pressTick = 0;
-        std::int64_t start = 0, end = 0; // the grabbed symbol's span at the press
-        core::Score before;              // the score at the press: each step starts from it
-        std::map<core::SymbolRef, core::Symbol> lifted; // the dragged symbols at the press
-        int gesture = 0;
-    };
-
     void rebuild();
     void addStaffLines(double left, double top);
     void addColumn(const core::ScoreColumn& column);
@@ -108,13 +101,6 @@ private:
                               bool edited);
     void refreshColumn(const core::ColumnKey& key);
     void syncSelection();
-    SymbolItem* symbolItemAt(const QPointF& scenePos) const;
-    std::int64_t snapped(std::int64_t tick, bool free) const;
-    void dragTo(const QPointF& scenePos, bool free);
-    bool editDocument(std::vector<core::Edit> edits, const QString& text);
-    std::vector<core::Edit> valueEdits(const std::function<core::SymbolValue(core::SymbolValue)>&);
-    void insertAt(const core::ColumnKey& key, std::int64_t tick, const core::SymbolValue& value);
-    void fillValueMenu(QMenu& menu);
 
     const core::Score* m_score = nullptr;
     ScoreDocument* m_document = nullptr;
@@ -125,8 +111,7 @@ private:
     std::map<core::ColumnKey, std::vector<QGraphicsItem*>> m_columnItems;
     std::set<core::SymbolRef> m_selected;
     bool m_restoringSelection = false;
-    std::optional<Drag> m_drag;
-    std::optional<core::ColumnKey> m_targetColumn;
+    StaffEditTool* m_tool = nullptr; // a child of the scene
 };
 
 } // namespace kg::widgets

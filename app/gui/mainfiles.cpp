@@ -9,6 +9,7 @@
 #include "notation/lndfile.h"
 #include "synthesis/synthesissetup.h"
 #include "util/atomicfile.h"
+#include "widgets/recovery.h"
 
 #include <QCloseEvent>
 #include <QCoreApplication>
@@ -23,10 +24,8 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QSplitter>
-#include <QStandardPaths>
 
 #include <QStatusBar>
-#include <csignal>
 
 namespace kg::app {
 namespace {
@@ -132,67 +131,29 @@ bool MainWindow::openSourceOf(const core::Score& score, const QString& scorePath
 }
 
 QString MainWindow::journalDirectory() {
-    const QByteArray given = qgetenv("KG_JOURNAL_DIR");
-    return given.isEmpty() ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
-                                 QStringLiteral("/journals")
-                           : QString::fromLocal8Bit(given);
+    return widgets::journalDirectory();
 }
 
 QStringList MainWindow::recoverableJournals() const {
-    // The journals of this folder, and those kept beside saved scores that this folder's
-    // "-at" files point to (a link whose journal is gone is stale: removed).
-    QStringList candidates;
-    const QDir folder(journalDirectory());
-    for (const QFileInfo& file : folder.entryInfoList({QStringLiteral("*.journal")}, QDir::Files))
-        candidates << file.absoluteFilePath();
-    for (const QFileInfo& link :
-         folder.entryInfoList({QStringLiteral("*.journal-at")}, QDir::Files)) {
-        QFile text(link.absoluteFilePath());
-        const QString at =
-            text.open(QIODevice::ReadOnly) ? QString::fromUtf8(text.readAll()) : QString();
-        if (!at.isEmpty() && QFileInfo::exists(at))
-            candidates << at;
-        else
-            QFile::remove(link.absoluteFilePath());
-    }
-    QStringList found;
-    for (const QString& path : candidates) {
-        core::Result<core::RecoveredJournal> journal = core::readJournal(path.toStdString());
-        const long pid = journal ? journal->header.pid : 0;
-        const bool running = pid > 0 && (pid == QCoreApplication::applicationPid() ||
-                                         ::kill(static_cast<pid_t>(pid), 0) == 0);
-        if (journal && !running)
-            found << path;
-    }
-    return found;
+    return widgets::recoverableJournals(journalDirectory());
 }
 
 bool MainWindow::recoverJournal(const QString& path) {
-    core::Result<core::RecoveredJournal> journal = core::readJournal(path.toStdString());
-    if (!journal) {
-        showError(tr("Cannot recover the edits"), QString::fromStdString(journal.error().format()));
+    bool sourceRefused = false; // openSourceOf shows why itself
+    auto openSource = [&](const core::Score& score, const QString& scorePath) {
+        sourceRefused = !openSourceOf(score, scorePath);
+        return !sourceRefused;
+    };
+    core::Result<widgets::Recovered> recovered =
+        widgets::recoverJournal(path, m_scoreDocument, openSource);
+    if (!recovered) {
+        if (!sourceRefused)
+            showError(tr("Cannot recover the edits"),
+                      QString::fromStdString(recovered.error().format()));
         return false;
     }
-    const QString scorePath = QString::fromStdString(journal->header.scorePath);
-    if (!openSourceOf(journal->base, scorePath))
-        return false;
-    // Out of the way first: this editor's own journal may go to the same place (beside the
-    // score); put back if the score cannot be taken up.
-    const QString aside = path + QStringLiteral(".recovering");
-    QFile::remove(aside);
-    QFile::rename(path, aside);
-    if (core::Status adopted = m_scoreDocument.adopt(journal->base, scorePath); !adopted) {
-        QFile::rename(aside, path);
-        showError(tr("Cannot recover the edits"), QString::fromStdString(adopted.error().message));
-        return false;
-    }
-    int made = 0;
-    for (int i = 0; i < journal->index; ++i)
-        made +=
-            m_scoreDocument.edit(journal->steps[static_cast<std::size_t>(i)], tr("Recovered edit"));
-    QFile::remove(aside); // this editor keeps its own journal of them from now on
-    statusBar()->showMessage(tr("Recovered %n edit(s)", "", made), 6000);
-    return made == journal->index;
+    statusBar()->showMessage(tr("Recovered %n edit(s)", "", recovered->made), 6000);
+    return recovered->made == recovered->journalled;
 }
 
 bool MainWindow::saveScore(const QString& path) {

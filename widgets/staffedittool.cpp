@@ -1,5 +1,4 @@
-// The editing half of StaffScene: the mouse (select, drag, stretch), the keyboard, the context
-// menu, palette drops and the clipboard. Every change goes through ScoreDocument::edit.
+#include "widgets/staffedittool.h"
 
 #include "widgets/scoredocument.h"
 #include "widgets/staffscene.h"
@@ -22,8 +21,6 @@
 #include <cmath>
 
 namespace kg::widgets {
-
-const QString StaffScene::kValueMimeType = QStringLiteral("application/x-kinetograph-value");
 
 namespace {
 
@@ -73,8 +70,11 @@ QIcon symbolIcon(const core::SymbolValue& value) {
 
 } // namespace
 
-std::int64_t StaffScene::snapped(std::int64_t tick, bool free) const {
-    const core::NotationSettings& s = m_score->settings;
+StaffEditTool::StaffEditTool(StaffScene& scene, ScoreDocument& document)
+    : QObject(&scene), m_scene(scene), m_document(document) {}
+
+std::int64_t StaffEditTool::snapped(std::int64_t tick, bool free) const {
+    const core::NotationSettings& s = m_scene.score()->settings;
     if (free) { // the nearest frame
         const auto frame =
             static_cast<std::int64_t>(std::llround(static_cast<double>(tick) * s.framesPerBeat /
@@ -87,71 +87,71 @@ std::int64_t StaffScene::snapped(std::int64_t tick, bool free) const {
            grid;
 }
 
-bool StaffScene::editDocument(std::vector<core::Edit> edits, const QString& text) {
-    if (!m_document || edits.empty())
+bool StaffEditTool::editDocument(std::vector<core::Edit> edits, const QString& text) {
+    if (edits.empty())
         return false;
-    if (m_document->edit(std::move(edits), text))
+    if (m_document.edit(std::move(edits), text))
         return true;
-    emit editRefused(m_document->lastRefusal());
+    emit editRefused(m_document.lastRefusal());
     return false;
 }
 
-void StaffScene::mousePressEvent(QGraphicsSceneMouseEvent* event) {
+bool StaffEditTool::mousePressEvent(QGraphicsSceneMouseEvent* event) {
     const QPointF p = event->scenePos();
-    if (std::optional<core::ColumnKey> column = columnAtX(p.x()))
+    if (std::optional<core::ColumnKey> column = m_scene.columnAtX(p.x()))
         m_targetColumn = column;
-    SymbolItem* item = m_document ? symbolItemAt(p) : nullptr;
-    if (!item || event->button() != Qt::LeftButton) {
-        if (m_score && event->button() == Qt::LeftButton && p.y() <= 0 && p.x() >= m_left - 40 &&
-            p.x() <= m_right + 40)
-            emit seekRequested(std::clamp<std::int64_t>(tickAtY(p.y()), 0, m_score->endTick()));
-        QGraphicsScene::mousePressEvent(event); // clears the selection; the view's rubber band
-        return;
-    }
+    SymbolItem* item = m_scene.score() ? m_scene.symbolItemAt(p) : nullptr;
+    if (!item || event->button() != Qt::LeftButton)
+        return false;
     const core::SymbolRef ref = item->ref();
     if (event->modifiers() & Qt::ShiftModifier) {
         item->setSelected(!item->isSelected());
         event->accept();
-        return;
+        return true;
     }
     if (!item->isSelected())
-        select({ref});
-    const core::Symbol* symbol = core::findSymbol(*m_score->column(ref.column), ref.id);
+        m_scene.select({ref});
+    m_drag = startDrag(*item, p);
+    event->accept();
+    return true;
+}
+
+StaffEditTool::Drag StaffEditTool::startDrag(const SymbolItem& item, const QPointF& p) {
+    const core::SymbolRef ref = item.ref();
+    const core::Score& score = *m_scene.score();
+    const core::Symbol* symbol = core::findSymbol(*score.column(ref.column), ref.id);
     Drag drag;
-    drag.grip = static_cast<int>(item->gripAt(p));
+    drag.grip = static_cast<int>(item.gripAt(p));
     drag.grabbed = ref;
-    drag.pressTick = tickAtY(p.y());
+    drag.pressTick = m_scene.tickAtY(p.y());
     drag.start = symbol->start;
     drag.end = symbol->end();
-    drag.before = *m_score;
+    drag.before = score;
     // A move takes the whole selection along; a stretch only the grabbed symbol.
     if (drag.grip == static_cast<int>(SymbolItem::Grip::Body)) {
-        for (const core::SymbolRef& moving : m_selected)
-            if (const core::Symbol* s =
-                    core::findSymbol(*m_score->column(moving.column), moving.id))
+        for (const core::SymbolRef& moving : m_scene.selection())
+            if (const core::Symbol* s = core::findSymbol(*score.column(moving.column), moving.id))
                 drag.lifted[moving] = *s;
     } else {
         drag.lifted[ref] = *symbol;
     }
-    drag.gesture = m_document->beginGesture();
-    m_drag = drag;
-    event->accept();
+    drag.gesture = m_document.beginGesture();
+    return drag;
 }
 
-void StaffScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
-    if (!m_drag) {
-        QGraphicsScene::mouseMoveEvent(event);
-        return;
-    }
+bool StaffEditTool::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
+    if (!m_drag)
+        return false;
     dragTo(event->scenePos(), event->modifiers() & Qt::ControlModifier);
     event->accept();
+    return true;
 }
 
-void StaffScene::dragTo(const QPointF& scenePos, bool free) {
+void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
     const Drag& d = *m_drag;
-    const std::int64_t delta = tickAtY(scenePos.y()) - d.pressTick;
-    const std::int64_t least =
-        free ? core::frameTick(1, m_score->settings.framesPerBeat) : m_score->settings.gridTicks();
+    const std::int64_t delta = m_scene.tickAtY(scenePos.y()) - d.pressTick;
+    const std::int64_t least = free ? core::frameTick(1, m_scene.score()->settings.framesPerBeat)
+                                    : m_scene.score()->settings.gridTicks();
     const std::int64_t endTick = d.before.endTick();
     // The new span of every dragged symbol, from the state at the press.
     std::vector<std::pair<core::SymbolRef, core::Symbol>> placed;
@@ -202,38 +202,35 @@ void StaffScene::dragTo(const QPointF& scenePos, bool free) {
         edits.clear(); // back where it started: no step at all
     const QString text = d.grip == static_cast<int>(SymbolItem::Grip::Body) ? tr("Move symbol")
                                                                             : tr("Stretch symbol");
-    if (!m_document->gestureEdit(d.gesture, std::move(edits), text))
-        emit editRefused(m_document->lastRefusal());
+    if (!m_document.gestureEdit(d.gesture, std::move(edits), text))
+        emit editRefused(m_document.lastRefusal());
 }
 
-void StaffScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
-    if (m_drag) {
-        m_drag.reset();
-        event->accept();
-        return;
-    }
-    QGraphicsScene::mouseReleaseEvent(event);
+bool StaffEditTool::mouseReleaseEvent(QGraphicsSceneMouseEvent* event) {
+    if (!m_drag)
+        return false;
+    m_drag.reset();
+    event->accept();
+    return true;
 }
 
 std::vector<core::Edit>
-StaffScene::valueEdits(const std::function<core::SymbolValue(core::SymbolValue)>& change) {
+StaffEditTool::valueEdits(const std::function<core::SymbolValue(core::SymbolValue)>& change) {
     std::vector<core::Edit> edits;
-    for (const core::SymbolRef& ref : m_selected)
-        if (const core::Symbol* s = core::findSymbol(*m_score->column(ref.column), ref.id))
+    for (const core::SymbolRef& ref : m_scene.selection())
+        if (const core::Symbol* s = core::findSymbol(*m_scene.score()->column(ref.column), ref.id))
             if (const core::SymbolValue value = change(s->value); !(value == s->value))
                 edits.push_back(core::SetValueEdit{ref.column, ref.id, value});
     return edits;
 }
 
-void StaffScene::setSelectionValue(const core::SymbolValue& value) {
+void StaffEditTool::setSelectionValue(const core::SymbolValue& value) {
     editDocument(valueEdits([&](core::SymbolValue) { return value; }), tr("Set symbol"));
 }
 
-void StaffScene::keyPressEvent(QKeyEvent* event) {
-    if (!m_document || !m_score) {
-        QGraphicsScene::keyPressEvent(event);
-        return;
-    }
+bool StaffEditTool::keyPressEvent(QKeyEvent* event) {
+    if (!m_scene.score())
+        return false;
     if (std::optional<core::Direction> direction = directionOfKey(event->key())) {
         editDocument(valueEdits([&](core::SymbolValue v) {
                          return core::SymbolValue{*direction, v.level};
@@ -249,37 +246,38 @@ void StaffScene::keyPressEvent(QKeyEvent* event) {
     } else if (event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) {
         deleteSelection();
     } else {
-        QGraphicsScene::keyPressEvent(event);
-        return;
+        return false;
     }
     event->accept();
+    return true;
 }
 
-void StaffScene::deleteSelection() {
+void StaffEditTool::deleteSelection() {
     std::vector<core::Edit> edits;
-    for (const core::SymbolRef& ref : m_selected)
+    for (const core::SymbolRef& ref : m_scene.selection())
         edits.push_back(core::DeleteEdit{ref.column, ref.id});
     editDocument(std::move(edits), tr("Delete symbols"));
 }
 
-void StaffScene::copySelection() {
-    if (!m_score || m_selected.empty())
+void StaffEditTool::copySelection() {
+    if (!m_scene.score() || m_scene.selection().empty())
         return;
-    const std::string text = core::copiedText(core::copySymbols(*m_score, selection()));
+    const std::string text =
+        core::copiedText(core::copySymbols(*m_scene.score(), m_scene.selection()));
     auto* mime = new QMimeData;
     mime->setData(kSymbolsMimeType, QByteArray::fromStdString(text));
     mime->setText(QString::fromStdString(text));
     QApplication::clipboard()->setMimeData(mime);
 }
 
-void StaffScene::cutSelection() {
+void StaffEditTool::cutSelection() {
     copySelection();
     deleteSelection();
 }
 
-void StaffScene::paste() {
+void StaffEditTool::paste() {
     const QMimeData* mime = QApplication::clipboard()->mimeData();
-    if (!m_document || !m_score || !mime)
+    if (!m_scene.score() || !mime)
         return;
     const QByteArray data =
         mime->hasFormat(kSymbolsMimeType) ? mime->data(kSymbolsMimeType) : mime->text().toUtf8();
@@ -289,8 +287,8 @@ void StaffScene::paste() {
         emit editRefused(tr("The clipboard holds no symbols."));
         return;
     }
-    core::Result<std::vector<core::Edit>> edits =
-        core::pasteEdits(*m_score, *copied, snapped(m_playhead, false), m_targetColumn);
+    core::Result<std::vector<core::Edit>> edits = core::pasteEdits(
+        *m_scene.score(), *copied, snapped(m_scene.playheadTick(), false), m_targetColumn);
     if (!edits) {
         emit editRefused(QString::fromStdString(edits.error().message));
         return;
@@ -298,20 +296,21 @@ void StaffScene::paste() {
     editDocument(std::move(edits).value(), tr("Paste symbols"));
 }
 
-void StaffScene::insertAt(const core::ColumnKey& key, std::int64_t tick,
-                          const core::SymbolValue& value) {
+void StaffEditTool::insertAt(const core::ColumnKey& key, std::int64_t tick,
+                             const core::SymbolValue& value) {
     // A beat from the grid point at or before `tick`, shortened to the gap it falls in.
-    const std::int64_t grid = m_score->settings.gridTicks();
-    const std::int64_t start = std::clamp<std::int64_t>(tick / grid * grid, 0, m_score->endTick());
-    std::int64_t end = std::min(start + kInsertTicks, m_score->endTick());
-    for (const core::Symbol& s : m_score->column(key)->symbols)
+    const std::int64_t grid = m_scene.score()->settings.gridTicks();
+    const std::int64_t start =
+        std::clamp<std::int64_t>(tick / grid * grid, 0, m_scene.score()->endTick());
+    std::int64_t end = std::min(start + kInsertTicks, m_scene.score()->endTick());
+    for (const core::Symbol& s : m_scene.score()->column(key)->symbols)
         if (s.start >= start)
             end = std::min(end, s.start);
     editDocument({core::InsertEdit{key, core::Symbol{0, start, end - start, value, std::nullopt}}},
                  tr("Insert symbol"));
 }
 
-void StaffScene::fillValueMenu(QMenu& menu) {
+void StaffEditTool::fillValueMenu(QMenu& menu) {
     QMenu* directions = menu.addMenu(tr("Direction"));
     for (int d = 0; d < 9; ++d) {
         const auto direction = static_cast<core::Direction>(d);
@@ -337,53 +336,54 @@ void StaffScene::fillValueMenu(QMenu& menu) {
     }
 }
 
-void StaffScene::contextMenuEvent(QGraphicsSceneContextMenuEvent* event) {
-    if (!m_document || !m_score)
-        return;
+bool StaffEditTool::contextMenuEvent(QGraphicsSceneContextMenuEvent* event) {
+    if (!m_scene.score())
+        return false;
     const QPointF p = event->scenePos();
     QMenu menu;
-    if (SymbolItem* item = symbolItemAt(p)) {
+    if (SymbolItem* item = m_scene.symbolItemAt(p)) {
         if (!item->isSelected())
-            select({item->ref()});
+            m_scene.select({item->ref()});
         fillValueMenu(menu);
         menu.addSeparator();
-        menu.addAction(tr("Cut"), this, &StaffScene::cutSelection);
-        menu.addAction(tr("Copy"), this, &StaffScene::copySelection);
-        menu.addAction(tr("Delete"), this, &StaffScene::deleteSelection);
-    } else if (std::optional<core::ColumnKey> key = columnAtX(p.x()); key && p.y() <= 0) {
+        menu.addAction(tr("Cut"), this, &StaffEditTool::cutSelection);
+        menu.addAction(tr("Copy"), this, &StaffEditTool::copySelection);
+        menu.addAction(tr("Delete"), this, &StaffEditTool::deleteSelection);
+    } else if (std::optional<core::ColumnKey> key = m_scene.columnAtX(p.x()); key && p.y() <= 0) {
         m_targetColumn = key;
-        const std::int64_t tick = tickAtY(p.y());
+        const std::int64_t tick = m_scene.tickAtY(p.y());
         menu.addAction(tr("Insert Place Here"), this,
                        [this, key = *key, tick] { insertAt(key, tick, core::SymbolValue{}); });
-        menu.addAction(tr("Paste"), this, &StaffScene::paste);
+        menu.addAction(tr("Paste"), this, &StaffEditTool::paste);
     } else {
-        return;
+        return false;
     }
     menu.exec(event->screenPos());
     event->accept();
+    return true;
 }
 
-void StaffScene::dragEnterEvent(QGraphicsSceneDragDropEvent* event) {
-    event->setAccepted(m_document && event->mimeData()->hasFormat(kValueMimeType));
+void StaffEditTool::dragEnterEvent(QGraphicsSceneDragDropEvent* event) {
+    event->setAccepted(event->mimeData()->hasFormat(StaffScene::kValueMimeType));
 }
 
-void StaffScene::dragMoveEvent(QGraphicsSceneDragDropEvent* event) {
+void StaffEditTool::dragMoveEvent(QGraphicsSceneDragDropEvent* event) {
     const QPointF p = event->scenePos();
-    event->setAccepted(m_document && event->mimeData()->hasFormat(kValueMimeType) &&
-                       (symbolItemAt(p) || (columnAtX(p.x()) && p.y() <= 0)));
+    event->setAccepted(event->mimeData()->hasFormat(StaffScene::kValueMimeType) &&
+                       (m_scene.symbolItemAt(p) || (m_scene.columnAtX(p.x()) && p.y() <= 0)));
 }
 
-void StaffScene::dropEvent(QGraphicsSceneDragDropEvent* event) {
-    const QByteArray data = event->mimeData()->data(kValueMimeType);
+void StaffEditTool::dropEvent(QGraphicsSceneDragDropEvent* event) {
+    const QByteArray data = event->mimeData()->data(StaffScene::kValueMimeType);
     const std::optional<core::SymbolValue> value = core::parseValue(data.toStdString());
-    if (!m_document || !m_score || !value)
+    if (!m_scene.score() || !value)
         return;
     const QPointF p = event->scenePos();
-    if (SymbolItem* item = symbolItemAt(p)) { // onto a symbol: it takes the value
-        select({item->ref()});
+    if (SymbolItem* item = m_scene.symbolItemAt(p)) { // onto a symbol: it takes the value
+        m_scene.select({item->ref()});
         setSelectionValue(*value);
-    } else if (std::optional<core::ColumnKey> key = columnAtX(p.x()); key && p.y() <= 0) {
-        insertAt(*key, tickAtY(p.y()), *value);
+    } else if (std::optional<core::ColumnKey> key = m_scene.columnAtX(p.x()); key && p.y() <= 0) {
+        insertAt(*key, m_scene.tickAtY(p.y()), *value);
     }
     event->acceptProposedAction();
 }
