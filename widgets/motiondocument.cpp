@@ -41,10 +41,9 @@ core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString&
     m_path = path;
     m_hash = std::move(hash);
     m_hasClip = true;
-    m_edited = nullptr;
     m_positions.assign(m_skeleton.size(), glm::dvec3(0.0));
     m_rotations.assign(m_skeleton.size(), glm::dmat3(1.0));
-    emit clipChanged();
+    emit changed({.what = ChangeEvent::What::Clip});
     return core::Done{};
 }
 
@@ -53,12 +52,12 @@ void MotionDocument::setPositionRule(core::PositionRule rule) {
         return;
     m_clip.positionRule = rule;
     m_skeleton = core::compileSkeleton(m_clip).value(); // compiled before: the rule cannot fail
-    m_edited = nullptr;
-    emit clipChanged();
+    emit changed({.what = ChangeEvent::What::Clip});
 }
 
-const std::vector<glm::dvec3>& MotionDocument::positionsAt(int frame) {
-    return positionsIn(m_edited ? m_edited->data() : m_clip.frames.data(), frame);
+const std::vector<glm::dvec3>& MotionDocument::positionsOf(const std::vector<double>& frames,
+                                                           int frame) {
+    return positionsIn(frames.data(), frame);
 }
 
 const std::vector<glm::dvec3>& MotionDocument::sourcePositionsAt(int frame) {

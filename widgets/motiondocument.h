@@ -1,10 +1,11 @@
 #pragma once
 // The open motion: one QObject owning the clip and its compiled skeleton. Views listen to
-// clipChanged(); the core types stay passive (architecture.md practice 5).
+// changed() (ChangeEvent::What::Clip); the core types stay passive (architecture.md practice 5).
 
 #include "bvh/clip.h"
 #include "bvh/skeleton.h"
 #include "util/result.h"
+#include "widgets/changeevent.h"
 
 #include <QObject>
 #include <QString>
@@ -39,17 +40,14 @@ public:
     // The content hash of the file's bytes (as a score records it).
     const std::string& contentHash() const { return m_hash; }
 
-    // World positions of every node at `frame` (clamped to the clip), in declaration order: of
-    // the edited motion where there is one, else of the source.
-    const std::vector<glm::dvec3>& positionsAt(int frame);
-    // The same of the source motion as read.
+    // World positions of every node at `frame` (clamped to the clip), in declaration order, of
+    // the source motion as read; the edited motion's are ScoreDocument::positionsAt.
     const std::vector<glm::dvec3>& sourcePositionsAt(int frame);
-    // Channel frames in the clip's layout that replace the source's in positionsAt (the
-    // synthesized motion; not owned, must live until the next call); null: the source.
-    void setEditedFrames(const std::vector<double>* frames) { m_edited = frames; }
+    // The same of other channel frames in the clip's layout (`frames` holds frameCount rows).
+    const std::vector<glm::dvec3>& positionsOf(const std::vector<double>& frames, int frame);
 
 signals:
-    void clipChanged();
+    void changed(const kg::widgets::ChangeEvent& event);
 
 private:
     core::Status adopt(core::Result<core::Clip> clip, const QString& path, std::string hash);
@@ -59,7 +57,6 @@ private:
     core::Skeleton m_skeleton;
     QString m_path;
     std::string m_hash;
-    const std::vector<double>* m_edited = nullptr;
     bool m_hasClip = false;
     std::vector<glm::dvec3> m_positions;
     std::vector<glm::dmat3> m_rotations;

@@ -16,7 +16,10 @@ namespace kg::widgets {
 ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
     : QObject(parent), m_motion(motion) {
     // A new clip makes the score (and the synthesizer reading the old clip) meaningless.
-    connect(&motion, &MotionDocument::clipChanged, this, &ScoreDocument::clear);
+    connect(&motion, &MotionDocument::changed, this, [this](const ChangeEvent& event) {
+        if (event.what == ChangeEvent::What::Clip)
+            clear();
+    });
     connect(&m_undo, &QUndoStack::indexChanged, this, [this](int index) {
         if (!m_pushing)
             noteJournal(m_journal.appendIndex(index));
@@ -24,7 +27,6 @@ ScoreDocument::ScoreDocument(MotionDocument& motion, QObject* parent)
 }
 
 ScoreDocument::~ScoreDocument() {
-    m_motion.setEditedFrames(nullptr);
     removeJournal(); // a clean end: nothing to recover
 }
 
@@ -145,17 +147,15 @@ core::Status ScoreDocument::start(core::Score source, core::Score edited) {
         return synth.error();
     }
     m_synth = std::move(synth).value();
-    m_motion.setEditedFrames(&m_synth->frames());
     m_pushing = true; // clearing is no undo
     m_undo.clear();
     m_pushing = false;
-    emit scoreReset();
-    emit motionChanged();
+    emit changed({.what = ChangeEvent::What::Score});
+    emit changed({.what = ChangeEvent::What::Motion});
     return core::Done{};
 }
 
 void ScoreDocument::clear() {
-    m_motion.setEditedFrames(nullptr);
     m_synth.reset();
     m_pushing = true;
     m_undo.clear();
@@ -164,7 +164,7 @@ void ScoreDocument::clear() {
     m_source = {};
     m_score = {};
     m_path.clear();
-    emit scoreReset();
+    emit changed({.what = ChangeEvent::What::Score});
 }
 
 core::Status ScoreDocument::setConversion(const core::ConversionTemplate& conversion,
@@ -175,7 +175,7 @@ core::Status ScoreDocument::setConversion(const core::ConversionTemplate& conver
         return core::Done{};
     if (core::Status s = m_synth->synthesize(m_score); !s)
         return s;
-    emit motionChanged();
+    emit changed({.what = ChangeEvent::What::Motion});
     return core::Done{};
 }
 
@@ -226,17 +226,20 @@ bool ScoreDocument::gestureEdit(int gesture, std::vector<core::Edit> edits, cons
     // A step undoes the last one and applies the new: the views hear of it once, per column.
     m_pending.emplace();
     const bool done = replaceGestureStep(std::move(edits), text);
-    std::map<core::ColumnKey, std::pair<std::int64_t, std::int64_t>> changed;
+    std::map<core::ColumnKey, std::pair<std::int64_t, std::int64_t>> spans;
     for (const core::EditSpan& span : *m_pending) {
-        auto [it, fresh] = changed.try_emplace(span.column, span.begin, span.end);
+        auto [it, fresh] = spans.try_emplace(span.column, span.begin, span.end);
         it->second = {std::min(it->second.first, span.begin),
                       std::max(it->second.second, span.end)};
     }
     m_pending.reset();
-    for (const auto& [column, span] : changed)
-        emit scoreEdited(column, span.first, span.second);
-    if (!changed.empty())
-        emit motionChanged();
+    for (const auto& [column, span] : spans)
+        emit changed({.what = ChangeEvent::What::Edit,
+                      .column = column,
+                      .begin = span.first,
+                      .end = span.second});
+    if (!spans.empty())
+        emit changed({.what = ChangeEvent::What::Motion});
     return done;
 }
 
@@ -287,8 +290,11 @@ core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<cor
         return inverses;
     }
     for (const core::EditSpan& span : spans)
-        emit scoreEdited(span.column, span.begin, span.end);
-    emit motionChanged();
+        emit changed({.what = ChangeEvent::What::Edit,
+                      .column = span.column,
+                      .begin = span.begin,
+                      .end = span.end});
+    emit changed({.what = ChangeEvent::What::Motion});
     return inverses;
 }
 
@@ -302,6 +308,11 @@ bool ScoreDocument::isEdited(const core::ColumnKey& column, const core::Symbol& 
 const std::vector<double>& ScoreDocument::frames() const {
     static const std::vector<double> none;
     return m_synth ? m_synth->frames() : none;
+}
+
+const std::vector<glm::dvec3>& ScoreDocument::positionsAt(int frame) {
+    return m_synth ? m_motion.positionsOf(m_synth->frames(), frame)
+                   : m_motion.sourcePositionsAt(frame);
 }
 
 core::Clip ScoreDocument::editedClip() const {

@@ -7,6 +7,7 @@
 #include "notation/scoreedit.h"
 #include "synthesis/conversiontemplate.h"
 #include "synthesis/synthesissetup.h"
+#include "widgets/changeevent.h"
 
 #include <QObject>
 #include <QString>
@@ -82,13 +83,14 @@ public:
     const std::vector<double>& frames() const;
     core::Clip editedClip() const;
 
+    // World positions of every node at `frame` of the motion as edited (the source's where there
+    // is no score), as MotionDocument::sourcePositionsAt.
+    const std::vector<glm::dvec3>& positionsAt(int frame);
+
 signals:
-    // A new score (notated or adopted) or none.
-    void scoreReset();
-    // An edit, an undo or a redo changed `column` between ticks [begin, end).
-    void scoreEdited(const core::ColumnKey& column, std::int64_t begin, std::int64_t end);
-    // The synthesized motion changed (after scoreReset or scoreEdited).
-    void motionChanged();
+    // A new score (What::Score), an edit, undo or redo of a column's ticks (What::Edit, one per
+    // column), and after either the synthesized motion (What::Motion).
+    void changed(const kg::widgets::ChangeEvent& event);
 
 private:
     core::Status start(core::Score source, core::Score edited);

@@ -67,9 +67,12 @@ void StaffScene::setDocument(ScoreDocument* document) {
     m_tool = new StaffEditTool(*this, *document);
     connect(m_tool, &StaffEditTool::editRefused, this, &StaffScene::editRefused);
     auto reset = [this] { setScore(m_document->hasScore() ? &m_document->score() : nullptr); };
-    connect(document, &ScoreDocument::scoreReset, this, reset);
-    connect(document, &ScoreDocument::scoreEdited, this,
-            [this](const core::ColumnKey& key, std::int64_t, std::int64_t) { refreshColumn(key); });
+    connect(document, &ScoreDocument::changed, this, [this, reset](const ChangeEvent& event) {
+        if (event.what == ChangeEvent::What::Score)
+            reset();
+        else if (event.what == ChangeEvent::What::Edit)
+            refreshColumn(event.column);
+    });
     reset();
 }
 
@@ -100,7 +103,7 @@ void StaffScene::setPlayheadTick(std::int64_t tick) {
 
 void StaffScene::rebuild() {
     if (m_tool)
-        m_tool->cancelDrag(); // its items are gone
+        m_tool->cancelDrag();    // its items are gone
     m_restoringSelection = true; // clear() deselects: keep the selection for the new items
     clear();
     m_restoringSelection = false;

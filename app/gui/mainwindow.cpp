@@ -68,10 +68,14 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addWidget(m_status, 1);
     createMenus();
 
-    connect(&m_document, &widgets::MotionDocument::clipChanged, this, &MainWindow::showClip);
-    connect(&m_scoreDocument, &widgets::ScoreDocument::scoreReset, this, &MainWindow::showScore);
-    connect(&m_scoreDocument, &widgets::ScoreDocument::motionChanged, this,
-            [this] { showFrame(m_transport->frame()); });
+    connect(&m_document, &widgets::MotionDocument::changed, this, &MainWindow::showClip);
+    connect(&m_scoreDocument, &widgets::ScoreDocument::changed, this,
+            [this](const widgets::ChangeEvent& event) {
+                if (event.what == widgets::ChangeEvent::What::Score)
+                    showScore();
+                else if (event.what == widgets::ChangeEvent::What::Motion)
+                    showFrame(m_transport->frame());
+            });
     connect(&m_scoreDocument.undoStack(), &QUndoStack::cleanChanged, this,
             &MainWindow::updateTitle);
     connect(m_transport, &widgets::TransportBar::frameChanged, this, &MainWindow::showFrame);
@@ -181,7 +185,7 @@ void MainWindow::notateClip(const core::JointMapping& mapping,
 
 void MainWindow::showFrame(int frame) {
     if (m_preview && m_document.hasClip()) {
-        m_preview->setPose(m_document.positionsAt(frame));
+        m_preview->setPose(m_scoreDocument.positionsAt(frame));
         m_preview->setGhostPose(m_ghostAction->isChecked() && m_scoreDocument.hasScore()
                                     ? m_document.sourcePositionsAt(frame)
                                     : std::vector<glm::dvec3>{});

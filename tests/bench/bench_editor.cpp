@@ -108,7 +108,8 @@ int benchDrag() {
         std::vector<double> refresh, copy;
         for (int i = 0; i < 50; ++i) {
             timer.start();
-            emit window.scoreDocument().scoreEdited(arm, 0, 0);
+            emit window.scoreDocument().changed(
+                {.what = kg::widgets::ChangeEvent::What::Edit, .column = arm});
             refresh.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
             timer.start();
             kg::core::Score copied = window.score();

@@ -110,7 +110,7 @@ TEST_CASE("dragging a symbol moves it in time as one undo step", "[gui][editing]
     // The preview shows the edited motion: at a frame inside the shifted span the pose differs.
     e.window.transport()->setFrame(static_cast<int>(moved.start / 4 + 40));
     const std::vector<glm::dvec3> edited =
-        e.window.document().positionsAt(e.window.transport()->frame());
+        e.window.scoreDocument().positionsAt(e.window.transport()->frame());
     const std::vector<glm::dvec3> source =
         e.window.document().sourcePositionsAt(e.window.transport()->frame());
     CHECK(edited != source);
