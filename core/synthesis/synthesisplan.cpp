@@ -196,100 +196,146 @@ std::optional<std::pair<std::int64_t, std::int64_t>> framesThatDiffer(const Colu
     return std::pair{std::min(first, end), end};
 }
 
-ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
-                      const ScoreColumn* edited, const Score& sourceNotation,
-                      const ConversionTemplate& conversion, BlendMemo* memo) {
-    ColumnPlan plan;
-    plan.conversion = &conversion;
-    const NotationSettings& settings = sourceNotation.settings;
-    const auto frames = static_cast<std::int64_t>(source.performerDirection.size());
-    const std::vector<Symbol>& symbols = edited ? edited->symbols : sourceSymbols;
-    const SectorClassifier classify(settings);
-    BlendContext context{&source, &settings, &classify, &symbols, {}, memo};
-    if (memo)
-        memo->beginPlan();
-    plan.reach = blendReach(settings);
-    std::int64_t cursor = 0;
+namespace {
+
+// Builds one column's plan piece by piece, from the first frame to the last.
+class PlanBuilder {
+public:
+    PlanBuilder(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
+                const std::vector<Symbol>& symbols, const NotationSettings& settings,
+                const ConversionTemplate& conversion, BlendMemo* memo)
+        : m_source(source), m_sourceSymbols(sourceSymbols), m_symbols(symbols),
+          m_settings(settings), m_conversion(conversion),
+          m_classify(settings), m_context{.source = &source,
+                                          .settings = &settings,
+                                          .classify = &m_classify,
+                                          .symbols = &symbols,
+                                          .memo = memo},
+          m_frames(static_cast<std::int64_t>(source.performerDirection.size())) {
+        m_plan.conversion = &conversion;
+        m_plan.reach = blendReach(settings);
+    }
+
+    ColumnPlan build() {
+        for (const Symbol& s : m_symbols)
+            addSymbol(s);
+        addGap(m_frames);
+        settlePending();
+        return std::move(m_plan);
+    }
+
+private:
+    void settlePending() {
+        if (m_blendPending)
+            chooseBlend(m_plan, m_plan.pieces.size() - 1, m_context);
+        m_blendPending = false;
+    }
+
     // A blend is chosen once both its pieces are whole: a Source piece grows while the symbols
     // after it are unchanged too, so the blend into it waits until something else follows.
-    bool blendPending = false;
-    auto settlePending = [&] {
-        if (blendPending)
-            chooseBlend(plan, plan.pieces.size() - 1, context);
-        blendPending = false;
-    };
-    auto add = [&](PlanPiece piece) {
+    void add(const PlanPiece& piece) {
         if (piece.end <= piece.first)
             return;
-        if (!plan.pieces.empty() && piece.kind == PlanPiece::Kind::Source &&
-            plan.pieces.back().kind == PlanPiece::Kind::Source) {
-            plan.pieces.back().end = piece.end;
-            plan.pieces.back().value = piece.value;
+        std::vector<PlanPiece>& pieces = m_plan.pieces;
+        if (!pieces.empty() && piece.kind == PlanPiece::Kind::Source &&
+            pieces.back().kind == PlanPiece::Kind::Source) {
+            pieces.back().end = piece.end;
+            pieces.back().value = piece.value;
             return;
         }
         settlePending();
-        plan.pieces.push_back(piece);
-        if (plan.pieces.size() == 1)
-            context.startValue = piece.value;
+        pieces.push_back(piece);
+        if (pieces.size() == 1)
+            m_context.startValue = piece.value;
         else if (piece.kind == PlanPiece::Kind::Source)
-            blendPending = true;
+            m_blendPending = true;
         else
-            chooseBlend(plan, plan.pieces.size() - 1, context);
-    };
-    auto addGap = [&](std::int64_t end) {
-        if (end <= cursor)
+            chooseBlend(m_plan, pieces.size() - 1, m_context);
+    }
+
+    void addGap(std::int64_t end) {
+        if (end <= m_cursor)
             return;
-        PlanPiece hold{PlanPiece::Kind::Hold,       cursor, end, {}, glm::dmat3(1.0),
-                       source.performerDirection[0]};
+        PlanPiece hold{PlanPiece::Kind::Hold,         m_cursor, end, {}, glm::dmat3(1.0),
+                       m_source.performerDirection[0]};
         settlePending(); // the held direction is the one the piece before reaches
-        if (!plan.pieces.empty()) {
-            const PlanPiece& before = plan.pieces.back();
+        holdWhatCameBefore(hold);
+        add(hold);
+        m_cursor = end;
+    }
+
+    // What a gap holds: what the piece before it reached, or at the start the starting position.
+    void holdWhatCameBefore(PlanPiece& hold) const {
+        if (!m_plan.pieces.empty()) {
+            const PlanPiece& before = m_plan.pieces.back();
             // The value the piece before showed: its symbol's value (the last symbol of a Source
             // run).
             const Symbol* last = nullptr;
-            for (const Symbol& s : symbols)
-                if (firstFrameAt(s.start, settings.framesPerBeat) < before.end)
+            for (const Symbol& s : m_symbols)
+                if (firstFrameAt(s.start, m_settings.framesPerBeat) < before.end)
                     last = &s;
             hold.value = last ? last->value : before.value;
-            hold.direction =
-                lastReached(before, plan, source, hold.value, conversion, classify, settings);
-        } else if (!sourceSymbols.empty()) {
+            hold.direction = lastReached(before, m_plan, m_source, hold.value, m_conversion,
+                                         m_classify, m_settings);
+        } else if (!m_sourceSymbols.empty()) {
             // The starting position: frame 0, in the sector the notation gives it (frame 0's own
             // label may be a run too short to be kept, such as a T-pose's single frame).
-            hold.value = sourceSymbols.front().value;
+            hold.value = m_sourceSymbols.front().value;
             hold.direction =
-                intoSector(hold.direction, source.key, hold.value, conversion, settings);
+                intoSector(hold.direction, m_source.key, hold.value, m_conversion, m_settings);
         } else {
             hold.value =
-                classify.plain({hold.direction.x, hold.direction.y, hold.direction.z}, 1.0);
+                m_classify.plain({hold.direction.x, hold.direction.y, hold.direction.z}, 1.0);
         }
-        add(hold);
-        cursor = end;
-    };
-    for (const Symbol& s : symbols) {
-        const std::int64_t first = std::min(firstFrameAt(s.start, settings.framesPerBeat), frames);
-        const std::int64_t end = std::min(firstFrameAt(s.end(), settings.framesPerBeat), frames);
+    }
+
+    void addSymbol(const Symbol& s) {
+        const int fpb = m_settings.framesPerBeat;
+        const std::int64_t first = std::min(firstFrameAt(s.start, fpb), m_frames);
+        const std::int64_t end = std::min(firstFrameAt(s.end(), fpb), m_frames);
         addGap(first);
         // The source's symbols are in order of start: the one that could equal s is found.
         auto same =
-            std::lower_bound(sourceSymbols.begin(), sourceSymbols.end(), s.start,
+            std::lower_bound(m_sourceSymbols.begin(), m_sourceSymbols.end(), s.start,
                              [](const Symbol& o, std::int64_t start) { return o.start < start; });
-        const bool unchanged = same != sourceSymbols.end() && sameSymbol(*same, s);
-        std::optional<glm::dvec3> templ = conversion.direction(source.key, s.value);
+        const bool unchanged = same != m_sourceSymbols.end() && sameSymbol(*same, s);
+        std::optional<glm::dvec3> templ = m_conversion.direction(m_source.key, s.value);
         if (unchanged || !templ || end <= first) {
             add({PlanPiece::Kind::Source, first, end, s.value, glm::dmat3(1.0), {0, 0, 1}});
         } else {
             glm::dvec3 mean(0.0);
             for (std::int64_t f = first; f < end; ++f)
-                mean += source.performerDirection[static_cast<size_t>(f)];
+                mean += m_source.performerDirection[static_cast<size_t>(f)];
             const glm::dmat3 turn =
                 glm::length(mean) > 1e-9 ? rotationBetween(mean, *templ) : glm::dmat3(1.0);
             add({PlanPiece::Kind::Target, first, end, s.value, turn, *templ});
         }
-        cursor = std::max(cursor, end);
+        m_cursor = std::max(m_cursor, end);
     }
-    addGap(frames);
-    settlePending();
+
+    const ColumnSource& m_source;
+    const std::vector<Symbol>& m_sourceSymbols;
+    const std::vector<Symbol>& m_symbols;
+    const NotationSettings& m_settings;
+    const ConversionTemplate& m_conversion;
+    const SectorClassifier m_classify;
+    BlendContext m_context;
+    const std::int64_t m_frames;
+    ColumnPlan m_plan;
+    std::int64_t m_cursor = 0;
+    bool m_blendPending = false;
+};
+
+} // namespace
+
+ColumnPlan planColumn(const ColumnSource& source, const std::vector<Symbol>& sourceSymbols,
+                      const ScoreColumn* edited, const Score& sourceNotation,
+                      const ConversionTemplate& conversion, BlendMemo* memo) {
+    if (memo)
+        memo->beginPlan();
+    ColumnPlan plan = PlanBuilder(source, sourceSymbols, edited ? edited->symbols : sourceSymbols,
+                                  sourceNotation.settings, conversion, memo)
+                          .build();
     if (memo)
         memo->endPlan();
     return plan;
