@@ -37,6 +37,25 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
     setObjectName(QStringLiteral("mappingDialog"));
     setWindowTitle(tr("Joint Mapping"));
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(createSureness(suggestion));
+    layout->addLayout(createPresetRow());
+    layout->addWidget(createTable(), 1);
+    layout->addLayout(createFacingForm());
+    m_problem = new QLabel(this);
+    m_problem->setObjectName(QStringLiteral("mappingProblem"));
+    m_problem->setWordWrap(true);
+    m_problem->setStyleSheet(QStringLiteral("color: #b00020"));
+    layout->addWidget(m_problem);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    m_ok = buttons->button(QDialogButtonBox::Ok);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addWidget(buttons);
+    setMapping(suggestion.mapping);
+    resize(820, 720);
+}
+
+QLabel* MappingDialog::createSureness(const core::MappingSuggestion& suggestion) {
     m_sureness = new QLabel(this);
     m_sureness->setObjectName(QStringLiteral("mappingSureness"));
     m_sureness->setWordWrap(true);
@@ -51,8 +70,10 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
                   .arg(percent)
                   .arg(suggestion.unmapped.size())
                   .arg(suggestion.byTopology.size()));
-    layout->addWidget(m_sureness);
+    return m_sureness;
+}
 
+QLayout* MappingDialog::createPresetRow() {
     auto* presetRow = new QHBoxLayout;
     m_presets = new QComboBox(this);
     m_presets->addItem(tr("Built-in presets..."));
@@ -80,8 +101,10 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
     presetRow->addWidget(m_presets, 1);
     presetRow->addWidget(load);
     presetRow->addWidget(save);
-    layout->addLayout(presetRow);
+    return presetRow;
+}
 
+QTableWidget* MappingDialog::createTable() {
     m_table = new QTableWidget(static_cast<int>(m_columns.size()), 4, this);
     m_table->setObjectName(QStringLiteral("mappingTable"));
     m_table->setHorizontalHeaderLabels(
@@ -106,8 +129,10 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
     }
     connect(m_table, &QTableWidget::currentCellChanged, this,
             [this](int row) { highlightRow(row); });
-    layout->addWidget(m_table, 1);
+    return m_table;
+}
 
+QLayout* MappingDialog::createFacingForm() {
     auto* form = new QFormLayout;
     m_leftHip = jointChooser(true);
     m_rightHip = jointChooser(true);
@@ -124,22 +149,10 @@ MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggesti
     form->addRow(tr("Facing: right hip"), m_rightHip);
     form->addRow(tr("Up axis"), m_up);
     form->addRow(tr("Position channels"), m_rule);
-    layout->addLayout(form);
     for (QComboBox* c : {m_leftHip, m_rightHip})
         connect(c, &QComboBox::currentIndexChanged, this, &MappingDialog::check);
 
-    m_problem = new QLabel(this);
-    m_problem->setObjectName(QStringLiteral("mappingProblem"));
-    m_problem->setWordWrap(true);
-    m_problem->setStyleSheet(QStringLiteral("color: #b00020"));
-    layout->addWidget(m_problem);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    m_ok = buttons->button(QDialogButtonBox::Ok);
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    layout->addWidget(buttons);
-    setMapping(suggestion.mapping);
-    resize(820, 720);
+    return form;
 }
 
 QComboBox* MappingDialog::jointChooser(bool allowNone) {

@@ -12,6 +12,7 @@
 
 class QComboBox;
 class QLabel;
+class QLayout;
 class QPushButton;
 class QTableWidget;
 
@@ -44,6 +45,11 @@ signals:
     void jointsHighlighted(const std::vector<int>& nodes);
 
 private:
+    // The parts of the dialog, top to bottom.
+    QLabel* createSureness(const core::MappingSuggestion& suggestion);
+    QLayout* createPresetRow();
+    QTableWidget* createTable();
+    QLayout* createFacingForm();
     QComboBox* jointChooser(bool allowNone);
     void choose(QComboBox* chooser, const std::string& name);
     static std::string chosen(const QComboBox* chooser);

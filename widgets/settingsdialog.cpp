@@ -17,6 +17,31 @@ SettingsDialog::SettingsDialog(const core::NotationSettings& settings, bool hasE
     setObjectName(QStringLiteral("settingsDialog"));
     setWindowTitle(tr("Notation Settings"));
     auto* layout = new QVBoxLayout(this);
+    layout->addLayout(createForm());
+    if (hasEdits) {
+        auto* warning = new QLabel(
+            tr("<b>Re-notating drops the edits made so far</b> (the score is notated afresh from "
+               "the motion capture; save it first to keep them)."),
+            this);
+        warning->setObjectName(QStringLiteral("settingsWarning"));
+        warning->setWordWrap(true);
+        layout->addWidget(warning);
+    }
+    m_problem = new QLabel(this);
+    m_problem->setObjectName(QStringLiteral("settingsProblem"));
+    m_problem->setStyleSheet(QStringLiteral("color: #b00020"));
+    m_problem->setWordWrap(true);
+    layout->addWidget(m_problem);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    m_ok = buttons->button(QDialogButtonBox::Ok);
+    m_ok->setText(tr("Re-notate"));
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addWidget(buttons);
+    setSettings(settings);
+}
+
+QFormLayout* SettingsDialog::createForm() {
     auto* form = new QFormLayout;
     auto spin = [this](int low, int high) {
         auto* box = new QSpinBox(this);
@@ -52,28 +77,7 @@ SettingsDialog::SettingsDialog(const core::NotationSettings& settings, bool hasE
     m_directionFrame->addItem(
         tr("Torso: tilting with the shoulders and spine (LabanotationSuite)"));
     form->addRow(tr("Directions measured in"), m_directionFrame);
-    layout->addLayout(form);
-    if (hasEdits) {
-        auto* warning = new QLabel(
-            tr("<b>Re-notating drops the edits made so far</b> (the score is notated afresh from "
-               "the motion capture; save it first to keep them)."),
-            this);
-        warning->setObjectName(QStringLiteral("settingsWarning"));
-        warning->setWordWrap(true);
-        layout->addWidget(warning);
-    }
-    m_problem = new QLabel(this);
-    m_problem->setObjectName(QStringLiteral("settingsProblem"));
-    m_problem->setStyleSheet(QStringLiteral("color: #b00020"));
-    m_problem->setWordWrap(true);
-    layout->addWidget(m_problem);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    m_ok = buttons->button(QDialogButtonBox::Ok);
-    m_ok->setText(tr("Re-notate"));
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-    layout->addWidget(buttons);
-    setSettings(settings);
+    return form;
 }
 
 void SettingsDialog::setSettings(const core::NotationSettings& s) {

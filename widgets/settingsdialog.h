@@ -8,6 +8,7 @@
 #include <QDialog>
 
 class QComboBox;
+class QFormLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -25,6 +26,7 @@ public:
     QString problem() const;
 
 private:
+    QFormLayout* createForm(); // the settings, one row each
     void check();
 
     QSpinBox* m_framesPerBeat = nullptr;

@@ -85,6 +85,27 @@ std::optional<std::int64_t> beatsToTicks(std::string_view text) {
         std::llround(beats * static_cast<double>(core::kTicksPerBeat)));
 }
 
+// The settings the options give, over the defaults for the frame time; nullopt (having said why)
+// when an option is wrong.
+std::optional<core::NotationSettings> notationSettings(const Args& args, double frameTime) {
+    core::NotationSettings settings = core::NotationSettings::defaultsFor(frameTime);
+    std::optional<int> fpb = setting(args, "--frames-per-beat", settings.framesPerBeat);
+    std::optional<int> bpb = setting(args, "--beats-per-bar", settings.beatsPerBar);
+    std::optional<int> subdivision = setting(args, "--subdivision", settings.subdivision);
+    if (!fpb || !bpb || !subdivision)
+        return std::nullopt;
+    settings.framesPerBeat = *fpb;
+    settings.beatsPerBar = *bpb;
+    settings.subdivision = *subdivision;
+    if (args.has("--torso-frame"))
+        settings.directionFrame = core::DirectionFrame::Torso;
+    if (core::Status valid = settings.validate(); !valid) {
+        std::cerr << "kinetograph-cli: " << valid.error().message << "\n";
+        return std::nullopt;
+    }
+    return settings;
+}
+
 } // namespace
 
 int runNotate(const Arguments& argv) {
@@ -112,21 +133,9 @@ int runNotate(const Arguments& argv) {
         options->positionRule = mapping->positionRule; // the rule saved with the mapping wins
         clip = loadClip(path, *options);
     }
-    core::NotationSettings settings = core::NotationSettings::defaultsFor(clip->frameTime);
-    std::optional<int> fpb = setting(*args, "--frames-per-beat", settings.framesPerBeat);
-    std::optional<int> bpb = setting(*args, "--beats-per-bar", settings.beatsPerBar);
-    std::optional<int> subdivision = setting(*args, "--subdivision", settings.subdivision);
-    if (!fpb || !bpb || !subdivision)
+    std::optional<core::NotationSettings> settings = notationSettings(*args, clip->frameTime);
+    if (!settings)
         return kUsage;
-    settings.framesPerBeat = *fpb;
-    settings.beatsPerBar = *bpb;
-    settings.subdivision = *subdivision;
-    if (args->has("--torso-frame"))
-        settings.directionFrame = core::DirectionFrame::Torso;
-    if (core::Status valid = settings.validate(); !valid) {
-        std::cerr << "kinetograph-cli: " << valid.error().message << "\n";
-        return kUsage;
-    }
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
     core::Result<std::string> bytes = core::readWholeFile(path);
     if (!skeleton || !bytes) {
@@ -136,7 +145,7 @@ int runNotate(const Arguments& argv) {
     const core::NotatorJob job{.clip = &*clip,
                                .skeleton = &*skeleton,
                                .mapping = &*mapping,
-                               .settings = settings,
+                               .settings = *settings,
                                .source = {.path = path, .hash = core::contentHash(*bytes)}};
     core::Result<core::Score> score = job.run();
     if (!score) {

@@ -31,29 +31,23 @@ void MainWindow::createMenus() {
     });
 }
 
+QAction* MainWindow::addFileAction(QMenu* menu, const QString& text, FileDialog dialog,
+                                   const QString& filter,
+                                   const std::function<void(const QString&)>& use) {
+    return menu->addAction(text, this, [this, text, dialog, filter, use] {
+        QString title = text;
+        title.remove(QLatin1Char('&')).remove(QStringLiteral("..."));
+        const QString path = dialog == FileDialog::Open
+                                 ? QFileDialog::getOpenFileName(this, title, QString(), filter)
+                                 : QFileDialog::getSaveFileName(this, title, QString(), filter);
+        if (!path.isEmpty())
+            use(path);
+    });
+}
+
 void MainWindow::createFileMenu() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open Motion..."), this, [this] {
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Open Motion"), QString(),
-                                         tr("Motion (*.bvh *.csv);;BVH motion (*.bvh);;Kinect v2 "
-                                            "capture (*.csv);;All files (*)"));
-        if (!path.isEmpty() && confirmDiscard())
-            openBvh(path);
-    });
-    open->setShortcut(QKeySequence::Open);
-    file->addAction(tr("Open Score..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open Score"), QString(),
-                                                          tr("Scores (*.lnd);;All files (*)"));
-        if (!path.isEmpty() && confirmDiscard())
-            openScore(path);
-    });
-    file->addAction(tr("Open &Sample Motion"), this, [this] {
-        if (confirmDiscard())
-            openSample();
-    });
-    m_recentMenu = file->addMenu(tr("Recent Files"));
-    updateRecentMenu();
+    createOpenActions(file);
     file->addSeparator();
     QAction* save = file->addAction(tr("&Save Score"), this, [this] {
         if (m_scoreDocument.path().isEmpty()) {
@@ -66,45 +60,55 @@ void MainWindow::createFileMenu() {
         }
     });
     save->setShortcut(QKeySequence::Save);
-    QAction* saveAs = file->addAction(tr("Save Score &As..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save Score As"), QString(),
-                                                          tr("Scores (*.lnd)"));
-        if (!path.isEmpty())
-            saveScore(path);
-    });
-    saveAs->setShortcut(QKeySequence::SaveAs);
+    addFileAction(file, tr("Save Score &As..."), FileDialog::Save, tr("Scores (*.lnd)"),
+                  [this](const QString& path) { saveScore(path); })
+        ->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
-    QAction* exportMotion = file->addAction(tr("&Export BVH..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export BVH"), QString(),
-                                                          tr("BVH motion (*.bvh)"));
-        if (!path.isEmpty())
-            exportBvh(path);
-    });
-    exportMotion->setObjectName(QStringLiteral("exportBvhAction"));
-    file->addAction(tr("Export Score as SVG, PDF or PNG..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("Export Score"), QString(), tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"));
-        if (path.isEmpty())
-            return;
-        if (core::Status s = widgets::exportStaff(score(), path); !s)
-            showError(tr("Cannot export the score"), QString::fromStdString(s.error().format()));
-    });
-    file->addSeparator();
-    file->addAction(tr("Import LabanotationSuite Score..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Import LabanotationSuite Score"), QString(), tr("Suite scores (*.json)"));
-        if (!path.isEmpty())
-            importSuiteScore(path);
-    });
-    file->addAction(tr("Export LabanotationSuite Score..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("Export LabanotationSuite Score"), QString(), tr("Suite scores (*.json)"));
-        if (!path.isEmpty())
-            exportSuiteScore(path);
-    });
+    createExportActions(file);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+}
+
+void MainWindow::createOpenActions(QMenu* file) {
+    addFileAction(file, tr("&Open Motion..."), FileDialog::Open,
+                  tr("Motion (*.bvh *.csv);;BVH motion (*.bvh);;Kinect v2 capture (*.csv);;All "
+                     "files (*)"),
+                  [this](const QString& path) {
+                      if (confirmDiscard())
+                          openBvh(path);
+                  })
+        ->setShortcut(QKeySequence::Open);
+    addFileAction(file, tr("Open Score..."), FileDialog::Open, tr("Scores (*.lnd);;All files (*)"),
+                  [this](const QString& path) {
+                      if (confirmDiscard())
+                          openScore(path);
+                  });
+    file->addAction(tr("Open &Sample Motion"), this, [this] {
+        if (confirmDiscard())
+            openSample();
+    });
+    m_recentMenu = file->addMenu(tr("Recent Files"));
+    updateRecentMenu();
+}
+
+void MainWindow::createExportActions(QMenu* file) {
+    addFileAction(file, tr("&Export BVH..."), FileDialog::Save, tr("BVH motion (*.bvh)"),
+                  [this](const QString& path) { exportBvh(path); })
+        ->setObjectName(QStringLiteral("exportBvhAction"));
+    addFileAction(file, tr("Export Score as SVG, PDF or PNG..."), FileDialog::Save,
+                  tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"), [this](const QString& path) {
+                      if (core::Status s = widgets::exportStaff(score(), path); !s)
+                          showError(tr("Cannot export the score"),
+                                    QString::fromStdString(s.error().format()));
+                  });
+    file->addSeparator();
+    addFileAction(file, tr("Import LabanotationSuite Score..."), FileDialog::Open,
+                  tr("Suite scores (*.json)"),
+                  [this](const QString& path) { importSuiteScore(path); });
+    addFileAction(file, tr("Export LabanotationSuite Score..."), FileDialog::Save,
+                  tr("Suite scores (*.json)"),
+                  [this](const QString& path) { exportSuiteScore(path); });
 }
 
 void MainWindow::createEditMenu() {

@@ -35,18 +35,44 @@ MainWindow::MainWindow(QWidget* parent)
     layout->setSpacing(0);
     m_splitter = new QSplitter(Qt::Horizontal, central);
     m_splitter->setObjectName(QStringLiteral("mainSplitter"));
+    m_splitter->addWidget(createPreview());
+    m_splitter->addWidget(createStaffSide());
+    m_splitter->setStretchFactor(0, 1);
+    m_splitter->setStretchFactor(1, 0);
+    m_splitter->setSizes({700, 540});
+    layout->addWidget(m_splitter, 1);
+    layout->addWidget(m_transport);
+    setCentralWidget(central);
+    m_status = new QLabel(this);
+    statusBar()->addWidget(m_status, 1);
+    createMenus();
+    connectViews();
+
+    QDir().mkpath(journalDirectory());
+    m_scoreDocument.setJournalPath(QStringLiteral("%1/%2.journal")
+                                       .arg(journalDirectory())
+                                       .arg(QCoreApplication::applicationPid()));
+    QSettings settings;
+    m_askMappingWhenUnsure = settings.value(QStringLiteral("askMappingWhenUnsure"), true).toBool();
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
+        resize(1240, 800);
+    m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());
+}
+
+QWidget* MainWindow::createPreview() {
     if (widgets::openGlAvailable()) {
         m_preview = new widgets::SkeletonPreview(m_splitter);
-        m_splitter->addWidget(m_preview->widget());
-    } else {
-        auto* placeholder =
-            new QLabel(tr("The skeleton preview needs OpenGL, which this platform does not offer."),
-                       m_splitter);
-        placeholder->setObjectName(QStringLiteral("previewPlaceholder"));
-        placeholder->setAlignment(Qt::AlignCenter);
-        placeholder->setMinimumSize(320, 240);
-        m_splitter->addWidget(placeholder);
+        return m_preview->widget();
     }
+    auto* placeholder = new QLabel(
+        tr("The skeleton preview needs OpenGL, which this platform does not offer."), m_splitter);
+    placeholder->setObjectName(QStringLiteral("previewPlaceholder"));
+    placeholder->setAlignment(Qt::AlignCenter);
+    placeholder->setMinimumSize(320, 240);
+    return placeholder;
+}
+
+QWidget* MainWindow::createStaffSide() {
     auto* staffSide = new QWidget(m_splitter);
     auto* staffLayout = new QVBoxLayout(staffSide);
     staffLayout->setContentsMargins(0, 0, 0, 0);
@@ -57,17 +83,10 @@ MainWindow::MainWindow(QWidget* parent)
     m_staffView = new widgets::StaffView(m_staff, staffSide);
     m_staffView->setObjectName(QStringLiteral("staffView"));
     staffLayout->addWidget(m_staffView, 1);
-    m_splitter->addWidget(staffSide);
-    m_splitter->setStretchFactor(0, 1);
-    m_splitter->setStretchFactor(1, 0);
-    m_splitter->setSizes({700, 540});
-    layout->addWidget(m_splitter, 1);
-    layout->addWidget(m_transport);
-    setCentralWidget(central);
-    m_status = new QLabel(this);
-    statusBar()->addWidget(m_status, 1);
-    createMenus();
+    return staffSide;
+}
 
+void MainWindow::connectViews() {
     connect(&m_document, &widgets::MotionDocument::changed, this, &MainWindow::showClip);
     connect(&m_scoreDocument, &widgets::ScoreDocument::changed, this,
             [this](const widgets::ChangeEvent& event) {
@@ -87,16 +106,6 @@ MainWindow::MainWindow(QWidget* parent)
             [this](const QString& why) { statusBar()->showMessage(why, 4000); });
     connect(m_palette, &widgets::SymbolPalette::valueChosen, m_staff,
             &widgets::StaffScene::setSelectionValue);
-
-    QDir().mkpath(journalDirectory());
-    m_scoreDocument.setJournalPath(QStringLiteral("%1/%2.journal")
-                                       .arg(journalDirectory())
-                                       .arg(QCoreApplication::applicationPid()));
-    QSettings settings;
-    m_askMappingWhenUnsure = settings.value(QStringLiteral("askMappingWhenUnsure"), true).toBool();
-    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
-        resize(1240, 800);
-    m_splitter->restoreState(settings.value(QStringLiteral("window/splitter")).toByteArray());
 }
 
 MainWindow::~MainWindow() = default;

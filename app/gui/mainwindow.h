@@ -8,6 +8,8 @@
 
 #include <QMainWindow>
 
+#include <functional>
+
 class QAction;
 class QLabel;
 class QMenu;
@@ -75,8 +77,17 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    QWidget* createPreview(); // the skeleton preview, or a placeholder without OpenGL
+    QWidget* createStaffSide();
+    void connectViews();
     void createMenus();
     void createFileMenu();
+    void createOpenActions(QMenu* file);
+    void createExportActions(QMenu* file);
+    enum class FileDialog { Open, Save };
+    // An action that asks for a file (its dialog titled as the action) and hands it to `use`.
+    QAction* addFileAction(QMenu* menu, const QString& text, FileDialog dialog,
+                           const QString& filter, const std::function<void(const QString&)>& use);
     void createEditMenu();
     void createMotionMenu();
     void createViewMenu();

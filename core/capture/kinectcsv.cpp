@@ -41,6 +41,53 @@ Error syntax(const std::string& file, int line, int column, std::string message)
                  .column = column};
 }
 
+std::string_view trimmed(std::string_view text) {
+    while (!text.empty() && (text.front() == ' ' || text.front() == '\t'))
+        text.remove_prefix(1);
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\t'))
+        text.remove_suffix(1);
+    return text;
+}
+
+// Field `field` of a line (0: the timestamp; then x, y, z and state of each joint) into `frame`.
+Status parseField(std::string_view text, std::size_t field, int lineNumber, int column,
+                  const std::string& file, CapturedFrame& frame) {
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    const std::size_t joint = (field - 1) / 4, part = (field - 1) % 4;
+    const bool good = !text.empty();
+    if (field == 0) {
+        auto [stop, ec] = std::from_chars(begin, end, frame.time);
+        if (!good || ec != std::errc() || stop != end)
+            return syntax(file, lineNumber, column,
+                          "the timestamp '" + std::string(text) + "' is not a whole number");
+        return Done{};
+    }
+    const std::string jointName(kinectJointNames()[joint]);
+    if (part == 3) {
+        int state = -1;
+        auto [stop, ec] = std::from_chars(begin, end, state);
+        if (!good || ec != std::errc() || stop != end || state < 0 || state > 2)
+            return syntax(file, lineNumber, column,
+                          "the tracking state of " + jointName + " must be 0, 1 or 2, not '" +
+                              std::string(text) + "'");
+        frame.state[joint] = static_cast<std::uint8_t>(state);
+        return Done{};
+    }
+    double value = 0;
+    auto [stop, ec] = std::from_chars(begin, end, value);
+    if (!good || ec != std::errc() || stop != end || !std::isfinite(value))
+        return syntax(file, lineNumber, column,
+                      "the coordinate '" + std::string(text) + "' of " + jointName +
+                          " is not a number");
+    if (std::fabs(value) > kFarthestMetres) // beyond any room: a broken file
+        return syntax(file, lineNumber, column,
+                      "the coordinate '" + std::string(text) + "' of " + jointName +
+                          " is out of range (metres, at most 10000 from the sensor)");
+    frame.position[joint][static_cast<int>(part)] = value;
+    return Done{};
+}
+
 // One line: a timestamp and 25 joints (x, y, z, state); a trailing comma is allowed.
 Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std::string& file) {
     CapturedFrame frame;
@@ -49,11 +96,7 @@ Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std
         std::size_t comma = line.find(',', at);
         if (comma == std::string_view::npos)
             comma = line.size();
-        std::string_view text = line.substr(at, comma - at);
-        while (!text.empty() && (text.front() == ' ' || text.front() == '\t'))
-            text.remove_prefix(1);
-        while (!text.empty() && (text.back() == ' ' || text.back() == '\t'))
-            text.remove_suffix(1);
+        const std::string_view text = trimmed(line.substr(at, comma - at));
         const int column = static_cast<int>(at) + 1;
         const bool last = comma == line.size();
         if (text.empty() && last && field == kFields)
@@ -62,38 +105,8 @@ Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std
             return syntax(file, lineNumber, column,
                           "more than " + std::to_string(kFields) +
                               " values (a timestamp and 25 joints of x, y, z and a state)");
-        const char* begin = text.data();
-        const char* end = begin + text.size();
-        const std::size_t joint = (field - 1) / 4, part = (field - 1) % 4;
-        bool good = !text.empty();
-        if (field == 0) {
-            auto [stop, ec] = std::from_chars(begin, end, frame.time);
-            good = good && ec == std::errc() && stop == end;
-            if (!good)
-                return syntax(file, lineNumber, column,
-                              "the timestamp '" + std::string(text) + "' is not a whole number");
-        } else if (part == 3) {
-            int state = -1;
-            auto [stop, ec] = std::from_chars(begin, end, state);
-            if (!good || ec != std::errc() || stop != end || state < 0 || state > 2)
-                return syntax(file, lineNumber, column,
-                              "the tracking state of " + std::string(kinectJointNames()[joint]) +
-                                  " must be 0, 1 or 2, not '" + std::string(text) + "'");
-            frame.state[joint] = static_cast<std::uint8_t>(state);
-        } else {
-            double value = 0;
-            auto [stop, ec] = std::from_chars(begin, end, value);
-            if (!good || ec != std::errc() || stop != end || !std::isfinite(value))
-                return syntax(file, lineNumber, column,
-                              "the coordinate '" + std::string(text) + "' of " +
-                                  std::string(kinectJointNames()[joint]) + " is not a number");
-            if (std::fabs(value) > kFarthestMetres) // beyond any room: a broken file
-                return syntax(file, lineNumber, column,
-                              "the coordinate '" + std::string(text) + "' of " +
-                                  std::string(kinectJointNames()[joint]) +
-                                  " is out of range (metres, at most 10000 from the sensor)");
-            frame.position[joint][static_cast<int>(part)] = value;
-        }
+        if (Status parsed = parseField(text, field, lineNumber, column, file, frame); !parsed)
+            return parsed.error();
         ++field;
         if (last)
             break;
@@ -142,16 +155,9 @@ Status fillUntracked(std::vector<CapturedFrame>& frames, PositionCapture& out,
     return Done{};
 }
 
-// The frames on an even grid at the capture's own spacing: a captured frame within a
-// quarter step of a grid point is taken as it is, other grid points are interpolated.
-Status resample(const std::vector<CapturedFrame>& frames, PositionCapture& out,
-                const std::string& file) {
-    std::vector<double> steps;
-    for (std::size_t f = 1; f < frames.size(); ++f)
-        steps.push_back(static_cast<double>(frames[f].time) -
-                        static_cast<double>(frames[f - 1].time));
-    // The step: the mean of the spacings that are not gaps (the timestamps jitter by a few
-    // per cent around the sensor's 30 Hz; a gap is above 1.5 times the median).
+// The time between frames: the mean of the spacings that are not gaps (the timestamps jitter by
+// a few per cent around the sensor's 30 Hz; a gap is above 1.5 times the median).
+double frameStep(const std::vector<double>& steps) {
     std::vector<double> sorted = steps;
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
                      sorted.end());
@@ -163,7 +169,56 @@ Status resample(const std::vector<CapturedFrame>& frames, PositionCapture& out,
             sum += s;
             ++count;
         }
-    const double step = sum / static_cast<double>(count);
+    return sum / static_cast<double>(count);
+}
+
+// Grid frame `g` (at time `t`) from the captured frames around it, `k` the one at or before.
+void fillGridFrame(const std::vector<CapturedFrame>& frames, std::size_t k, double t, double step,
+                   glm::dvec3* row, PositionCapture& out) {
+    const CapturedFrame& a = frames[k];
+    const CapturedFrame& b = frames[std::min(k + 1, frames.size() - 1)];
+    const double da = t - static_cast<double>(a.time), db = static_cast<double>(b.time) - t;
+    if (std::min(da, std::fabs(db)) > step / 2)
+        ++out.filledFrames;
+    if (da <= step / 4 || b.time == a.time) {
+        std::copy(a.position.begin(), a.position.end(), row);
+    } else if (std::fabs(db) <= step / 4) {
+        std::copy(b.position.begin(), b.position.end(), row);
+    } else {
+        const double w = da / static_cast<double>(b.time - a.time);
+        for (std::size_t j = 0; j < kKinectJoints; ++j)
+            row[j] = a.position[j] + w * (b.position[j] - a.position[j]);
+    }
+}
+
+// Says how many frames were filled in how many gaps, where any were.
+void warnOfGaps(const std::vector<double>& steps, double step, PositionCapture& out) {
+    if (out.filledFrames == 0)
+        return;
+    std::size_t gaps = 0;
+    double longestGap = 0;
+    for (double gap : steps)
+        if (gap > 1.5 * step) {
+            ++gaps;
+            longestGap = std::max(longestGap, gap);
+        }
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%zu frames filled in %zu gaps in time (the longest %.0f ms), so that "
+                  "frames are %.1f ms apart",
+                  out.filledFrames, gaps, longestGap / 1e4, step / 1e4);
+    out.warnings.push_back({text, 0});
+}
+
+// The frames on an even grid at the capture's own spacing: a captured frame within a
+// quarter step of a grid point is taken as it is, other grid points are interpolated.
+Status resample(const std::vector<CapturedFrame>& frames, PositionCapture& out,
+                const std::string& file) {
+    std::vector<double> steps;
+    for (std::size_t f = 1; f < frames.size(); ++f)
+        steps.push_back(static_cast<double>(frames[f].time) -
+                        static_cast<double>(frames[f - 1].time));
+    const double step = frameStep(steps);
     out.frameTime = step / kTicksPerSecond;
     const double total =
         static_cast<double>(frames.back().time) - static_cast<double>(frames.front().time);
@@ -176,45 +231,16 @@ Status resample(const std::vector<CapturedFrame>& frames, PositionCapture& out,
                      .file = file};
     out.frameCount = static_cast<std::size_t>(gridFrames);
     out.positions.resize(out.frameCount * kKinectJoints);
-    std::size_t k = 0, gaps = 0;
-    double longestGap = 0;
-    for (std::size_t f = 1; f < frames.size(); ++f) {
-        const double gap = steps[f - 1];
-        if (gap > 1.5 * step) {
-            ++gaps;
-            longestGap = std::max(longestGap, gap);
-        }
-    }
+    std::size_t k = 0;
     for (std::size_t g = 0; g < out.frameCount; ++g) {
         const double t =
             std::min(static_cast<double>(frames.front().time) + static_cast<double>(g) * step,
                      static_cast<double>(frames.back().time));
         while (k + 2 < frames.size() && static_cast<double>(frames[k + 1].time) <= t)
             ++k;
-        const CapturedFrame& a = frames[k];
-        const CapturedFrame& b = frames[std::min(k + 1, frames.size() - 1)];
-        const double da = t - static_cast<double>(a.time), db = static_cast<double>(b.time) - t;
-        glm::dvec3* row = out.positions.data() + g * kKinectJoints;
-        if (std::min(da, std::fabs(db)) > step / 2)
-            ++out.filledFrames;
-        if (da <= step / 4 || b.time == a.time) {
-            std::copy(a.position.begin(), a.position.end(), row);
-        } else if (std::fabs(db) <= step / 4) {
-            std::copy(b.position.begin(), b.position.end(), row);
-        } else {
-            const double w = da / static_cast<double>(b.time - a.time);
-            for (std::size_t j = 0; j < kKinectJoints; ++j)
-                row[j] = a.position[j] + w * (b.position[j] - a.position[j]);
-        }
+        fillGridFrame(frames, k, t, step, out.positions.data() + g * kKinectJoints, out);
     }
-    char text[160];
-    if (out.filledFrames > 0) {
-        std::snprintf(text, sizeof text,
-                      "%zu frames filled in %zu gaps in time (the longest %.0f ms), so that "
-                      "frames are %.1f ms apart",
-                      out.filledFrames, gaps, longestGap / 1e4, step / 1e4);
-        out.warnings.push_back({text, 0});
-    }
+    warnOfGaps(steps, step, out);
     return Done{};
 }
 

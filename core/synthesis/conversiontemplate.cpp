@@ -73,6 +73,65 @@ const ConversionTemplate& ConversionTemplate::standard() {
     return standard;
 }
 
+namespace {
+
+Status checkHeader(const std::vector<Word>& w, int n, const std::string& file) {
+    if (w.size() != 2 || w[0].text != "kinetograph-template")
+        return lineError(file, n, w[0].column,
+                         "expected 'kinetograph-template 1' on the first line");
+    if (w[1].text != "1")
+        return lineError(file, n, w[1].column,
+                         "template version " + std::string(w[1].text) +
+                             " is not supported (this program reads 1)");
+    return Done{};
+}
+
+// One row: [COLUMN] direction/level x y z.
+struct TemplateRow {
+    std::optional<ColumnKey> column;
+    SymbolValue value;
+    glm::dvec3 direction{0.0}; // unit
+};
+
+Result<TemplateRow> parseRow(const std::vector<Word>& w, int n, const std::string& file) {
+    TemplateRow row;
+    std::size_t at = 0;
+    if (w.size() == 5) {
+        row.column = parseColumnKey(w[0].text);
+        if (!row.column || row.column->part == BodyPart::Support)
+            return lineError(file, n, w[0].column,
+                             "unknown column '" + std::string(w[0].text) + "'");
+        at = 1;
+    } else if (w.size() != 4) {
+        return lineError(file, n, w[0].column,
+                         "expected [COLUMN] direction/level x y z, found " +
+                             std::to_string(w.size()) + " words");
+    }
+    std::optional<SymbolValue> value = parseValue(w[at].text);
+    if (!value)
+        return lineError(file, n, w[at].column,
+                         "'" + std::string(w[at].text) + "' is not a direction/level");
+    if (value->direction == Direction::Place && value->level == Level::Middle)
+        return lineError(file, n, w[at].column,
+                         "place/middle keeps the source's direction and takes no row");
+    row.value = *value;
+    glm::dvec3& v = row.direction;
+    for (int i = 0; i < 3; ++i) {
+        const Word& word = w[at + 1 + static_cast<std::size_t>(i)];
+        auto [end, ec] =
+            std::from_chars(word.text.data(), word.text.data() + word.text.size(), v[i]);
+        if (ec != std::errc() || end != word.text.data() + word.text.size() || !std::isfinite(v[i]))
+            return lineError(file, n, word.column,
+                             "'" + std::string(word.text) + "' is not a number");
+    }
+    if (glm::length(v) < 1e-9)
+        return lineError(file, n, w[at + 1].column, "the direction has no length");
+    v = glm::normalize(v);
+    return row;
+}
+
+} // namespace
+
 Result<ConversionTemplate> ConversionTemplate::parse(std::string_view text,
                                                      const std::string& file) {
     ConversionTemplate t;
@@ -85,51 +144,17 @@ Result<ConversionTemplate> ConversionTemplate::parse(std::string_view text,
         if (w.empty())
             continue;
         if (!header) {
-            if (w.size() != 2 || w[0].text != "kinetograph-template")
-                return lineError(file, n, w[0].column,
-                                 "expected 'kinetograph-template 1' on the first line");
-            if (w[1].text != "1")
-                return lineError(file, n, w[1].column,
-                                 "template version " + std::string(w[1].text) +
-                                     " is not supported (this program reads 1)");
+            if (Status s = checkHeader(w, n, file); !s)
+                return s.error();
             header = true;
             continue;
         }
-        std::optional<ColumnKey> column;
-        std::size_t at = 0;
-        if (w.size() == 5) {
-            column = parseColumnKey(w[0].text);
-            if (!column || column->part == BodyPart::Support)
-                return lineError(file, n, w[0].column,
-                                 "unknown column '" + std::string(w[0].text) + "'");
-            at = 1;
-        } else if (w.size() != 4) {
-            return lineError(file, n, w[0].column,
-                             "expected [COLUMN] direction/level x y z, found " +
-                                 std::to_string(w.size()) + " words");
-        }
-        std::optional<SymbolValue> value = parseValue(w[at].text);
-        if (!value)
-            return lineError(file, n, w[at].column,
-                             "'" + std::string(w[at].text) + "' is not a direction/level");
-        if (value->direction == Direction::Place && value->level == Level::Middle)
-            return lineError(file, n, w[at].column,
-                             "place/middle keeps the source's direction and takes no row");
-        glm::dvec3 v(0.0);
-        for (int i = 0; i < 3; ++i) {
-            const Word& word = w[at + 1 + static_cast<std::size_t>(i)];
-            auto [end, ec] =
-                std::from_chars(word.text.data(), word.text.data() + word.text.size(), v[i]);
-            if (ec != std::errc() || end != word.text.data() + word.text.size() ||
-                !std::isfinite(v[i]))
-                return lineError(file, n, word.column,
-                                 "'" + std::string(word.text) + "' is not a number");
-        }
-        if (glm::length(v) < 1e-9)
-            return lineError(file, n, w[at + 1].column, "the direction has no length");
-        v = glm::normalize(v);
-        auto& slot = column ? t.m_perColumn[{*column, key(*value)}] : t.m_general[key(*value)];
-        slot = v;
+        Result<TemplateRow> row = parseRow(w, n, file);
+        if (!row)
+            return row.error();
+        auto& slot = row->column ? t.m_perColumn[{*row->column, key(row->value)}]
+                                 : t.m_general[key(row->value)];
+        slot = row->direction;
     }
     if (!header)
         return lineError(file, std::max(lines.lineNumber(), 1), 1,
