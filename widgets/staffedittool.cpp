@@ -18,6 +18,7 @@
 #include <QPainter>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace kg::widgets {
@@ -30,28 +31,13 @@ constexpr std::int64_t kInsertTicks = core::kTicksPerBeat; // a dropped symbol l
 // The numeric keypad as a compass seen from above, the performer facing up (8 forward).
 std::optional<core::Direction> directionOfKey(int key) {
     using core::Direction;
-    switch (key) {
-    case Qt::Key_1:
-        return Direction::LeftBackward;
-    case Qt::Key_2:
-        return Direction::Backward;
-    case Qt::Key_3:
-        return Direction::RightBackward;
-    case Qt::Key_4:
-        return Direction::Left;
-    case Qt::Key_5:
-        return Direction::Place;
-    case Qt::Key_6:
-        return Direction::Right;
-    case Qt::Key_7:
-        return Direction::LeftForward;
-    case Qt::Key_8:
-        return Direction::Forward;
-    case Qt::Key_9:
-        return Direction::RightForward;
-    default:
+    constexpr std::array<Direction, 9> kKeypad = {
+        Direction::LeftBackward, Direction::Backward, Direction::RightBackward, // 1 2 3
+        Direction::Left,         Direction::Place,    Direction::Right,         // 4 5 6
+        Direction::LeftForward,  Direction::Forward,  Direction::RightForward}; // 7 8 9
+    if (key < Qt::Key_1 || key > Qt::Key_9)
         return std::nullopt;
-    }
+    return kKeypad[static_cast<std::size_t>(key - Qt::Key_1)];
 }
 
 core::Level raised(core::Level level, int steps) {

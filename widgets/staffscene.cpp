@@ -345,16 +345,14 @@ void StaffScene::contextMenuEvent(QGraphicsSceneContextMenuEvent* event) {
 
 void StaffScene::dragEnterEvent(QGraphicsSceneDragDropEvent* event) {
     if (m_tool)
-        m_tool->dragEnterEvent(event);
-    else
-        event->ignore();
+        return m_tool->dragEnterEvent(event);
+    event->ignore();
 }
 
 void StaffScene::dragMoveEvent(QGraphicsSceneDragDropEvent* event) {
     if (m_tool)
-        m_tool->dragMoveEvent(event);
-    else
-        event->ignore();
+        return m_tool->dragMoveEvent(event);
+    event->ignore();
 }
 
 void StaffScene::dropEvent(QGraphicsSceneDragDropEvent* event) {
@@ -363,28 +361,29 @@ void StaffScene::dropEvent(QGraphicsSceneDragDropEvent* event) {
 }
 
 void StaffScene::deleteSelection() {
-    if (m_tool)
-        m_tool->deleteSelection();
+    withTool(&StaffEditTool::deleteSelection);
 }
 
 void StaffScene::copySelection() {
-    if (m_tool)
-        m_tool->copySelection();
+    withTool(&StaffEditTool::copySelection);
 }
 
 void StaffScene::cutSelection() {
-    if (m_tool)
-        m_tool->cutSelection();
+    withTool(&StaffEditTool::cutSelection);
 }
 
 void StaffScene::paste() {
-    if (m_tool)
-        m_tool->paste();
+    withTool(&StaffEditTool::paste);
 }
 
 void StaffScene::setSelectionValue(const core::SymbolValue& value) {
     if (m_tool)
         m_tool->setSelectionValue(value);
+}
+
+void StaffScene::withTool(void (StaffEditTool::*command)()) {
+    if (m_tool)
+        (m_tool->*command)();
 }
 
 } // namespace kg::widgets

@@ -93,6 +93,7 @@ protected:
     void helpEvent(QGraphicsSceneHelpEvent* event) override;
 
 private:
+    void withTool(void (StaffEditTool::*command)()); // runs a command of the tool, if any
     void rebuild();
     void addStaffLines(double left, double top);
     void addColumn(const core::ScoreColumn& column);

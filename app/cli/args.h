@@ -1,6 +1,9 @@
 #pragma once
 // A small argument parser for the subcommands: positionals, "--name value" and "--flag".
 
+#include "util/result.h"
+
+#include <iostream>
 #include <map>
 #include <optional>
 #include <set>
@@ -10,6 +13,15 @@
 namespace kg::cli {
 
 enum Exit { kDone = 0, kUsage = 1, kBadInput = 2 };
+
+// True when `result` failed, having printed its error as "file:line:col: error: message" on
+// standard error: `if (failed(score)) return kBadInput;`.
+template <class T> bool failed(const core::Result<T>& result) {
+    if (result)
+        return false;
+    std::cerr << result.error().format("error") << "\n";
+    return true;
+}
 
 struct Args {
     std::vector<std::string> positionals;

@@ -116,10 +116,8 @@ int runPositions(const Arguments& argv) {
     if (!clip)
         return exitCode;
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
-    if (!skeleton) {
-        std::cerr << skeleton.error().format("error") << "\n";
+    if (failed(skeleton))
         return kBadInput;
-    }
     std::vector<glm::dvec3> positions(skeleton->size());
     std::vector<glm::dmat3> rotations(skeleton->size());
     std::string out = "frame,index,x,y,z\n";
@@ -127,10 +125,8 @@ int runPositions(const Arguments& argv) {
     for (std::size_t f = 0; f < clip->frameCount; f += static_cast<std::size_t>(every)) {
         core::ForwardKinematicsJob job{
             &*skeleton, {clip->frames.data() + f * stride, stride}, positions, rotations};
-        if (core::Status s = job.run(); !s) {
-            std::cerr << s.error().format("error") << "\n";
+        if (core::Status s = job.run(); failed(s))
             return kBadInput;
-        }
         for (std::size_t i = 0; i < positions.size(); ++i) {
             out += std::to_string(f) + ',' + std::to_string(i);
             for (int axis = 0; axis < 3; ++axis) {
@@ -159,10 +155,8 @@ int runConvert(const Arguments& argv) {
     std::optional<core::Clip> clip = clipFromArgs(*args, exitCode);
     if (!clip)
         return exitCode;
-    if (core::Status s = core::writeBvhFile(*clip, *output); !s) {
-        std::cerr << s.error().format("error") << "\n";
+    if (core::Status s = core::writeBvhFile(*clip, *output); failed(s))
         return kBadInput;
-    }
     return kDone;
 }
 

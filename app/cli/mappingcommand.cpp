@@ -59,10 +59,8 @@ int runMapping(const Arguments& argv) {
     const std::string text = core::dumpJson(suggestionJson(suggestion), 2) + "\n";
     reportUnmapped(suggestion);
     if (auto out = args->value("-o")) {
-        if (core::Status s = core::writeFileAtomically(*out, text); !s) {
-            std::cerr << s.error().format("error") << "\n";
+        if (core::Status s = core::writeFileAtomically(*out, text); failed(s))
             return kBadInput;
-        }
         return kDone;
     }
     std::cout << text;

@@ -152,10 +152,8 @@ int runNotate(const Arguments& argv) {
         std::cerr << path << ": error: " << score.error().message << "\n";
         return kBadInput;
     }
-    if (core::Status s = core::saveScoreFile(*score, *output); !s) {
-        std::cerr << s.error().format("error") << "\n";
+    if (core::Status s = core::saveScoreFile(*score, *output); failed(s))
         return kBadInput;
-    }
     return kDone;
 }
 
@@ -165,10 +163,8 @@ int runSymbols(const Arguments& argv) {
         return start.exitCode;
     const Args* args = &*start.args;
     core::Result<core::Score> score = core::loadScoreFile(args->positionals[0]);
-    if (!score) {
-        std::cerr << score.error().format("error") << "\n";
+    if (failed(score))
         return kBadInput;
-    }
     std::vector<const core::ScoreColumn*> columns;
     for (const core::ScoreColumn& column : score->columns)
         columns.push_back(&column);
@@ -285,10 +281,8 @@ int runEdit(const Arguments& argv) {
         return kUsage;
     }
     core::Result<core::Score> score = core::loadScoreFile(args->positionals[0]);
-    if (!score) {
-        std::cerr << score.error().format("error") << "\n";
+    if (failed(score))
         return kBadInput;
-    }
     for (const Operation& op : operations) {
         core::Result<core::Edit> edit = buildEdit(*score, op);
         core::Result<core::Edit> applied =
@@ -298,10 +292,8 @@ int runEdit(const Arguments& argv) {
             return kBadInput;
         }
     }
-    if (core::Status s = core::saveScoreFile(*score, *output); !s) {
-        std::cerr << s.error().format("error") << "\n";
+    if (core::Status s = core::saveScoreFile(*score, *output); failed(s))
         return kBadInput;
-    }
     return kDone;
 }
 

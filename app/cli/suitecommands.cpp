@@ -29,10 +29,6 @@ same capture (kinetograph-cli notate CAPTURE.csv --torso-frame), replacing its h
 columns: OUT.lnd then synthesizes the suite's notation as motion.
 )";
 
-void report(const core::Error& error) {
-    std::cerr << error.format("error") << "\n";
-}
-
 } // namespace
 
 int runSuiteExport(const Arguments& argv) {
@@ -41,10 +37,8 @@ int runSuiteExport(const Arguments& argv) {
         return start.exitCode;
     const Args& args = *start.args;
     core::Result<core::Score> score = core::loadScoreFile(args.positionals[0]);
-    if (!score) {
-        report(score.error());
+    if (failed(score))
         return kBadInput;
-    }
     const std::string output = *args.value("-o");
     std::string name = args.value("--name").value_or(output);
     if (!args.value("--name")) {
@@ -54,10 +48,8 @@ int runSuiteExport(const Arguments& argv) {
     }
     if (core::Status written =
             core::writeFileAtomically(output, core::suiteScoreText(*score, name));
-        !written) {
-        report(written.error());
+        failed(written))
         return kBadInput;
-    }
     return kDone;
 }
 
@@ -67,22 +59,16 @@ int runSuiteImport(const Arguments& argv) {
         return start.exitCode;
     const Args& args = *start.args;
     core::Result<core::SuiteScore> suite = core::readSuiteScoreFile(args.positionals[0]);
-    if (!suite) {
-        report(suite.error());
+    if (failed(suite))
         return kBadInput;
-    }
     core::Result<core::Score> score = core::loadScoreFile(args.positionals[1]);
-    if (!score) {
-        report(score.error());
+    if (failed(score))
         return kBadInput;
-    }
     for (const core::ColumnKey& key : core::applySuiteScore(*suite, *score))
         std::cerr << "kinetograph-cli: the score has no column " << core::columnKeyText(key)
                   << " (not mapped): the suite's is left out\n";
-    if (core::Status saved = core::saveScoreFile(*score, *args.value("-o")); !saved) {
-        report(saved.error());
+    if (core::Status saved = core::saveScoreFile(*score, *args.value("-o")); failed(saved))
         return kBadInput;
-    }
     return kDone;
 }
 

@@ -51,23 +51,17 @@ int runSynthesize(const Arguments& argv) {
     const std::optional<std::string> output = args->value("-o");
     const std::string& scorePath = args->positionals[0];
     core::Result<core::Score> score = core::loadScoreFile(scorePath);
-    if (!score) {
-        std::cerr << score.error().format("error") << "\n";
+    if (failed(score))
         return kBadInput;
-    }
     const std::string path = sourcePath(*args, *score, scorePath);
     auto source = core::prepareSource(*score, path, args->has("--force"));
-    if (!source) {
-        std::cerr << source.error().format("error") << "\n";
+    if (failed(source))
         return kBadInput;
-    }
     core::ConversionTemplate conversion = core::ConversionTemplate::standard();
     if (auto file = args->value("--template")) {
         core::Result<core::ConversionTemplate> loaded = core::ConversionTemplate::load(*file);
-        if (!loaded) {
-            std::cerr << loaded.error().format("error") << "\n";
+        if (failed(loaded))
             return kBadInput;
-        }
         conversion = *loaded;
     }
     const core::PreparedSource& prepared = **source;
@@ -80,10 +74,8 @@ int runSynthesize(const Arguments& argv) {
         std::cerr << scorePath << ": error: " << synthesizer.error().message << "\n";
         return kBadInput;
     }
-    if (core::Status s = core::writeBvhFile((*synthesizer)->clip(), *output); !s) {
-        std::cerr << s.error().format("error") << "\n";
+    if (core::Status s = core::writeBvhFile((*synthesizer)->clip(), *output); failed(s))
         return kBadInput;
-    }
     return kDone;
 }
 
@@ -95,10 +87,8 @@ int runRoundtrip(const Arguments& argv) {
     std::optional<core::Clip>& clip = start.clip;
     const core::JointMapping mapping = core::suggestMapping(*clip).mapping;
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
-    if (!skeleton) {
-        std::cerr << skeleton.error().format("error") << "\n";
+    if (failed(skeleton))
         return kBadInput;
-    }
     const core::NotatorJob job{.clip = &*clip,
                                .skeleton = &*skeleton,
                                .mapping = &mapping,

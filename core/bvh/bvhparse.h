@@ -10,9 +10,6 @@
 
 namespace kg::core::bvhparse {
 
-// An error at a 1-based line and column of the file being read.
-Error syntaxError(const std::string& file, int line, int column, std::string message);
-
 // Whitespace between tokens: space, tab, vertical tab, form feed.
 inline bool isBlank(char c) {
     return c == ' ' || c == '\t' || c == '\v' || c == '\f';

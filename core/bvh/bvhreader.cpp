@@ -11,14 +11,6 @@ namespace kg::core {
 
 namespace bvhparse {
 
-Error syntaxError(const std::string& file, int line, int column, std::string message) {
-    return Error{.code = ErrorCode::Syntax,
-                 .message = std::move(message),
-                 .file = file,
-                 .line = line,
-                 .column = column};
-}
-
 std::string_view trim(std::string_view text) {
     std::size_t begin = 0;
     std::size_t end = text.size();

@@ -33,14 +33,6 @@ struct CapturedFrame {
     std::array<std::uint8_t, kKinectJoints> state{};
 };
 
-Error syntax(const std::string& file, int line, int column, std::string message) {
-    return Error{.code = ErrorCode::Syntax,
-                 .message = std::move(message),
-                 .file = file,
-                 .line = line,
-                 .column = column};
-}
-
 std::string_view trimmed(std::string_view text) {
     while (!text.empty() && (text.front() == ' ' || text.front() == '\t'))
         text.remove_prefix(1);
@@ -59,8 +51,8 @@ Status parseField(std::string_view text, std::size_t field, int lineNumber, int 
     if (field == 0) {
         auto [stop, ec] = std::from_chars(begin, end, frame.time);
         if (!good || ec != std::errc() || stop != end)
-            return syntax(file, lineNumber, column,
-                          "the timestamp '" + std::string(text) + "' is not a whole number");
+            return syntaxError(file, lineNumber, column,
+                               "the timestamp '" + std::string(text) + "' is not a whole number");
         return Done{};
     }
     const std::string jointName(kinectJointNames()[joint]);
@@ -68,22 +60,22 @@ Status parseField(std::string_view text, std::size_t field, int lineNumber, int 
         int state = -1;
         auto [stop, ec] = std::from_chars(begin, end, state);
         if (!good || ec != std::errc() || stop != end || state < 0 || state > 2)
-            return syntax(file, lineNumber, column,
-                          "the tracking state of " + jointName + " must be 0, 1 or 2, not '" +
-                              std::string(text) + "'");
+            return syntaxError(file, lineNumber, column,
+                               "the tracking state of " + jointName + " must be 0, 1 or 2, not '" +
+                                   std::string(text) + "'");
         frame.state[joint] = static_cast<std::uint8_t>(state);
         return Done{};
     }
     double value = 0;
     auto [stop, ec] = std::from_chars(begin, end, value);
     if (!good || ec != std::errc() || stop != end || !std::isfinite(value))
-        return syntax(file, lineNumber, column,
-                      "the coordinate '" + std::string(text) + "' of " + jointName +
-                          " is not a number");
+        return syntaxError(file, lineNumber, column,
+                           "the coordinate '" + std::string(text) + "' of " + jointName +
+                               " is not a number");
     if (std::fabs(value) > kFarthestMetres) // beyond any room: a broken file
-        return syntax(file, lineNumber, column,
-                      "the coordinate '" + std::string(text) + "' of " + jointName +
-                          " is out of range (metres, at most 10000 from the sensor)");
+        return syntaxError(file, lineNumber, column,
+                           "the coordinate '" + std::string(text) + "' of " + jointName +
+                               " is out of range (metres, at most 10000 from the sensor)");
     frame.position[joint][static_cast<int>(part)] = value;
     return Done{};
 }
@@ -102,9 +94,9 @@ Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std
         if (text.empty() && last && field == kFields)
             break; // the trailing comma the suite writes
         if (field >= kFields)
-            return syntax(file, lineNumber, column,
-                          "more than " + std::to_string(kFields) +
-                              " values (a timestamp and 25 joints of x, y, z and a state)");
+            return syntaxError(file, lineNumber, column,
+                               "more than " + std::to_string(kFields) +
+                                   " values (a timestamp and 25 joints of x, y, z and a state)");
         if (Status parsed = parseField(text, field, lineNumber, column, file, frame); !parsed)
             return parsed.error();
         ++field;
@@ -113,10 +105,11 @@ Result<CapturedFrame> parseLine(std::string_view line, int lineNumber, const std
         at = comma + 1;
     }
     if (field < kFields)
-        return syntax(file, lineNumber, static_cast<int>(line.size()) + 1,
-                      "expected " + std::to_string(kFields) +
-                          " values (a timestamp and 25 joints of x, y, z and a state), found " +
-                          std::to_string(field));
+        return syntaxError(
+            file, lineNumber, static_cast<int>(line.size()) + 1,
+            "expected " + std::to_string(kFields) +
+                " values (a timestamp and 25 joints of x, y, z and a state), found " +
+                std::to_string(field));
     return frame;
 }
 
@@ -257,18 +250,18 @@ Result<PositionCapture> readKinectCsvText(std::string_view text, const std::stri
         if (!frame)
             return frame.error();
         if (!frames.empty() && frame->time <= frames.back().time)
-            return syntax(fileName, lines.lineNumber(), 1,
-                          "the timestamp " + std::to_string(frame->time) +
-                              " is not after the one before (" +
-                              std::to_string(frames.back().time) + ")");
+            return syntaxError(fileName, lines.lineNumber(), 1,
+                               "the timestamp " + std::to_string(frame->time) +
+                                   " is not after the one before (" +
+                                   std::to_string(frames.back().time) + ")");
         // In doubles: two far-apart 64-bit timestamps must not overflow their difference.
         if (!frames.empty() &&
             static_cast<double>(frame->time) - static_cast<double>(frames.back().time) >
                 kLongestGapSeconds * kTicksPerSecond)
-            return syntax(fileName, lines.lineNumber(), 1,
-                          "the timestamp jumps more than " +
-                              std::to_string(static_cast<int>(kLongestGapSeconds)) +
-                              " s after the line before: a gap that long is not filled");
+            return syntaxError(fileName, lines.lineNumber(), 1,
+                               "the timestamp jumps more than " +
+                                   std::to_string(static_cast<int>(kLongestGapSeconds)) +
+                                   " s after the line before: a gap that long is not filled");
         frames.push_back(*frame);
     }
     if (frames.size() < 2)

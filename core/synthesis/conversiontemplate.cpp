@@ -31,14 +31,6 @@ std::vector<Word> words(std::string_view line) {
     return out;
 }
 
-Error lineError(const std::string& file, int line, int column, const std::string& message) {
-    return Error{.code = ErrorCode::Syntax,
-                 .message = message,
-                 .file = file,
-                 .line = line,
-                 .column = column};
-}
-
 } // namespace
 
 std::optional<glm::dvec3> ConversionTemplate::direction(const ColumnKey& column,
@@ -77,12 +69,12 @@ namespace {
 
 Status checkHeader(const std::vector<Word>& w, int n, const std::string& file) {
     if (w.size() != 2 || w[0].text != "kinetograph-template")
-        return lineError(file, n, w[0].column,
-                         "expected 'kinetograph-template 1' on the first line");
+        return syntaxError(file, n, w[0].column,
+                           "expected 'kinetograph-template 1' on the first line");
     if (w[1].text != "1")
-        return lineError(file, n, w[1].column,
-                         "template version " + std::string(w[1].text) +
-                             " is not supported (this program reads 1)");
+        return syntaxError(file, n, w[1].column,
+                           "template version " + std::string(w[1].text) +
+                               " is not supported (this program reads 1)");
     return Done{};
 }
 
@@ -99,21 +91,21 @@ Result<TemplateRow> parseRow(const std::vector<Word>& w, int n, const std::strin
     if (w.size() == 5) {
         row.column = parseColumnKey(w[0].text);
         if (!row.column || row.column->part == BodyPart::Support)
-            return lineError(file, n, w[0].column,
-                             "unknown column '" + std::string(w[0].text) + "'");
+            return syntaxError(file, n, w[0].column,
+                               "unknown column '" + std::string(w[0].text) + "'");
         at = 1;
     } else if (w.size() != 4) {
-        return lineError(file, n, w[0].column,
-                         "expected [COLUMN] direction/level x y z, found " +
-                             std::to_string(w.size()) + " words");
+        return syntaxError(file, n, w[0].column,
+                           "expected [COLUMN] direction/level x y z, found " +
+                               std::to_string(w.size()) + " words");
     }
     std::optional<SymbolValue> value = parseValue(w[at].text);
     if (!value)
-        return lineError(file, n, w[at].column,
-                         "'" + std::string(w[at].text) + "' is not a direction/level");
+        return syntaxError(file, n, w[at].column,
+                           "'" + std::string(w[at].text) + "' is not a direction/level");
     if (value->direction == Direction::Place && value->level == Level::Middle)
-        return lineError(file, n, w[at].column,
-                         "place/middle keeps the source's direction and takes no row");
+        return syntaxError(file, n, w[at].column,
+                           "place/middle keeps the source's direction and takes no row");
     row.value = *value;
     glm::dvec3& v = row.direction;
     for (int i = 0; i < 3; ++i) {
@@ -121,11 +113,11 @@ Result<TemplateRow> parseRow(const std::vector<Word>& w, int n, const std::strin
         auto [end, ec] =
             std::from_chars(word.text.data(), word.text.data() + word.text.size(), v[i]);
         if (ec != std::errc() || end != word.text.data() + word.text.size() || !std::isfinite(v[i]))
-            return lineError(file, n, word.column,
-                             "'" + std::string(word.text) + "' is not a number");
+            return syntaxError(file, n, word.column,
+                               "'" + std::string(word.text) + "' is not a number");
     }
     if (glm::length(v) < 1e-9)
-        return lineError(file, n, w[at + 1].column, "the direction has no length");
+        return syntaxError(file, n, w[at + 1].column, "the direction has no length");
     v = glm::normalize(v);
     return row;
 }
@@ -157,14 +149,14 @@ Result<ConversionTemplate> ConversionTemplate::parse(std::string_view text,
         slot = row->direction;
     }
     if (!header)
-        return lineError(file, std::max(lines.lineNumber(), 1), 1,
-                         "empty template: expected 'kinetograph-template 1'");
+        return syntaxError(file, std::max(lines.lineNumber(), 1), 1,
+                           "empty template: expected 'kinetograph-template 1'");
     for (int d = 0; d < 9; ++d)
         for (int l = 0; l < 3; ++l) {
             const SymbolValue value{static_cast<Direction>(d), static_cast<Level>(l)};
             if (!(d == 0 && l == 1) && !t.m_general.count(key(value)))
-                return lineError(file, lines.lineNumber(), 1,
-                                 "no general row for " + valueText(value));
+                return syntaxError(file, lines.lineNumber(), 1,
+                                   "no general row for " + valueText(value));
         }
     return t;
 }

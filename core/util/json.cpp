@@ -26,11 +26,7 @@ Error syntaxAt(std::string_view text, const std::string& file, std::size_t byte,
     }
     const std::size_t colon = what.find(": ", what.find("parse error"));
     const std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-    return Error{.code = ErrorCode::Syntax,
-                 .message = "JSON: " + reason,
-                 .file = file,
-                 .line = line,
-                 .column = column};
+    return syntaxError(file, line, column, "JSON: " + reason);
 }
 
 } // namespace

@@ -2,6 +2,14 @@
 
 namespace kg::core {
 
+Error syntaxError(const std::string& file, int line, int column, std::string message) {
+    return Error{.code = ErrorCode::Syntax,
+                 .message = std::move(message),
+                 .file = file,
+                 .line = line,
+                 .column = column};
+}
+
 std::string Error::format(std::string_view severity) const {
     std::string out;
     if (!file.empty()) {

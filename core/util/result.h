@@ -23,6 +23,9 @@ struct Error {
     std::string format(std::string_view severity = {}) const;
 };
 
+// A syntax error at a place in a file (line and column 1-based), as every reader reports one.
+Error syntaxError(const std::string& file, int line, int column, std::string message);
+
 // Either a value or the Error that prevented it (an expected-style result; std::expected is
 // not usable with clang 14 and libstdc++ 12).
 template <class T> class Result {
