@@ -37,6 +37,7 @@ add_library(kgcore STATIC
   notate/sectors.cpp
   notate/performerframe.cpp
   notate/framelabeller.cpp
+  notate/supports.cpp
   notate/notator.cpp
   synthesis/conversiontemplate.cpp
   synthesis/blendmemo.cpp

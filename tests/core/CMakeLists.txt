@@ -8,6 +8,7 @@ add_executable(kgcore_tests
   ../tools/samplegen/test_sample.cpp
   mapping/test_mapping.cpp
   notate/test_notator.cpp
+  notate/test_supports.cpp
   notation/test_score.cpp
   ../app/cli/test_cli_notation.cpp
   synthesis/test_synthesizer.cpp

@@ -1,0 +1,82 @@
+#pragma once
+// Measuring the weight (docs/supports.md section 2): where each foot is on the floor, the steps
+// (touch-downs, their direction of travel and the supporting leg's level), the holds while the
+// body is still, and the turns of the whole body. Frames only: snapping to the beat grid and
+// writing symbols is the notator's part. Every threshold scales with the leg's rest length, so
+// any unit and skeleton size reads the same.
+
+#include "mapping/resolvedmapping.h"
+#include "notation/settings.h"
+#include "notation/symbolvalue.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace kg::core {
+
+class Skeleton;
+
+// The thresholds, in legs (the mean rest length of thigh plus lower leg), seconds and degrees.
+struct SupportSettings {
+    double contactHeight = 0.10; // legs above the floor
+    double contactSpeed = 1.0;   // legs per second, horizontal, of the foot's lowest point
+    double stillSpeed = 0.1;     // legs per second, horizontal, of the root
+    double placeDistance = 0.15; // legs of travel below which a step is in place
+    double bentKnee = 35.0;      // degrees of knee bend above which a step is low
+    double raisedFoot = 35.0;    // degrees the foot points below horizontal for a high step
+    double floorPercentile = 0.05;
+    double turnDwell = 5.0; // degrees: how near a room direction the raw facing counts as on it
+    friend bool operator==(const SupportSettings&, const SupportSettings&) = default;
+};
+
+struct SupportFrames {
+    std::int64_t first = 0, end = 0; // [first, end)
+};
+
+// A step: that foot takes weight, travelling in `value.direction`; `value.level` is the leg's.
+struct SupportStep {
+    Side side = Side::Left;
+    SupportFrames frames;
+    SymbolValue value;
+};
+
+// The weight kept on a foot while the body is still.
+struct SupportHold {
+    Side side = Side::Left;
+    SupportFrames frames;
+};
+
+// A turn of the whole body: `eighths` of a full turn, counter-clockwise seen from above when
+// `counterClockwise`. On `side`'s foot, or on both feet (or in the air) when Side::Centre.
+struct SupportTurn {
+    Side side = Side::Centre;
+    SupportFrames frames;
+    int eighths = 0;
+    bool counterClockwise = true;
+};
+
+struct SupportMeasure {
+    double leg = 0;               // the unit of every threshold, in the file's length unit
+    double floor = 0;             // height of the floor along the up axis
+    std::vector<char> contact[2]; // per foot (0 left, 1 right), per frame: on the floor
+    std::vector<char> still;      // per frame: the root stands still (runs of half a beat on)
+    std::vector<SupportStep> steps;
+    std::vector<SupportHold> holds;
+    std::vector<SupportTurn> turns;
+};
+
+struct SupportInput {
+    const Clip* clip = nullptr;
+    const Skeleton* skeleton = nullptr;       // compiled from *clip
+    const ResolvedMapping* mapping = nullptr; // needs both thighs, lower legs and feet
+    NotationSettings settings;                // frames per beat, the facing's hysteresis
+    SupportSettings supports;
+    const std::vector<std::uint8_t>* facing = nullptr; // the quantised facing of every frame
+};
+
+// What the weight does in every frame. Fails (ErrorCode::Invalid) when the legs are not mapped
+// or the clip has no frames.
+Result<SupportMeasure> measureSupports(const SupportInput& input);
+
+} // namespace kg::core

@@ -1,0 +1,179 @@
+// Measuring the weight on real captures: the steps of two walks and the jumps of a hopping
+// capture, against counts made here another way, straight from the heights of the feet.
+
+#include "testsupport.h"
+
+#include "bvh/skeleton.h"
+#include "capture/motionfile.h"
+#include "kinematics/forwardkinematics.h"
+#include "mapping/mappingsuggest.h"
+#include "notate/notator.h"
+#include "notate/supports.h"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+
+using namespace kg::core;
+
+namespace {
+
+struct Measured {
+    Clip clip;
+    Skeleton skeleton;
+    ResolvedMapping mapping;
+    Score score;
+    SupportMeasure supports;
+};
+
+Measured measure(const std::string& path) {
+    Measured m{.clip = readMotionFile(path).value()};
+    m.skeleton = compileSkeleton(m.clip).value();
+    const JointMapping mapping = suggestMapping(m.clip).mapping;
+    m.mapping = resolveMapping(mapping, m.clip).value();
+    const NotatorJob job{.clip = &m.clip,
+                         .skeleton = &m.skeleton,
+                         .mapping = &mapping,
+                         .settings = NotationSettings::defaultsFor(m.clip.frameTime)};
+    m.score = job.run().value();
+    Result<SupportMeasure> supports = measureSupports({.clip = &m.clip,
+                                                       .skeleton = &m.skeleton,
+                                                       .mapping = &m.mapping,
+                                                       .settings = m.score.settings,
+                                                       .facing = &m.score.facing});
+    REQUIRE(supports);
+    m.supports = std::move(supports).value();
+    return m;
+}
+
+// The height above the lowest point ever reached of each foot's lowest point (its ankle, its toe
+// and every node below the toe), per frame: the independent view of the feet.
+std::vector<double> footHeights(const Measured& m, Side side) {
+    int ankle = -1, toe = -1;
+    for (const ResolvedMapping::Segment& s : m.mapping.segments)
+        if (s.column.side == side && s.column.part == BodyPart::LowerLeg)
+            ankle = s.distal;
+        else if (s.column.side == side && s.column.part == BodyPart::Foot)
+            toe = s.distal;
+    std::vector<int> points = {ankle, toe};
+    for (std::size_t n = 0; n < m.skeleton.size(); ++n)
+        for (int p = m.skeleton.nodes[n].parent; p >= 0; p = m.skeleton.nodes[p].parent)
+            if (p == toe)
+                points.push_back(static_cast<int>(n));
+    const glm::dvec3 up = m.mapping.up == UpAxis::Y ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1);
+    std::vector<glm::dvec3> positions(m.skeleton.size());
+    std::vector<glm::dmat3> rotations(m.skeleton.size());
+    std::vector<double> heights;
+    for (std::size_t f = 0; f < m.clip.frameCount; ++f) {
+        REQUIRE(ForwardKinematicsJob{
+            &m.skeleton, {m.clip.frame(f), m.clip.channelCount()}, positions, rotations}
+                    .run());
+        double lowest = 1e300;
+        for (int p : points)
+            lowest = std::min(lowest, glm::dot(positions[static_cast<std::size_t>(p)], up));
+        heights.push_back(lowest);
+    }
+    const double floor = *std::min_element(heights.begin(), heights.end());
+    for (double& h : heights)
+        h -= floor;
+    return heights;
+}
+
+// Swings counted from heights alone, whatever the floor does: the height rises by `rise` above
+// the lowest since the last swing and then falls by `rise` below the highest of the swing. Each
+// completed swing ends in a touch-down.
+int countSwings(const std::vector<double>& heights, double rise) {
+    double low = heights.front(), high = heights.front();
+    bool swinging = false;
+    int count = 0;
+    for (double h : heights) {
+        if (!swinging) {
+            low = std::min(low, h);
+            if (h > low + rise) {
+                swinging = true;
+                high = h;
+            }
+        } else {
+            high = std::max(high, h);
+            if (h < high - rise) {
+                swinging = false;
+                ++count;
+                low = h;
+            }
+        }
+    }
+    return count;
+}
+
+std::size_t stepsOf(const SupportMeasure& s, Side side) {
+    return static_cast<std::size_t>(std::count_if(
+        s.steps.begin(), s.steps.end(), [&](const SupportStep& t) { return t.side == side; }));
+}
+
+} // namespace
+
+TEST_CASE("supports: the walks step as often as their feet come down, left and right in turn",
+          "[supports]") {
+    for (const char* name :
+         {"bvh/pymo_av8walk_xyz_120fps.bvh", "bvh/bandai2_walk_elderly_004_allpos.bvh"}) {
+        const std::string path = kg::test::sharedPath(name);
+        if (path.empty())
+            return;
+        INFO(name);
+        const Measured m = measure(path);
+        for (Side side : {Side::Left, Side::Right})
+            CHECK(stepsOf(m.supports, side) == static_cast<std::size_t>(countSwings(
+                                                   footHeights(m, side), 0.03 * m.supports.leg)));
+        for (std::size_t i = 1; i < m.supports.steps.size(); ++i) {
+            INFO("step " << i);
+            CHECK(m.supports.steps[i].side != m.supports.steps[i - 1].side);
+            CHECK(m.supports.steps[i].frames.first >= m.supports.steps[i - 1].frames.first);
+        }
+        for (const SupportStep& step : m.supports.steps) {
+            const auto& contact = m.supports.contact[step.side == Side::Left ? 0 : 1];
+            for (std::int64_t f = step.frames.first; f < step.frames.end; ++f)
+                REQUIRE(contact[static_cast<std::size_t>(f)]);
+        }
+    }
+}
+
+TEST_CASE("supports: the hops leave the floor as often as both feet rise together", "[supports]") {
+    const std::string path = kg::test::sharedPath("bvh/cmu31_01_01_hops_zyx.bvh");
+    if (path.empty())
+        return;
+    const Measured m = measure(path);
+    // Jumps as measured: runs with neither foot on the floor.
+    int jumps = 0;
+    for (std::size_t f = 1; f < m.clip.frameCount; ++f) {
+        const bool air = !m.supports.contact[0][f] && !m.supports.contact[1][f];
+        const bool airBefore = !m.supports.contact[0][f - 1] && !m.supports.contact[1][f - 1];
+        jumps += air && !airBefore;
+    }
+    // Counted here: swings of the lower foot by a tenth of a leg, both feet off the ground
+    // together (the hops rise about a quarter of a leg; shuffles between them far less).
+    const std::vector<double> left = footHeights(m, Side::Left),
+                              right = footHeights(m, Side::Right);
+    std::vector<double> lower(left.size());
+    for (std::size_t f = 0; f < left.size(); ++f)
+        lower[f] = std::min(left[f], right[f]);
+    const int counted = countSwings(lower, 0.10 * m.supports.leg);
+    CHECK(jumps > 0);
+    CHECK(jumps == counted);
+}
+
+TEST_CASE("supports: a skeleton without legs is refused with the reason", "[supports]") {
+    const std::string path = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
+    if (path.empty())
+        return;
+    Measured m = measure(path);
+    ResolvedMapping armsOnly = m.mapping;
+    std::erase_if(armsOnly.segments, [](const ResolvedMapping::Segment& s) {
+        return s.column.part == BodyPart::Thigh;
+    });
+    Result<SupportMeasure> refused = measureSupports({.clip = &m.clip,
+                                                      .skeleton = &m.skeleton,
+                                                      .mapping = &armsOnly,
+                                                      .settings = m.score.settings,
+                                                      .facing = &m.score.facing});
+    REQUIRE_FALSE(refused);
+    CHECK(refused.error().message == "supports: both thighs, lower legs and feet must be mapped");
+}
