@@ -38,6 +38,7 @@ add_library(kgcore STATIC
   notate/performerframe.cpp
   notate/framelabeller.cpp
   notate/supports.cpp
+  notate/supportsymbols.cpp
   notate/notator.cpp
   synthesis/conversiontemplate.cpp
   synthesis/blendmemo.cpp

@@ -6,6 +6,7 @@
 // any unit and skeleton size reads the same.
 
 #include "mapping/resolvedmapping.h"
+#include "notation/score.h"
 #include "notation/settings.h"
 #include "notation/symbolvalue.h"
 
@@ -30,28 +31,24 @@ struct SupportSettings {
     friend bool operator==(const SupportSettings&, const SupportSettings&) = default;
 };
 
-struct SupportFrames {
-    std::int64_t first = 0, end = 0; // [first, end)
-};
-
 // A step: that foot takes weight, travelling in `value.direction`; `value.level` is the leg's.
 struct SupportStep {
     Side side = Side::Left;
-    SupportFrames frames;
+    FrameRange frames; // [first, end)
     SymbolValue value;
 };
 
 // The weight kept on a foot while the body is still.
 struct SupportHold {
     Side side = Side::Left;
-    SupportFrames frames;
+    FrameRange frames; // [first, end)
 };
 
 // A turn of the whole body: `eighths` of a full turn, counter-clockwise seen from above when
 // `counterClockwise`. On `side`'s foot, or on both feet (or in the air) when Side::Centre.
 struct SupportTurn {
     Side side = Side::Centre;
-    SupportFrames frames;
+    FrameRange frames; // [first, end)
     int eighths = 0;
     bool counterClockwise = true;
 };
@@ -74,6 +71,25 @@ struct SupportInput {
     SupportSettings supports;
     const std::vector<std::uint8_t>* facing = nullptr; // the quantised facing of every frame
 };
+
+// A measured support on the beat grid, as the score will hold it.
+struct SupportSymbol {
+    enum class Kind { Step, Hold, Turn };
+    ColumnKey column; // L.support or R.support; `support` (no side) for a turn on both feet
+    Kind kind = Kind::Step;
+    std::int64_t start = 0;    // ticks, snapped as gesture boundaries are (docs/rules.md 5)
+    std::int64_t duration = 0; // ticks
+    SymbolValue value;         // Step: direction/level
+    int eighths = 0;           // Turn
+    bool counterClockwise = true;
+    FrameRange source; // the frames measured
+};
+
+// The steps, holds and turns on the grid: each start and end snapped to the nearest grid point
+// (a tie to the earlier; frame 0 at tick 0, the last frame's end unsnapped); what snaps to
+// nothing is dropped. Ordered by column (left, right, both) and start.
+std::vector<SupportSymbol> snapSupports(const SupportMeasure& measure,
+                                        const NotationSettings& settings, std::int64_t frames);
 
 // What the weight does in every frame. Fails (ErrorCode::Invalid) when the legs are not mapped
 // or the clip has no frames.

@@ -177,3 +177,27 @@ TEST_CASE("supports: a skeleton without legs is refused with the reason", "[supp
     REQUIRE_FALSE(refused);
     CHECK(refused.error().message == "supports: both thighs, lower legs and feet must be mapped");
 }
+
+TEST_CASE("supports: on the grid, the walk's steps keep their order and lose none", "[supports]") {
+    const std::string path = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
+    if (path.empty())
+        return;
+    const Measured m = measure(path);
+    const auto frames = static_cast<std::int64_t>(m.clip.frameCount);
+    const std::vector<SupportSymbol> symbols = snapSupports(m.supports, m.score.settings, frames);
+    const std::int64_t grid = m.score.settings.gridTicks();
+    const std::int64_t end = m.score.endTick();
+    std::size_t steps = 0;
+    for (std::size_t i = 0; i < symbols.size(); ++i) {
+        const SupportSymbol& s = symbols[i];
+        INFO(columnKeyText(s.column) << " at " << s.start);
+        CHECK(s.duration > 0);
+        CHECK(s.start % grid == 0);
+        CHECK(((s.start + s.duration) % grid == 0 || s.start + s.duration == end));
+        if (i > 0 && symbols[i - 1].column == s.column)
+            CHECK(symbols[i - 1].start + symbols[i - 1].duration <= s.start);
+        steps += s.kind == SupportSymbol::Kind::Step;
+    }
+    // A step of a walk lasts about a beat: none is short enough to snap to nothing.
+    CHECK(steps == m.supports.steps.size());
+}
