@@ -98,7 +98,7 @@ TEST_CASE("render draws the staff as PNG, SVG or PDF (or says it is not built in
 #else
     kg::test::CliRun run = runCli("render " + quote(score) + " -o out.png");
     CHECK(run.exitCode == 1);
-    CHECK(run.err ==
-          "kinetograph-cli: render is not built in (this kinetograph-cli was built without Qt)\n");
+    CHECK(run.err == "kinetograph-cli: render is not built in (no kinetograph-render beside this "
+                     "kinetograph-cli: it was built without Qt)\n");
 #endif
 }
