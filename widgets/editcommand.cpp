@@ -23,7 +23,9 @@ void EditCommand::redo() {
 
 void EditCommand::undo() {
     std::vector<core::Edit> backwards(m_inverses.rbegin(), m_inverses.rend());
-    (void)m_document.apply(backwards); // inverses of applied edits always apply
+    // Inverses of applied edits always apply; if one ever did not, the score is as it was.
+    if (core::Result<std::vector<core::Edit>> undone = m_document.apply(backwards); !undone)
+        qCritical("undo failed: %s", undone.error().message.c_str());
     // Ids are never reused within a score, but undoing gives back the score as it was.
     m_document.restoreNextId(*m_nextIdBefore);
 }

@@ -71,9 +71,12 @@ const std::vector<glm::dvec3>& MotionDocument::positionsIn(const double* frames,
     }
     const auto f = static_cast<std::size_t>(std::clamp(frame, 0, frameCount() - 1));
     const std::size_t stride = m_clip.channelCount();
-    core::ForwardKinematicsJob job{
-        &m_skeleton, {frames + f * stride, stride}, m_positions, m_rotations};
-    (void)job.run(); // the sizes are ours and always right
+    const core::ForwardKinematicsJob job{.skeleton = &m_skeleton,
+                                         .channels = {frames + f * stride, stride},
+                                         .positions = m_positions,
+                                         .rotations = m_rotations};
+    if (core::Status solved = job.run(); !solved) // the sizes are ours: never expected
+        std::fill(m_positions.begin(), m_positions.end(), glm::dvec3(0.0));
     return m_positions;
 }
 

@@ -210,9 +210,14 @@ std::vector<Edit> suiteEdits(const SuiteScore& suite, const Score& score,
 }
 
 std::vector<ColumnKey> applySuiteScore(const SuiteScore& suite, Score& score) {
+    // Deletes of existing ids, then inserts into the emptied columns: none can be refused. Apply
+    // them to a copy, so that the score is replaced only when all of them went through.
     std::vector<ColumnKey> missing;
+    Score edited = score;
     for (const Edit& edit : suiteEdits(suite, score, missing))
-        (void)applyEdit(score, edit); // deletes of existing ids, inserts into emptied columns
+        if (!applyEdit(edited, edit))
+            return missing; // never expected: the score is left as it was
+    score = std::move(edited);
     return missing;
 }
 

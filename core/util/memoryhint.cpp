@@ -5,7 +5,7 @@
 
 namespace kg::core {
 
-void adviseHugePages(void* data, std::size_t bytes) {
+void adviseHugePages([[maybe_unused]] void* data, [[maybe_unused]] std::size_t bytes) {
 #ifdef MADV_HUGEPAGE
     constexpr std::uintptr_t kHuge = 2u << 20;
     auto begin = reinterpret_cast<std::uintptr_t>(data);
@@ -13,9 +13,6 @@ void adviseHugePages(void* data, std::size_t bytes) {
     std::uintptr_t alignedEnd = (begin + bytes) & ~(kHuge - 1);
     if (alignedEnd > alignedBegin)
         ::madvise(reinterpret_cast<void*>(alignedBegin), alignedEnd - alignedBegin, MADV_HUGEPAGE);
-#else
-    (void)data;
-    (void)bytes;
 #endif
 }
 
