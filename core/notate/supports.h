@@ -16,7 +16,7 @@
 
 namespace kg::core {
 
-class Skeleton;
+struct Skeleton;
 
 // The thresholds, in legs (the mean rest length of thigh plus lower leg), seconds and degrees.
 struct SupportSettings {
