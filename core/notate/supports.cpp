@@ -64,10 +64,9 @@ double restDistance(const Skeleton& skeleton, int a, int b) {
 struct Samples {
     std::vector<int> wanted;
     std::vector<glm::dvec3> positions;
-    std::size_t slot(int node) const {
-        return static_cast<std::size_t>(std::find(wanted.begin(), wanted.end(), node) -
-                                        wanted.begin());
-    }
+    std::vector<std::size_t> slots; // per node of the skeleton: its index in `wanted`
+    // Asked for every point of every frame: a table, not a search.
+    std::size_t slot(int node) const { return slots[static_cast<std::size_t>(node)]; }
     const glm::dvec3& at(std::size_t frame, std::size_t s) const {
         return positions[frame * wanted.size() + s];
     }
@@ -76,7 +75,10 @@ struct Samples {
 Samples sample(const Clip& clip, const Skeleton& skeleton, std::vector<int> wanted) {
     std::sort(wanted.begin(), wanted.end());
     wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
-    Samples out{wanted, std::vector<glm::dvec3>(clip.frameCount * wanted.size())};
+    Samples out{wanted, std::vector<glm::dvec3>(clip.frameCount * wanted.size()),
+                std::vector<std::size_t>(skeleton.size(), wanted.size())};
+    for (std::size_t w = 0; w < wanted.size(); ++w)
+        out.slots[static_cast<std::size_t>(wanted[w])] = w;
     BatchForwardKinematics kinematics(skeleton, wanted);
     constexpr std::size_t kLanes = BatchForwardKinematics::kLanes;
     for (std::size_t batch = 0; batch < clip.frameCount; batch += kLanes) {
