@@ -29,6 +29,7 @@ add_library(kgcore STATIC
   kinematics/batchkinematics.cpp
   kinematics/eulerangles.cpp
   kinematics/posesolve.cpp
+  kinematics/twobone.cpp
   capture/kinectcsv.cpp
   capture/positionskeleton.cpp
   capture/motionfile.cpp
@@ -47,6 +48,8 @@ add_library(kgcore STATIC
   synthesis/blendmemo.cpp
   synthesis/synthesisblend.cpp
   synthesis/synthesisplan.cpp
+  synthesis/weightsource.cpp
+  synthesis/weightplan.cpp
   synthesis/synthesizer.cpp
   synthesis/synthesissetup.cpp
 )

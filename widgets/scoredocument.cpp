@@ -296,10 +296,14 @@ core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<cor
         it->second.end = std::max(it->second.end, span.end);
     }
     spans.clear();
-    for (const auto& [column, span] : byColumn) {
-        resynthesize(span);
-        spans.push_back(span);
-    }
+    // The support columns first: they re-plan the weight and the legs' columns, so that the
+    // updates of the legs' own columns after them solve with every plan final.
+    for (bool supports : {true, false})
+        for (const auto& [column, span] : byColumn)
+            if ((column.part == core::BodyPart::Support) == supports) {
+                resynthesize(span);
+                spans.push_back(span);
+            }
     if (m_pending) { // inside a gesture step: announced once at its end
         m_pending->insert(m_pending->end(), spans.begin(), spans.end());
         return inverses;

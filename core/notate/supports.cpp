@@ -212,40 +212,9 @@ void Measurer::findSteps() {
         }
 }
 
-// Direction: the root's travel over the step in the performer frame of the facing at its start
-// (place when short); level: the median knee bend (low), else the median foot pitch (high).
 SymbolValue Measurer::stepValue(int side, std::size_t first, std::size_t end) const {
-    const std::size_t last = std::min(end, m_frames - 1);
-    glm::dvec3 travel = glm::dvec3(m_sampled.pelvis[last]) - glm::dvec3(m_sampled.pelvis[first]);
-    travel -= m_room.up * glm::dot(travel, m_room.up);
-    SymbolValue value{Direction::Place, Level::Middle};
-    if (glm::length(travel) >= m_in.settings.supports.placeDistance * m_out.leg) {
-        const PerformerBasis basis = facingBasis(m_room, (*m_in.facing)[first]);
-        const double azimuth =
-            std::atan2(glm::dot(travel, basis.left), glm::dot(travel, basis.forward)) * kDegrees;
-        const int octant = static_cast<int>(std::lround(azimuth / 45.0)) & 7; // 0 forward, left+
-        constexpr Direction kByOctant[8] = {Direction::Forward,  Direction::LeftForward,
-                                            Direction::Left,     Direction::LeftBackward,
-                                            Direction::Backward, Direction::RightBackward,
-                                            Direction::Right,    Direction::RightForward};
-        value.direction = kByOctant[octant];
-    }
-    const auto from = static_cast<std::ptrdiff_t>(first), to = static_cast<std::ptrdiff_t>(end);
-    // Bend and pitch fall as the cosine and the rise grow: the upper median of the angles is the
-    // lower median of what is kept (no trigonometry per frame).
-    auto lowerMedian = [&](const std::vector<float>& values) {
-        std::vector<float> v(values.begin() + from, values.begin() + to);
-        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end(),
-                         std::greater<>());
-        return std::clamp(static_cast<double>(v[v.size() / 2]), -1.0, 1.0);
-    };
-    const double bend = std::acos(lowerMedian(m_sampled.kneeCosine[side])) * kDegrees;
-    const double pitch = -std::asin(lowerMedian(m_sampled.footRise[side])) * kDegrees;
-    if (bend > m_in.settings.supports.bentKnee)
-        value.level = Level::Low;
-    else if (pitch > m_in.settings.supports.raisedFoot)
-        value.level = Level::High;
-    return value;
+    return measuredStep(m_sampled, m_room, (*m_in.facing)[first], side, first, end,
+                        m_in.settings.supports, m_out.leg);
 }
 
 namespace {
@@ -358,6 +327,44 @@ void Measurer::findHolds() {
 }
 
 } // namespace
+
+// Direction: the root's travel over the step in the performer frame of the facing at its start
+// (place when short); level: the median knee bend (low), else the median foot pitch (high).
+SymbolValue measuredStep(const SupportSampler& sampled, const RoomAxes& room, int facing, int side,
+                         std::size_t first, std::size_t end, const SupportSettings& settings,
+                         double leg) {
+    const std::size_t last = std::min(end, sampled.pelvis.size() - 1);
+    glm::dvec3 travel = glm::dvec3(sampled.pelvis[last]) - glm::dvec3(sampled.pelvis[first]);
+    travel -= room.up * glm::dot(travel, room.up);
+    SymbolValue value{Direction::Place, Level::Middle};
+    if (glm::length(travel) >= settings.placeDistance * leg) {
+        const PerformerBasis basis = facingBasis(room, facing);
+        const double azimuth =
+            std::atan2(glm::dot(travel, basis.left), glm::dot(travel, basis.forward)) * kDegrees;
+        const int octant = static_cast<int>(std::lround(azimuth / 45.0)) & 7; // 0 forward, left+
+        constexpr Direction kByOctant[8] = {Direction::Forward,  Direction::LeftForward,
+                                            Direction::Left,     Direction::LeftBackward,
+                                            Direction::Backward, Direction::RightBackward,
+                                            Direction::Right,    Direction::RightForward};
+        value.direction = kByOctant[octant];
+    }
+    const auto from = static_cast<std::ptrdiff_t>(first), to = static_cast<std::ptrdiff_t>(end);
+    // Bend and pitch fall as the cosine and the rise grow: the upper median of the angles is the
+    // lower median of what is kept (no trigonometry per frame).
+    auto lowerMedian = [&](const std::vector<float>& values) {
+        std::vector<float> v(values.begin() + from, values.begin() + to);
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end(),
+                         std::greater<>());
+        return std::clamp(static_cast<double>(v[v.size() / 2]), -1.0, 1.0);
+    };
+    const double bend = std::acos(lowerMedian(sampled.kneeCosine[side])) * kDegrees;
+    const double pitch = -std::asin(lowerMedian(sampled.footRise[side])) * kDegrees;
+    if (bend > settings.bentKnee)
+        value.level = Level::Low;
+    else if (pitch > settings.raisedFoot)
+        value.level = Level::High;
+    return value;
+}
 
 Result<SupportMeasure> measureSupports(const SupportInput& input, const SupportSampler& sampled) {
     if (!input.clip || !input.skeleton || !input.mapping || !input.facing)

@@ -6,6 +6,7 @@
 // any unit and skeleton size reads the same.
 
 #include "mapping/resolvedmapping.h"
+#include "notate/sectors.h"
 #include "notate/supportsampler.h"
 #include "notation/score.h"
 #include "notation/settings.h"
@@ -73,6 +74,13 @@ struct SupportSymbol {
 // nothing is dropped. Ordered by column (left, right, both) and start.
 std::vector<SupportSymbol> snapSupports(const SupportMeasure& measure,
                                         const NotationSettings& settings, std::int64_t frames);
+
+// The value of a step over frames [first, end) of sampled motion (`end` > `first`), by section
+// 2's rules: the pelvis's travel from `first` to `end` seen from `facing`, the leg's median bend
+// and pitch. Synthesis asks it whether the source already reads as an edited step.
+SymbolValue measuredStep(const SupportSampler& sampled, const RoomAxes& room, int facing, int side,
+                         std::size_t first, std::size_t end, const SupportSettings& settings,
+                         double leg);
 
 // What the weight does in every frame. Fails (ErrorCode::Invalid) when the legs are not mapped
 // or the clip has no frames.

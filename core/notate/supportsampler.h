@@ -39,6 +39,7 @@ public:
     void sampleAll(const Clip& clip, const Skeleton& skeleton);
 
     const SupportLeg& leg(int side) const { return m_legs[static_cast<std::size_t>(side)]; }
+    int pelvisJoint() const { return m_pelvis; }
 
     // Per frame, after the last one was observed.
     std::array<std::vector<float>, 2> lowest;      // per foot: its lowest point's height

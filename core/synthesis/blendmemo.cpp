@@ -79,6 +79,15 @@ void collectInputs(const ColumnPlan& plan, std::size_t after, const BlendContext
         out.insert(out.end(), {static_cast<double>(it->start), static_cast<double>(it->duration)});
         addValue(out, it->value);
     }
+    // Where the leg supports there (a blend stops at its foot's frames); the reach of a blend
+    // is within the pieces' frames, so the spans over [low, high) are what it can meet.
+    if (!c.supported)
+        return;
+    const std::int64_t reach = plan.reach * kTicksPerBeat / fpb + c.settings->gridTicks();
+    for (const TickSpan& span : *c.supported)
+        if (span.end > low - reach && span.begin < high + reach)
+            out.insert(out.end(),
+                       {-1.0, static_cast<double>(span.begin), static_cast<double>(span.end)});
 }
 
 } // namespace

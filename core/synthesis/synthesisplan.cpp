@@ -250,9 +250,15 @@ private:
     // (the planted foot's own synthesis follows the support columns). Elsewhere a gap holds.
     void addGap(std::int64_t end) {
         const int fpb = m_settings.framesPerBeat;
-        for (const TickSpan& span : m_supported) {
-            const std::int64_t first = std::max(m_cursor, firstFrameAt(span.begin, fpb));
-            const std::int64_t last = std::min(end, firstFrameAt(span.end, fpb));
+        // The spans are sorted and apart: from the first that ends after the cursor, until one
+        // begins at the gap's end (a walk's column has hundreds of gaps and of spans).
+        auto span =
+            std::partition_point(m_supported.begin(), m_supported.end(), [&](const TickSpan& s) {
+                return firstFrameAt(s.end, fpb) <= m_cursor;
+            });
+        for (; span != m_supported.end() && firstFrameAt(span->begin, fpb) < end; ++span) {
+            const std::int64_t first = std::max(m_cursor, firstFrameAt(span->begin, fpb));
+            const std::int64_t last = std::min(end, firstFrameAt(span->end, fpb));
             if (last <= first)
                 continue;
             addHold(first);

@@ -4,6 +4,7 @@
 #include "kinematics/forwardkinematics.h"
 #include "kinematics/posesolve.h"
 #include "kinematics/rotation.h"
+#include "kinematics/twobone.h"
 #include "notate/notator.h"
 #include "notate/performerframe.h"
 #include "notate/sectors.h"
@@ -92,6 +93,13 @@ Status Synthesizer::prepare() {
     }
     if (Status measured = measureSource(); !measured)
         return measured;
+    const NotationSettings& settings = m_in.sourceNotation->settings;
+    if (hasSupportColumns(*m_in.sourceNotation) && settings.supports.notate)
+        m_weight = measureWeightSource({.clip = m_in.source,
+                                        .skeleton = m_in.skeleton,
+                                        .mapping = &*resolved,
+                                        .settings = settings,
+                                        .facing = &m_in.sourceNotation->facing});
     m_frames = m_in.source->frames;
     const std::size_t nodes = m_in.skeleton->size();
     m_local.resize(nodes);
@@ -172,6 +180,9 @@ Status Synthesizer::synthesize(const Score& edited) {
     for (const Column& c : m_columns)
         for (const auto& range : c.plan.touchedRanges())
             m_touched.push_back(range);
+    m_weightPlan = {};
+    for (const auto& range : replanWeight(edited))
+        m_touched.push_back(range);
     std::sort(m_touched.begin(), m_touched.end());
     std::vector<std::pair<std::int64_t, std::int64_t>> merged;
     for (const auto& r : m_touched) {
@@ -209,8 +220,38 @@ Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64
     m_touched.clear();
     if (first < last)
         m_touched.push_back({first, last});
+    const WeightPlan before = key.part == BodyPart::Support ? m_weightPlan : WeightPlan{};
+    const auto weightChanged = key.part == BodyPart::Support
+                                   ? replanWeight(edited)
+                                   : std::vector<std::pair<std::int64_t, std::int64_t>>{};
     solveRange(first, last);
+    // Where the weight plan changed: the frames whose legs it solves, in full; elsewhere (the
+    // body's offset after an edited step, to the clip's end) only the mover's channels.
+    for (const auto& [from, to] : weightChanged) {
+        for (std::int64_t f = from; f < to; ++f) {
+            if (f >= first && f < last)
+                continue;
+            const auto i = static_cast<std::size_t>(f);
+            if (m_weightPlan.follows(0, i) && m_weightPlan.follows(1, i) && before.follows(0, i) &&
+                before.follows(1, i))
+                shiftBody(f);
+            else
+                solveRange(f, f + 1);
+        }
+        m_touched.push_back({from, to});
+    }
+    std::sort(m_touched.begin(), m_touched.end());
     return Done{};
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> Synthesizer::replanWeight(const Score& edited) {
+    if (!m_weight)
+        return {};
+    WeightPlan plan = planWeight(
+        {.source = &*m_weight, .sourceNotation = m_in.sourceNotation, .edited = &edited});
+    auto differ = framesThatDiffer(m_weightPlan, plan, m_in.sourceNotation->source.frames);
+    m_weightPlan = std::move(plan);
+    return differ;
 }
 
 std::pair<std::int64_t, std::int64_t> Synthesizer::replan(Column& column, const Score& edited,
@@ -302,8 +343,12 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         wanted[c] = m_columns[c].plan.wanted(frame, m_columns[c].source);
         any = any || wanted[c].has_value();
     }
-    if (!any)
+    const bool legs =
+        m_weightPlan.active() && !(m_weightPlan.follows(0, f) && m_weightPlan.follows(1, f));
+    if (!any && !legs) {
+        shiftBody(frame);
         return;
+    }
     const double* row = m_in.source->frame(f);
     localTransforms(s, {row, m_in.source->channelCount()}, m_local, m_translation);
     std::fill(m_modified.begin(), m_modified.end(), 0);
@@ -330,6 +375,12 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         const glm::dvec3 target = glm::normalize(basisFor(column, roomBasis).toWorld(performer));
         turnToward(column, target);
     }
+    if (legs)
+        placeFeet(frame);
+    if (m_weight)
+        for (int side = 0; side < 2; ++side)
+            if (legMoved(wanted, side) || !m_weightPlan.follows(side, f))
+                keepAboveFloor(side, frame);
     // Back to channels, each modified joint in its own order, nearest the source's angles.
     double* out = m_frames.data() + f * m_in.source->channelCount();
     for (std::size_t n = 0; n < s.size(); ++n) {
@@ -343,6 +394,97 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         for (int k = 0; k < 3; ++k)
             out[node.rotationChannel[static_cast<size_t>(k)]] = angles[static_cast<size_t>(k)];
     }
+    shiftBody(frame);
+}
+
+void Synthesizer::shiftBody(std::int64_t frame) {
+    if (!m_weightPlan.active())
+        return;
+    const auto f = static_cast<std::size_t>(frame);
+    const glm::dvec3 shift = m_weightPlan.shiftAt(frame);
+    const std::size_t stride = m_in.source->channelCount();
+    const SkeletonNode& mover = m_in.skeleton->nodes[static_cast<std::size_t>(m_weight->mover)];
+    const double* row = m_in.source->frame(f);
+    for (int k = 0; k < 3; ++k) {
+        const auto c = static_cast<std::size_t>(mover.positionChannel[static_cast<std::size_t>(k)]);
+        m_frames[f * stride + c] = row[c] + shift[k];
+    }
+}
+
+void Synthesizer::placeFeet(std::int64_t frame) {
+    const auto f = static_cast<std::size_t>(frame);
+    const auto mover = static_cast<std::size_t>(m_weight->mover);
+    m_translation[mover] += m_weightPlan.shiftAt(frame);
+    solveFrom(m_weight->mover);
+    for (int side = 0; side < 2; ++side)
+        if (!m_weightPlan.follows(side, f))
+            placeFoot(side, frame);
+}
+
+bool Synthesizer::legMoved(const std::vector<std::optional<glm::dvec3>>& wanted, int side) const {
+    const Side key = side == 0 ? Side::Left : Side::Right;
+    for (std::size_t c = 0; c < m_columns.size(); ++c)
+        if (wanted[c] && m_columns[c].key.side == key && isLegGesture(m_columns[c].key))
+            return true;
+    return false;
+}
+
+// A free foot that a gesture or the weight took lower than the source foot was at this frame,
+// and into the band of contact height over the floor (or under the floor), is lifted back out of
+// it: the leg solved again, the foot's rotation kept. So an edit of a free leg neither puts the
+// foot through the floor nor makes it touch (or skate on) the floor where the source did not.
+void Synthesizer::keepAboveFloor(int side, std::int64_t frame) {
+    const auto f = static_cast<std::size_t>(frame);
+    const FootAim aim = m_weightPlan.aimAt(side, frame);
+    if (aim.plant >= 0 && aim.weight == 1.0)
+        return; // planted: at the floor by construction
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    const glm::dvec3& up = m_weight->room.up;
+    double lowest = 1e300;
+    for (int n : leg.footPoints)
+        lowest = std::min(lowest, glm::dot(m_position[static_cast<std::size_t>(n)], up));
+    // Not into the band where a foot reads as on the floor, unless the source foot was there.
+    const double band =
+        m_weight->measure.floor +
+        1.1 * m_in.sourceNotation->settings.supports.contactHeight * m_weight->measure.leg;
+    const double source = m_weight->sampled.lowest[static_cast<std::size_t>(side)][f];
+    const double deficit = std::min(band, source) - lowest;
+    if (deficit <= 0.0)
+        return;
+    solveLeg(side, m_position[static_cast<std::size_t>(leg.ankle)] + up * deficit,
+             glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]));
+}
+
+// Two-bone inverse kinematics: the knee stays in the plane it bends in (continuous with the
+// frames that follow the source), the ankle reaches its aim, the foot takes its rotation.
+void Synthesizer::placeFoot(int side, std::int64_t frame) {
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    const FootAim aim = m_weightPlan.aimAt(side, frame);
+    auto pos = [&](int n) { return m_position[static_cast<std::size_t>(n)]; };
+    glm::dvec3 target = pos(leg.ankle) - m_weightPlan.shiftAt(frame) + aim.shift;
+    glm::dquat rotation = glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]);
+    if (aim.plant >= 0) {
+        const Plant& plant = m_weightPlan.plants[static_cast<std::size_t>(aim.plant)];
+        // Near a plant the foot eases into (or out of) it: at rest when it touches down.
+        target = aim.weight == 1.0 ? plant.ankle : target + (plant.ankle - target) * aim.weight;
+        rotation = glm::slerp(rotation, plant.rotation, aim.weight);
+    }
+    solveLeg(side, target, rotation);
+}
+
+void Synthesizer::solveLeg(int side, const glm::dvec3& target, const glm::dquat& rotation) {
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    auto pos = [&](int n) { return m_position[static_cast<std::size_t>(n)]; };
+    const glm::dvec3 hip = pos(leg.hip), knee = pos(leg.knee);
+    const glm::dvec3 bent = kneeFor(hip, glm::length(knee - hip),
+                                    glm::length(pos(leg.ankle) - knee), target, knee - hip);
+    if (glm::length(bent - hip) > 1e-12 && glm::length(knee - hip) > 1e-12)
+        turnJoint(leg.hip, rotationBetween(knee - hip, bent - hip));
+    const glm::dvec3 shin = pos(leg.ankle) - pos(leg.knee);
+    if (glm::length(shin) > 1e-12 && glm::length(target - pos(leg.knee)) > 1e-12)
+        turnJoint(leg.knee, rotationBetween(shin, target - pos(leg.knee)));
+    turnJoint(leg.ankle, glm::mat3_cast(rotation) *
+                             glm::transpose(m_world[static_cast<std::size_t>(leg.ankle)]));
 }
 
 PerformerBasis Synthesizer::basisFor(const Column& column, const PerformerBasis& roomBasis) const {

@@ -11,6 +11,8 @@
 #include "notation/score.h"
 #include "synthesis/conversiontemplate.h"
 #include "synthesis/synthesisplan.h"
+#include "synthesis/weightplan.h"
+#include "synthesis/weightsource.h"
 
 #include <memory>
 
@@ -33,8 +35,10 @@ public:
     // Synthesizes the whole clip from `edited` (same columns and settings as the source notation).
     Status synthesize(const Score& edited);
     // After an edit of `column` that changed ticks [begin, end): recomputes that column's plan
-    // (for a support column, the plans of the leg gesture columns of its side) and only the
-    // frames it can reach (the span, its blends, a gap after it).
+    // (for a support column, the weight's plan and the plans of the leg gesture columns of its
+    // side) and only the frames it can reach (the span, its blends, a gap after it; for a
+    // support column the frames whose weight changed). After an edit of several columns, update
+    // the support columns first: the legs' own updates then solve with every plan final.
     Status update(const Score& edited, const ColumnKey& column, std::int64_t begin,
                   std::int64_t end);
     // Drops the blends kept from earlier plans, so that the next call chooses every blend anew
@@ -61,6 +65,16 @@ private:
                                                  std::int64_t begin, std::int64_t end);
     void solveRange(std::int64_t first, std::int64_t end);
     void solveFrame(std::int64_t frame);
+    // The weight (docs/synthesis.md "Planted feet"): a new plan for `edited`, and the frames
+    // [first, end) outside which it changed only the body's offset.
+    std::vector<std::pair<std::int64_t, std::int64_t>> replanWeight(const Score& edited);
+    void shiftBody(std::int64_t frame); // the mover's position channels, source + shift
+    void placeFeet(std::int64_t frame); // after the gestures: the body moved, the legs solved
+    void placeFoot(int side, std::int64_t frame);
+    bool legMoved(const std::vector<std::optional<glm::dvec3>>& wanted, int side) const;
+    void keepAboveFloor(int side, std::int64_t frame);
+    // The leg's hip and knee turned so that the ankle reaches `target`, the foot given `rotation`.
+    void solveLeg(int side, const glm::dvec3& target, const glm::dquat& rotation);
     // The frame `column` is measured in, for the pose in m_position.
     PerformerBasis basisFor(const Column& column, const PerformerBasis& roomBasis) const;
     void solveFrom(int node); // world transforms of node and all after it
@@ -72,6 +86,8 @@ private:
     std::optional<TorsoJoints> m_torso; // set when directions are measured in the torso frame
     std::vector<double> m_frames;
     std::vector<std::pair<std::int64_t, std::int64_t>> m_touched;
+    std::optional<WeightSource> m_weight; // none: the feet are not planted (docs/synthesis.md)
+    WeightPlan m_weightPlan;
     // Per-frame workspace.
     std::vector<glm::dmat3> m_local, m_world;
     std::vector<glm::dvec3> m_translation, m_position;

@@ -11,7 +11,11 @@
 namespace kg::bench {
 
 std::string ladderPath() {
-    std::string path = std::string(KG_SHARED_DIR) + "/bvh/cmu31_01_03_ladder_large.bvh";
+    return sharedBvhPath("cmu31_01_03_ladder_large.bvh");
+}
+
+std::string sharedBvhPath(const std::string& name) {
+    std::string path = std::string(KG_SHARED_DIR) + "/bvh/" + name;
     if (!std::filesystem::exists(path)) {
         std::fprintf(stderr, "kg_bench: %s is missing (set KG_SHARED_DIR)\n", path.c_str());
         std::exit(2);

@@ -8,11 +8,13 @@
 #include "mapping/mappingsuggest.h"
 #include "notate/notator.h"
 #include "notation/scoreedit.h"
+#include "notation/supportedits.h"
 #include "synthesis/synthesizer.h"
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
 #include <chrono>
+#include <map>
 #include <random>
 
 using namespace kg;
@@ -27,35 +29,46 @@ struct TenMinutes {
     std::unique_ptr<core::Synthesizer> synthesizer;
 };
 
+// Ten minutes at 120 fps of a shared file played forwards and backwards (so that it joins up),
+// notated and ready to synthesize; made once per file.
+TenMinutes& tenMinutesOf(const std::string& path) {
+    static std::map<std::string, std::unique_ptr<TenMinutes>> made;
+    std::unique_ptr<TenMinutes>& slot = made[path];
+    if (slot)
+        return *slot;
+    slot = std::make_unique<TenMinutes>();
+    TenMinutes& in = *slot;
+    in.clip = core::readBvhFile(path).value();
+    const std::size_t frames = 10 * 60 * 120, stride = in.clip.channelCount();
+    std::vector<double> source = in.clip.frames;
+    in.clip.frames.resize(frames * stride);
+    for (std::size_t f = 0; f < frames; ++f)
+        std::copy_n(source.data() + (f / in.clip.frameCount % 2
+                                         ? in.clip.frameCount - 1 - f % in.clip.frameCount
+                                         : f % in.clip.frameCount) *
+                                        stride,
+                    stride, in.clip.frames.data() + f * stride);
+    in.clip.frameCount = frames;
+    in.skeleton = core::compileSkeleton(in.clip).value();
+    in.mapping = core::suggestMapping(in.clip).mapping;
+    in.notation =
+        core::NotatorJob{&in.clip,    &in.skeleton,
+                         &in.mapping, core::NotationSettings::defaultsFor(in.clip.frameTime),
+                         {},          {}}
+            .run()
+            .value();
+    in.synthesizer = core::Synthesizer::create({&in.clip, &in.skeleton, &in.notation,
+                                                &core::ConversionTemplate::standard()})
+                         .value();
+    return in;
+}
+
 TenMinutes& tenMinutes() {
-    static TenMinutes t = [] {
-        TenMinutes in;
-        in.clip = core::readBvhFile(bench::ladderPath()).value();
-        const std::size_t frames = 10 * 60 * 120, stride = in.clip.channelCount();
-        std::vector<double> source = in.clip.frames;
-        in.clip.frames.resize(frames * stride);
-        for (std::size_t f = 0; f < frames;
-             ++f) // the ladder forwards and backwards, so it joins up
-            std::copy_n(source.data() + (f / in.clip.frameCount % 2
-                                             ? in.clip.frameCount - 1 - f % in.clip.frameCount
-                                             : f % in.clip.frameCount) *
-                                            stride,
-                        stride, in.clip.frames.data() + f * stride);
-        in.clip.frameCount = frames;
-        in.skeleton = core::compileSkeleton(in.clip).value();
-        in.mapping = core::suggestMapping(in.clip).mapping;
-        in.notation =
-            core::NotatorJob{&in.clip,    &in.skeleton,
-                             &in.mapping, core::NotationSettings::defaultsFor(in.clip.frameTime),
-                             {},          {}}
-                .run()
-                .value();
-        in.synthesizer = core::Synthesizer::create({&in.clip, &in.skeleton, &in.notation,
-                                                    &core::ConversionTemplate::standard()})
-                             .value();
-        return in;
-    }();
-    return t;
+    return tenMinutesOf(bench::ladderPath());
+}
+// The PyMO walk: a step every beat, both feet, for ten minutes.
+TenMinutes& tenMinutesOfWalking() {
+    return tenMinutesOf(bench::sharedBvhPath("pymo_av8walk_xyz_120fps.bvh"));
 }
 
 // One update call, its time appended to `micros` (microseconds).
@@ -173,6 +186,88 @@ void BM_DragSteps(benchmark::State& state) {
     reportMillis(state, micros);
 }
 
+// The steps of the walk's support columns, as (column, symbol).
+std::vector<std::pair<core::ColumnKey, core::Symbol>> stepsOf(const core::Score& score) {
+    std::vector<std::pair<core::ColumnKey, core::Symbol>> out;
+    for (core::Side side : {core::Side::Left, core::Side::Right})
+        for (const core::Symbol& s : score.column({side, core::BodyPart::Support})->symbols)
+            if (s.value.isDirection())
+                out.push_back({{side, core::BodyPart::Support}, s});
+    return out;
+}
+
+// An edit as the editor makes it (core/notation/supportedits: the weight kept), then one update
+// per column it changed, each timed together as one regeneration.
+void timedEditKeepingWeight(TenMinutes& t, core::Score& edited, const core::Edit& edit,
+                            std::vector<double>& micros) {
+    std::vector<core::EditSpan> spans;
+    core::Result<std::vector<core::Edit>> expanded = core::editsKeepingWeight(edited, edit);
+    if (!expanded)
+        return; // refused: nothing to time
+    for (const core::Edit& e : *expanded) {
+        spans.push_back(core::editSpan(edited, e));
+        (void)core::applyEdit(edited, e);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    for (const core::EditSpan& span : spans)
+        benchmark::DoNotOptimize(t.synthesizer->update(edited, span.column, span.begin, span.end));
+    micros.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count());
+}
+
+// One step of the ten-minute walk given another direction: the feet and the body re-planned, and
+// every later frame offset (issue 13's bar: median 2 ms, p99 10 ms).
+void BM_RegenerateAfterStepEdit(benchmark::State& state) {
+    TenMinutes& t = tenMinutesOfWalking();
+    (void)t.synthesizer->synthesize(t.notation);
+    const auto steps = stepsOf(t.notation);
+    std::mt19937_64 random(13);
+    std::vector<double> micros;
+    for (auto _ : state) {
+        state.PauseTiming(); // only the update calls are timed, by the clock in timedEdit...
+        core::Score edited = t.notation;
+        const auto& [column, s] = steps[random() % steps.size()];
+        const core::Direction turned = s.value.direction == core::Direction::Left
+                                           ? core::Direction::Right
+                                           : core::Direction::Left;
+        timedEditKeepingWeight(t, edited, core::SetValueEdit{column, s.id, {turned, s.value.level}},
+                               micros);
+        (void)t.synthesizer->synthesize(t.notation); // back to the source
+        state.ResumeTiming();
+    }
+    reportMillis(state, micros);
+}
+
+// A step dragged later a grid step at a time, each drag step one regeneration (the editor's
+// drag; the repaint is kg_bench_editor's).
+void BM_DragStepOfWalk(benchmark::State& state) {
+    TenMinutes& t = tenMinutesOfWalking();
+    (void)t.synthesizer->synthesize(t.notation);
+    const auto steps = stepsOf(t.notation);
+    std::mt19937_64 random(17);
+    std::vector<double> micros;
+    const std::int64_t grid = t.notation.settings.gridTicks();
+    for (auto _ : state) {
+        state.PauseTiming();
+        const auto& [column, s] = steps[random() % steps.size()];
+        core::Score moved = t.notation;
+        if (core::applyEdit(
+                moved, core::ResizeEdit{column, s.id, s.start, std::max(grid, s.duration / 2)}))
+            for (int step = 1; step <= 2; ++step)
+                if (core::editsKeepingWeight(moved, core::MoveEdit{column, s.id, grid}))
+                    timedEditKeepingWeight(t, moved, core::MoveEdit{column, s.id, grid}, micros);
+        (void)t.synthesizer->synthesize(t.notation);
+        state.ResumeTiming();
+    }
+    if (micros.empty()) {
+        state.SkipWithError("no step could be moved");
+        return;
+    }
+    state.counters["steps"] = static_cast<double>(micros.size());
+    reportMillis(state, micros);
+}
+
 // Full synthesis with every column's symbols changed (the slowest case), in frames per second.
 void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
     TenMinutes& t = tenMinutes();
@@ -192,4 +287,6 @@ void BM_FullSynthesisEverythingEdited(benchmark::State& state) {
 BENCHMARK(BM_RegenerateAfterOneEdit)->Unit(benchmark::kMillisecond)->Iterations(500);
 BENCHMARK(BM_RegenerateInEditedColumn)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(BM_DragSteps)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_RegenerateAfterStepEdit)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_DragStepOfWalk)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(BM_FullSynthesisEverythingEdited)->Unit(benchmark::kMillisecond)->Iterations(2);

@@ -4,6 +4,7 @@ add_executable(kgcore_tests
   bvh/test_bvh_accept.cpp
   kinematics/test_forward_kinematics.cpp
   kinematics/test_rotation.cpp
+  kinematics/test_twobone.cpp
   ../app/cli/test_cli.cpp
   ../tools/samplegen/test_sample.cpp
   mapping/test_mapping.cpp
@@ -13,6 +14,7 @@ add_executable(kgcore_tests
   notation/test_supportedits.cpp
   ../app/cli/test_cli_notation.cpp
   synthesis/test_synthesizer.cpp
+  synthesis/test_plantedfeet.cpp
   ../app/cli/test_cli_synthesis.cpp
   test_hostile.cpp
   test_fuzz_regressions.cpp

@@ -1,6 +1,6 @@
 // The synthesizer's properties (issue 4) over real files and random edits, and the template file.
 
-#include "supportticks.h"
+#include "synthesisfixture.h"
 #include "testsupport.h"
 
 #include "bvh/bvhreader.h"
@@ -19,107 +19,17 @@
 #include <sstream>
 
 using namespace kg::core;
+using kg::test::actualSymbols;
+using kg::test::Expected;
+using kg::test::expectedSymbols;
+using kg::test::Fixture;
+using kg::test::positions;
 
 namespace {
-
-struct Fixture {
-    Clip clip;
-    Skeleton skeleton;
-    JointMapping mapping;
-    Score notation;
-    std::unique_ptr<Synthesizer> synthesizer;
-
-    explicit Fixture(const std::string& path) {
-        clip = readBvhFile(path).value();
-        skeleton = compileSkeleton(clip).value();
-        mapping = suggestMapping(clip).mapping;
-        notation = notate(clip);
-        synthesizer =
-            Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
-                .value();
-    }
-    // With the settings the score keeps (the floor measured on the source among them), as the
-    // editor notates an edited motion back.
-    Score notate(const Clip& c) const {
-        const Skeleton sk = compileSkeleton(c).value();
-        NotatorJob job{&c, &sk, &mapping, NotationSettings::defaultsFor(c.frameTime), {}, {}};
-        if (!notation.columns.empty())
-            job.settings = notation.settings;
-        return job.run().value();
-    }
-};
 
 std::vector<std::string> propertyFiles() {
     return {"cmu31_01_01_hops_zyx.bvh", "bandai2_walk_elderly_004_allpos.bvh",
             "pymo_av8walk_xyz_120fps.bvh", "mocapbank_19j_zxy_crlf.bvh"};
-}
-
-using Expected = std::vector<std::tuple<std::int64_t, std::int64_t, SymbolValue>>;
-
-// `line` less the ticks of `cut` (a leg's gesture columns are empty while it supports).
-Expected without(const Expected& line,
-                 const std::vector<std::pair<std::int64_t, std::int64_t>>& cut) {
-    std::vector<char> covered;
-    const std::int64_t end = line.empty() ? 0 : std::get<1>(line.back());
-    covered.assign(static_cast<std::size_t>(end), 0);
-    for (auto [a, b] : cut)
-        for (std::int64_t t = a; t < b && t < end; ++t)
-            covered[static_cast<std::size_t>(t)] = 1;
-    Expected out;
-    for (const auto& [a, b, v] : line)
-        for (std::int64_t t = a; t < b; ++t) {
-            if (covered[static_cast<std::size_t>(t)])
-                continue;
-            if (!out.empty() && std::get<1>(out.back()) == t && t != a)
-                std::get<1>(out.back()) = t + 1;
-            else
-                out.push_back({t, t + 1, v});
-        }
-    return out;
-}
-
-// The edited score as it must notate back: a gap reads as the symbol before it held longer; a
-// gap at the very start holds the starting position (the source's first symbol); a supporting
-// leg's gesture columns stay empty; support columns as they are.
-Expected expectedSymbols(const Score& edited, const ScoreColumn& column, const ScoreColumn& source,
-                         std::int64_t end) {
-    Expected out;
-    if (column.key.part == BodyPart::Support) {
-        for (const Symbol& s : column.symbols)
-            out.push_back({s.start, s.end(), s.value});
-        return out;
-    }
-    const SymbolValue first = source.symbols.empty() ? SymbolValue{} : source.symbols.front().value;
-    auto append = [&](std::int64_t a, std::int64_t b, const SymbolValue& v) {
-        if (!out.empty() && std::get<2>(out.back()) == v)
-            std::get<1>(out.back()) = b;
-        else
-            out.push_back({a, b, v});
-    };
-    std::int64_t cursor = 0;
-    for (const Symbol& s : column.symbols) {
-        if (s.start > cursor) {
-            if (out.empty())
-                append(0, s.start, first);
-            else
-                std::get<1>(out.back()) = s.start;
-        }
-        append(s.start, s.end(), s.value);
-        cursor = s.end();
-    }
-    if (out.empty())
-        append(0, end, first);
-    std::get<1>(out.back()) = end;
-    const bool leg = column.key.part == BodyPart::Thigh || column.key.part == BodyPart::LowerLeg ||
-                     column.key.part == BodyPart::Foot;
-    return leg ? without(out, kg::test::supportTicks(edited, column.key.side)) : out;
-}
-
-Expected actualSymbols(const ScoreColumn& column) {
-    Expected out;
-    for (const Symbol& s : column.symbols)
-        out.push_back({s.start, s.end(), s.value});
-    return out;
 }
 
 // A random edit of the kinds the editor makes, on the grid, of a gesture column; nullopt when the
@@ -162,15 +72,6 @@ double height(const std::vector<glm::dvec3>& p, UpAxis up) {
         high = std::max(high, up == UpAxis::Y ? x.y : x.z);
     }
     return high - low;
-}
-
-std::vector<std::vector<glm::dvec3>> positions(const Clip& clip) {
-    const Skeleton s = compileSkeleton(clip).value();
-    std::vector<std::vector<glm::dvec3>> out(clip.frameCount, std::vector<glm::dvec3>(s.size()));
-    std::vector<glm::dmat3> r(s.size());
-    for (std::size_t f = 0; f < clip.frameCount; ++f)
-        (void)ForwardKinematicsJob{&s, {clip.frame(f), clip.channelCount()}, out[f], r}.run();
-    return out;
 }
 
 } // namespace

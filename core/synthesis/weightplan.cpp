@@ -1,0 +1,702 @@
+#include "synthesis/weightplan.h"
+
+#include "notate/performerframe.h"
+#include "notation/columns.h"
+#include "notation/supportspans.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <numbers>
+
+namespace kg::core {
+namespace {
+
+constexpr double kRadians = std::numbers::pi / 180.0;
+constexpr double kHighPitch = 50.0;    // degrees below horizontal of a foot planted high
+constexpr double kLowBend = 55.0;      // degrees of knee bend of a leg lowered for `low`
+constexpr double kMiddleBend = 15.0;   // ... and raised for `middle` from a source that was low
+constexpr double kReach = 0.995;       // of the leg's length: nearer straight the knee flips
+constexpr double kLift = 0.15;         // legs of the lowest point above the floor of a freed foot
+constexpr double kSettle = 2.0;        // legs per second the pelvis lowers ahead of a far foot
+constexpr double kLongestStride = 0.6; // legs a re-planned step travels at most
+constexpr double kDoubleSupportStride = 0.3; // ... while the other foot stays on the floor
+constexpr double kClearance = 0.01;  // legs: the most a plant's lowest point is above the floor
+constexpr std::int64_t kMargin = 4;  // beats planned around the supports' changes
+constexpr double kMostLowered = 1.0; // legs: beyond, a foot out of reach stays out of reach
+
+double smooth(double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3.0 - 2.0 * u);
+}
+
+glm::dvec3 flat(const glm::dvec3& v, const glm::dvec3& up) {
+    return v - up * glm::dot(v, up);
+}
+
+// The unit travel of a step's direction, in world axes.
+glm::dvec3 travelOf(Direction d, const PerformerBasis& b) {
+    const double r = std::numbers::sqrt2 / 2.0;
+    switch (d) {
+    case Direction::Place:
+        return glm::dvec3(0.0);
+    case Direction::Forward:
+        return b.forward;
+    case Direction::Backward:
+        return -b.forward;
+    case Direction::Left:
+        return b.left;
+    case Direction::Right:
+        return -b.left;
+    case Direction::LeftForward:
+        return r * (b.forward + b.left);
+    case Direction::RightForward:
+        return r * (b.forward - b.left);
+    case Direction::LeftBackward:
+        return r * (b.left - b.forward);
+    case Direction::RightBackward:
+        return -r * (b.forward + b.left);
+    }
+    return glm::dvec3(0.0);
+}
+
+bool sameSymbol(const Symbol& a, const Symbol& b) {
+    return a.start == b.start && a.duration == b.duration && a.value == b.value;
+}
+
+bool sameSupports(const Score& a, const Score& b) {
+    for (const ColumnKey& key : supportColumns()) {
+        const ScoreColumn* x = a.column(key);
+        const ScoreColumn* y = b.column(key);
+        if (!x || !y)
+            return !x && !y;
+        if (x->symbols.size() != y->symbols.size())
+            return false;
+        for (std::size_t i = 0; i < x->symbols.size(); ++i)
+            if (!sameSymbol(x->symbols[i], y->symbols[i]))
+                return false;
+    }
+    return true;
+}
+
+struct StepSpan {
+    int side = 0;
+    std::int64_t first = 0, end = 0; // frames
+    SymbolValue value;
+    bool changed = false;
+    bool travels = false; // the body's path over it was re-planned
+};
+
+struct Run {
+    std::int64_t first = 0, end = 0;
+    bool planted = false;
+    glm::dvec3 startShift{0.0}, endShift{0.0}; // of the ankle from the source's at its ends
+    std::int32_t plant = -1;
+};
+
+class Planner {
+public:
+    explicit Planner(const WeightPlanInput& in)
+        : m_src(*in.source), m_source(*in.sourceNotation), m_edited(*in.edited),
+          m_settings(in.edited->settings), m_frames(in.edited->source.frames), m_up(m_src.room.up),
+          m_leg(m_src.measure.leg) {}
+
+    WeightPlan run() {
+        if (sameSupports(m_source, m_edited))
+            return {};
+        chooseWindow();
+        const auto n = static_cast<std::size_t>(m_hi - m_lo);
+        m_travel.assign(n, glm::dvec3(0.0));
+        m_rise.assign(n, 0.0);
+        m_lower.assign(n, 0.0);
+        for (int side = 0; side < 2; ++side) {
+            m_plan.feet[static_cast<std::size_t>(side)].assign(n, FootAim{});
+            m_runs[static_cast<std::size_t>(side)].clear();
+        }
+        findContacts();
+        findSteps();
+        planTravel();
+        planJumps();
+        for (int side = 0; side < 2; ++side)
+            planFoot(side);
+        planLevels();
+        planReach();
+        for (int side = 0; side < 2; ++side)
+            liftFreedFoot(side);
+        m_plan.first = m_lo;
+        m_plan.rootShift.resize(n);
+        for (std::size_t f = 0; f < n; ++f)
+            m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
+        m_plan.after = m_travel.back();
+        return std::move(m_plan);
+    }
+
+private:
+    // The frames planned: the ticks where the support columns differ, and kMargin beats around
+    // them (before it the source's weight, after it the source's with the body offset).
+    void chooseWindow() {
+        std::int64_t low = m_edited.endTick(), high = 0;
+        for (const ColumnKey& key : supportColumns()) {
+            const ScoreColumn* a = m_edited.column(key);
+            const ScoreColumn* b = m_source.column(key);
+            const std::vector<Symbol> none;
+            const std::vector<Symbol>& x = a ? a->symbols : none;
+            const std::vector<Symbol>& y = b ? b->symbols : none;
+            std::size_t head = 0, tail = 0;
+            while (head < x.size() && head < y.size() && sameSymbol(x[head], y[head]))
+                ++head;
+            while (tail + head < x.size() && tail + head < y.size() &&
+                   sameSymbol(x[x.size() - 1 - tail], y[y.size() - 1 - tail]))
+                ++tail;
+            for (const std::vector<Symbol>* v : {&x, &y})
+                for (std::size_t i = head; i + tail < v->size(); ++i) {
+                    low = std::min(low, (*v)[i].start);
+                    high = std::max(high, (*v)[i].end());
+                }
+        }
+        const int fpb = m_settings.framesPerBeat;
+        m_lo = std::clamp<std::int64_t>(firstFrameAt(low, fpb) - kMargin * fpb, 0, m_frames - 1);
+        m_hi =
+            std::clamp<std::int64_t>(firstFrameAt(high, fpb) + kMargin * fpb, m_lo + 1, m_frames);
+    }
+    // A window frame's index in the window's arrays.
+    std::size_t w(std::int64_t f) const {
+        return static_cast<std::size_t>(std::clamp<std::int64_t>(f, m_lo, m_hi - 1) - m_lo);
+    }
+    std::size_t at(std::int64_t f) const {
+        return static_cast<std::size_t>(std::clamp<std::int64_t>(f, 0, m_frames - 1));
+    }
+    glm::dvec3 pelvis(std::int64_t f) const { return glm::dvec3(m_src.sampled.pelvis[at(f)]); }
+    const FootTrack& track(int side) const { return m_src.feet[static_cast<std::size_t>(side)]; }
+    glm::dvec3 ankle(int side, std::int64_t f) const {
+        return glm::dvec3(track(side).ankle[at(f)]);
+    }
+    glm::dvec3 hip(int side, std::int64_t f) const { return glm::dvec3(track(side).hip[at(f)]); }
+    bool sourceContact(int side, std::int64_t f) const {
+        return m_src.measure.contact[side][at(f)] != 0;
+    }
+    Side sideKey(int side) const { return side == 0 ? Side::Left : Side::Right; }
+
+    std::vector<char> supportedMask(const Score& score, int side) const {
+        std::vector<char> mask(static_cast<std::size_t>(m_hi - m_lo), 0);
+        const int fpb = m_settings.framesPerBeat;
+        for (const TickSpan& span : supportedSpans(score, sideKey(side))) {
+            const std::int64_t first = std::clamp(firstFrameAt(span.begin, fpb), m_lo, m_hi) - m_lo;
+            const std::int64_t end = std::clamp(firstFrameAt(span.end, fpb), m_lo, m_hi) - m_lo;
+            std::fill(mask.begin() + first, mask.begin() + std::max(first, end), 1);
+        }
+        return mask;
+    }
+
+    // On the floor: supported, and after that as long as the source foot stays in contact while
+    // the other foot supports (the push-off, which the score leaves unwritten because the weight
+    // has gone over to the other foot; without it the foot carries the weight and would be
+    // written, so where the score does not say so, it leaves the floor).
+    std::vector<char> onFloor(const std::vector<char>& supported, const std::vector<char>& other,
+                              int side) const {
+        std::vector<char> out(supported.size(), 0);
+        for (std::size_t f = 0; f < out.size(); ++f)
+            out[f] = supported[f] || (f > 0 && out[f - 1] && other[f] &&
+                                      sourceContact(side, m_lo + static_cast<std::int64_t>(f)));
+        return out;
+    }
+
+    void findContacts() {
+        for (const Score* score : {&m_edited, &m_source}) {
+            const std::vector<char> left = supportedMask(*score, 0);
+            const std::vector<char> right = supportedMask(*score, 1);
+            auto& out = score == &m_edited ? m_floor : m_sourceFloor;
+            out[0] = onFloor(left, right, 0);
+            out[1] = onFloor(right, left, 1);
+        }
+    }
+
+    void findSteps() {
+        const int fpb = m_settings.framesPerBeat;
+        for (int side = 0; side < 2; ++side) {
+            const ColumnKey key{sideKey(side), BodyPart::Support};
+            const ScoreColumn* column = m_edited.column(key);
+            const ScoreColumn* before = m_source.column(key);
+            if (!column)
+                continue;
+            for (const Symbol& s : column->symbols) {
+                if (!s.value.isDirection())
+                    continue;
+                const bool kept =
+                    before && std::ranges::any_of(before->symbols, [&](const Symbol& b) {
+                        return sameSymbol(b, s);
+                    });
+                StepSpan step{.side = side,
+                              .first = std::min(m_frames - 1, firstFrameAt(s.start, fpb)),
+                              .end = std::min(m_frames, firstFrameAt(s.end(), fpb)),
+                              .value = s.value,
+                              .changed = !kept};
+                if (step.end > step.first && step.end > m_lo && step.first < m_hi)
+                    m_steps.push_back(step);
+            }
+        }
+        std::ranges::sort(m_steps, {}, &StepSpan::first);
+    }
+
+    SymbolValue sourceReading(const StepSpan& step) const {
+        return measuredStep(m_src.sampled, m_src.room, m_source.facing[at(step.first)], step.side,
+                            at(step.first), static_cast<std::size_t>(step.end), m_settings.supports,
+                            m_leg);
+    }
+
+    // Whether the foot comes down where the step starts. A step written where the foot already
+    // stands (after a hold or a turn on it) moves nothing: the weight is on that foot already.
+    bool landsAt(const StepSpan& step) const {
+        return step.first == 0 || !m_floor[step.side][w(step.first - 1)];
+    }
+
+    // How far a re-planned step travels: the foot's stride in the source, but no more than the
+    // legs can carry the body while the other foot stays on the floor (kDoubleSupportStride) or
+    // from one foot to the other (kLongestStride).
+    double strideOf(const StepSpan& step) const {
+        const double stride = m_src.stride[static_cast<std::size_t>(step.side)];
+        const bool otherStays = m_floor[1 - step.side][w(step.end - 1)] != 0;
+        return std::min(stride, (otherStays ? kDoubleSupportStride : kLongestStride) * m_leg);
+    }
+
+    // A changed step whose source frames travel another way moves the body by a smooth ramp, to
+    // travel the foot's stride in the step's direction; the offset stays after it.
+    void planTravel() {
+        std::vector<glm::dvec3> completed(static_cast<std::size_t>(m_hi - m_lo) + 1,
+                                          glm::dvec3(0.0));
+        for (StepSpan& step : m_steps) {
+            if (!step.changed || !landsAt(step) ||
+                sourceReading(step).direction == step.value.direction)
+                continue;
+            step.travels = true;
+            const PerformerBasis basis = facingBasis(m_src.room, m_source.facing[at(step.first)]);
+            const glm::dvec3 wanted = travelOf(step.value.direction, basis) * strideOf(step);
+            const glm::dvec3 change = wanted - flat(pelvis(step.end) - pelvis(step.first), m_up);
+            const double length = static_cast<double>(step.end - step.first);
+            for (std::int64_t f = step.first; f < step.end; ++f)
+                m_travel[w(f)] += change * smooth(static_cast<double>(f - step.first) / length);
+            completed[static_cast<std::size_t>(
+                std::clamp(step.end - m_lo, std::int64_t{0}, m_hi - m_lo))] += change;
+        }
+        glm::dvec3 sum(0.0);
+        for (std::size_t f = 0; f < m_travel.size(); ++f) {
+            sum += completed[f];
+            m_travel[f] += sum;
+        }
+    }
+
+    // A gap in both columns that has frames the source stood on: a ballistic arc of the pelvis
+    // from the last frame on the floor to the first, under gravity scaled by leg / 0.9 m.
+    void planJumps() {
+        const double gravity = 9.81 * m_leg / 0.9;
+        const double dt = m_edited.source.frameTime;
+        std::int64_t f = m_lo;
+        while (f < m_hi) {
+            if (m_floor[0][w(f)] || m_floor[1][w(f)]) {
+                ++f;
+                continue;
+            }
+            std::int64_t end = f;
+            bool widened = false;
+            for (; end < m_hi && !m_floor[0][w(end)] && !m_floor[1][w(end)]; ++end)
+                widened = widened || m_sourceFloor[0][w(end)] || m_sourceFloor[1][w(end)];
+            if (widened && f > m_lo && end < m_hi) {
+                const double from = glm::dot(pelvis(f - 1), m_up);
+                const double to = glm::dot(pelvis(end), m_up);
+                const double flight = static_cast<double>(end - f + 1) * dt;
+                for (std::int64_t g = f; g < end; ++g) {
+                    const double t = static_cast<double>(g - f + 1) * dt;
+                    const double arc =
+                        from + (to - from) * t / flight + 0.5 * gravity * t * (flight - t);
+                    m_rise[w(g)] = std::max(0.0, arc - glm::dot(pelvis(g), m_up));
+                }
+            }
+            f = end;
+        }
+    }
+
+    const StepSpan* firstStepIn(int side, std::int64_t first, std::int64_t end) const {
+        for (const StepSpan& s : m_steps)
+            if (s.side == side && s.first >= first && s.first < end)
+                return &s;
+        return nullptr;
+    }
+
+    // Whether the source's score has the foot on the floor all through [first, end): then the
+    // foot can do what the source foot did there (and leave the floor earlier or land later).
+    bool sourceStandsThrough(int side, std::int64_t first, std::int64_t end) const {
+        const std::vector<char>& c = m_sourceFloor[side];
+        return std::all_of(c.begin() + static_cast<std::ptrdiff_t>(w(first)),
+                           c.begin() + static_cast<std::ptrdiff_t>(w(end - 1)) + 1,
+                           [](char v) { return v != 0; });
+    }
+
+    bool wantsHigh(const StepSpan* step) const {
+        return step && step->changed && step->value.level == Level::High &&
+               sourceReading(*step).level != Level::High;
+    }
+
+    void planFoot(int side) {
+        std::vector<Run>& runs = m_runs[static_cast<std::size_t>(side)];
+        const std::vector<char>& floor = m_floor[side];
+        for (std::int64_t f = m_lo; f < m_hi;) {
+            if (!floor[w(f)]) {
+                ++f;
+                continue;
+            }
+            std::int64_t end = f;
+            while (end < m_hi && floor[w(end)])
+                ++end;
+            runs.push_back(planRun(side, f, end));
+            f = end;
+        }
+        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        for (const Run& run : runs)
+            for (std::int64_t f = run.first; f < run.end; ++f)
+                aims[w(f)] = run.planted ? FootAim{.plant = run.plant, .weight = 1.0}
+                                         : FootAim{.shift = run.startShift};
+        swingBetweenRuns(side);
+    }
+
+    Run planRun(int side, std::int64_t first, std::int64_t end) {
+        Run run{.first = first, .end = end};
+        const StepSpan* step = firstStepIn(side, first, end);
+        const glm::dvec3 offset = m_travel[w(step ? step->end : first)];
+        if (sourceStandsThrough(side, first, end) && !wantsHigh(step) && !(step && step->travels)) {
+            run.startShift = run.endShift = offset;
+            return run;
+        }
+        run.planted = true;
+        run.plant = static_cast<std::int32_t>(m_plan.plants.size());
+        m_plan.plants.push_back(plantFor(side, first, end, step, offset));
+        const glm::dvec3 planted = m_plan.plants.back().ankle;
+        run.startShift = planted - ankle(side, first);
+        run.endShift = planted - ankle(side, end - 1);
+        return run;
+    }
+
+    // The source frame whose foot pose a plant takes: the middle of the run's frames on the
+    // floor in the source, else the nearest frame the source foot is on the floor.
+    std::int64_t poseFrame(int side, std::int64_t first, std::int64_t end, bool& overlaps) const {
+        std::vector<std::int64_t> on;
+        for (std::int64_t f = first; f < end; ++f)
+            if (sourceContact(side, f))
+                on.push_back(f);
+        overlaps = !on.empty();
+        if (overlaps)
+            return on[on.size() / 2];
+        for (std::int64_t d = 1; d < m_frames; ++d)
+            for (std::int64_t f : {first - d, first + d})
+                if (f >= 0 && f < m_frames && sourceContact(side, f))
+                    return f;
+        return first;
+    }
+
+    Plant plantFor(int side, std::int64_t first, std::int64_t end, const StepSpan* step,
+                   const glm::dvec3& offset) const {
+        bool overlaps = false;
+        const std::int64_t r = poseFrame(side, first, end, overlaps);
+        const FootTrack& t = track(side);
+        const glm::dvec3 sourceAnkle = ankle(side, r);
+        glm::dvec3 toe = glm::dvec3(t.toe[at(r)]) - sourceAnkle; // from the ankle
+        glm::dquat rotation = glm::dquat(t.rotation[at(r)]);
+        // Where: a step lands under the middle of its hip's path while the foot is on the floor
+        // (so that the leg reaches it as the weight arrives and as the foot leaves; `place`
+        // under the hip); another contact stands as the source foot stood, moved with the body,
+        // or under its hip.
+        auto movedHipAt = [&](std::int64_t f) { return hip(side, f) + m_travel[w(f)]; };
+        glm::dvec3 where = sourceAnkle + offset;
+        if ((step && step->travels) || !overlaps)
+            where = 0.5 * (movedHipAt(first) + movedHipAt(end - 1));
+        const double floor = plantFloor(side);
+        double heightAboveLowest = glm::dot(sourceAnkle, m_up) -
+                                   m_src.sampled.lowest[static_cast<std::size_t>(side)][at(r)];
+        if (wantsHigh(step)) {
+            // Onto the ball of the foot: turned about the toe until it points kHighPitch down.
+            const glm::dvec3 across = glm::cross(m_up, flat(toe, m_up));
+            if (glm::length(across) > 1e-12) {
+                const double pitch =
+                    std::asin(std::clamp(-glm::dot(glm::normalize(toe), m_up), -1.0, 1.0));
+                const glm::dquat tilt =
+                    glm::angleAxis(kHighPitch * kRadians - pitch, glm::normalize(across));
+                const glm::dvec3 turned = tilt * toe;
+                where += toe - turned;
+                toe = turned;
+                rotation = tilt * rotation;
+            }
+            heightAboveLowest = -glm::dot(toe, m_up); // the toe is the lowest point
+        }
+        where = flat(where, m_up) + m_up * (floor + heightAboveLowest);
+        return Plant{.ankle = where, .rotation = rotation};
+    }
+
+    // The height a plant's lowest point stands at: the source's own clearance in contact, but no
+    // more than kClearance above the floor.
+    double plantFloor(int side) const {
+        return m_src.measure.floor +
+               std::min(kClearance * m_leg, m_src.clearance[static_cast<std::size_t>(side)]);
+    }
+
+    // A free foot goes smoothly from where it left the floor to where it lands (and turns toward
+    // a plant's rotation over the half of the swing nearer it); in a jump it rises with the body.
+    void swingBetweenRuns(int side) {
+        const std::vector<Run>& runs = m_runs[static_cast<std::size_t>(side)];
+        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        for (std::size_t k = 0; k <= runs.size(); ++k) {
+            const Run* before = k > 0 ? &runs[k - 1] : nullptr;
+            const Run* after = k < runs.size() ? &runs[k] : nullptr;
+            const std::int64_t first = before ? before->end : m_lo;
+            const std::int64_t end = after ? after->first : m_hi;
+            for (std::int64_t f = first; f < end; ++f) {
+                FootAim& aim = aims[w(f)];
+                const double u =
+                    static_cast<double>(f - first + 1) / static_cast<double>(end - first + 1);
+                if (before && after)
+                    aim.shift =
+                        before->endShift + (after->startShift - before->endShift) * smooth(u);
+                else if (before || after)
+                    aim.shift = before ? before->endShift : after->startShift;
+                else
+                    aim.shift = m_travel[w(f)];
+                aim.shift += m_up * m_rise[w(f)];
+                // Not lowered under the floor a plant stands on (a swing toward a lower plant).
+                const double low = m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)] +
+                                   glm::dot(aim.shift, m_up);
+                const double down = -glm::dot(aim.shift, m_up);
+                if (low < plantFloor(side) && down > 0.0)
+                    aim.shift += m_up * std::min(down, plantFloor(side) - low);
+                if (after && after->planted && u > 0.5)
+                    aim = {
+                        .shift = aim.shift, .plant = after->plant, .weight = smooth(2.0 * u - 1.0)};
+                else if (before && before->planted && u < 0.5)
+                    aim = {.shift = aim.shift,
+                           .plant = before->plant,
+                           .weight = smooth(1.0 - 2.0 * u)};
+            }
+        }
+    }
+
+    // Where the foot's ankle is aimed at frame f while on the floor.
+    glm::dvec3 standingAnkle(int side, std::int64_t f) const {
+        const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
+        if (aim.plant >= 0 && aim.weight == 1.0)
+            return m_plan.plants[static_cast<std::size_t>(aim.plant)].ankle;
+        return ankle(side, f) + aim.shift;
+    }
+    glm::dvec3 movedHip(int side, std::int64_t f) const {
+        return hip(side, f) + m_travel[w(f)] + m_up * (m_rise[w(f)] + m_lower[w(f)]);
+    }
+    // How high the hip must be above the ankle for a knee bend of `bend` degrees.
+    double hipHeightFor(int side, std::int64_t f, double bend) const {
+        const double a = m_src.thigh[static_cast<std::size_t>(side)];
+        const double b = m_src.shin[static_cast<std::size_t>(side)];
+        const double reach = std::sqrt(a * a + b * b + 2.0 * a * b * std::cos(bend * kRadians));
+        const double across = glm::length(flat(movedHip(side, f) - standingAnkle(side, f), m_up));
+        return std::sqrt(std::max(0.0, reach * reach - across * across));
+    }
+
+    // A changed step whose source frames have another level: the pelvis lowers (low) or rises
+    // (middle, and high over the raised foot) over the step, ramping in and out over its first
+    // and last fifth.
+    void planLevels() {
+        for (const StepSpan& step : m_steps) {
+            if (!step.changed || sourceReading(step).level == step.value.level)
+                continue;
+            const double bend = step.value.level == Level::Low ? kLowBend : kMiddleBend;
+            const double edge = std::max(1.0, 0.2 * static_cast<double>(step.end - step.first));
+            for (std::int64_t f = step.first; f < step.end; ++f) {
+                const double now =
+                    glm::dot(movedHip(step.side, f) - standingAnkle(step.side, f), m_up);
+                const double ramp = std::min(smooth(static_cast<double>(f - step.first + 1) / edge),
+                                             smooth(static_cast<double>(step.end - f) / edge));
+                m_lower[w(f)] += ramp * (hipHeightFor(step.side, f, bend) - now);
+            }
+        }
+    }
+
+    // Where a foot on the floor is out of the leg's reach, the pelvis lowers, and smoothly: it
+    // settles at kSettle legs per second toward the lowest it must be.
+    void planReach() {
+        std::vector<double> need(static_cast<std::size_t>(m_hi - m_lo), 0.0);
+        for (int side = 0; side < 2; ++side) {
+            const double reach = kReach * (m_src.thigh[static_cast<std::size_t>(side)] +
+                                           m_src.shin[static_cast<std::size_t>(side)]);
+            for (std::int64_t f = m_lo; f < m_hi; ++f) {
+                if (!m_floor[side][w(f)] || followsBody(side, f))
+                    continue;
+                const glm::dvec3 d = movedHip(side, f) - standingAnkle(side, f);
+                const double across = glm::length(flat(d, m_up));
+                const double allowed = std::sqrt(std::max(0.0, reach * reach - across * across));
+                need[w(f)] = std::max(need[w(f)],
+                                      std::min(kMostLowered * m_leg, glm::dot(d, m_up) - allowed));
+            }
+        }
+        const double slope = kSettle * m_leg * m_edited.source.frameTime;
+        std::vector<double> drop = envelope(need, slope, [](std::int64_t) { return true; });
+        for (std::size_t f = 0; f < drop.size(); ++f)
+            m_lower[f] -= drop[f];
+    }
+
+    bool followsBody(int side, std::int64_t f) const {
+        const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
+        return aim.plant < 0 && aim.shift == m_travel[w(f)] && m_rise[w(f)] == 0.0 &&
+               m_lower[w(f)] == 0.0;
+    }
+
+    // max over g of need[g] - slope * |f - g|, over runs of frames where `within` holds.
+    template <class Within>
+    std::vector<double> envelope(const std::vector<double>& need, double slope,
+                                 Within within) const {
+        std::vector<double> out(need);
+        for (std::size_t f = 1; f < out.size(); ++f)
+            if (within(static_cast<std::int64_t>(f)) && within(static_cast<std::int64_t>(f - 1)))
+                out[f] = std::max(out[f], out[f - 1] - slope);
+        for (std::size_t f = out.size(); f-- > 1;)
+            if (within(static_cast<std::int64_t>(f)) && within(static_cast<std::int64_t>(f - 1)))
+                out[f - 1] = std::max(out[f - 1], out[f] - slope);
+        return out;
+    }
+
+    // A foot the score frees where the source's score had it on the floor, or that its shift
+    // would bring to the floor, is lifted clear of it: its
+    // lowest point kLift legs up, rising and settling over an eighth of a beat at the swing's ends.
+    void liftFreedFoot(int side) {
+        const std::vector<char>& floor = m_floor[side];
+        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        std::vector<double> need(static_cast<std::size_t>(m_hi - m_lo), 0.0);
+        const double clear = m_src.measure.floor + kLift * m_leg;
+        for (std::int64_t f = m_lo; f < m_hi; ++f)
+            if (!floor[w(f)] && (m_sourceFloor[side][w(f)] || wouldTouch(side, f)))
+                need[w(f)] = std::max(
+                    0.0, clear - (m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)] +
+                                  glm::dot(aims[w(f)].shift, m_up)));
+        const double slope = kLift * m_leg / std::max(1.0, m_settings.framesPerBeat / 8.0);
+        // Nothing at the floor's frames: the envelope is pinned to zero there.
+        for (std::int64_t f = m_lo; f < m_hi; ++f)
+            if (floor[w(f)])
+                need[w(f)] = 0.0;
+        std::vector<double> lift = envelope(need, slope, [](std::int64_t) { return true; });
+        const std::vector<double> distance = framesToFloor(floor);
+        for (std::int64_t f = m_lo; f < m_hi; ++f)
+            if (!floor[w(f)] && lift[w(f)] > 0.0)
+                aims[w(f)].shift += m_up * std::min(lift[w(f)], slope * distance[w(f)]);
+    }
+
+    // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
+    // against the body's new travel) below half again the contact speed.
+    bool wouldTouch(int side, std::int64_t f) const {
+        if (sourceContact(side, f))
+            return false; // the capture's own contact, which its score does not write either
+        const std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        const double low = m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)] +
+                           glm::dot(aims[w(f)].shift, m_up) - m_src.measure.floor;
+        if (low >= kLift * m_leg)
+            return false;
+        const std::int64_t a = std::max(m_lo, f - 1), b = std::min(m_hi - 1, f + 1);
+        const glm::dvec3 moved =
+            ankle(side, b) + aims[w(b)].shift - ankle(side, a) - aims[w(a)].shift;
+        const double speed =
+            glm::length(flat(moved, m_up)) /
+            (static_cast<double>(std::max<std::int64_t>(1, b - a)) * m_edited.source.frameTime);
+        return speed < 1.5 * m_settings.supports.contactSpeed * m_leg;
+    }
+
+    // Per frame, the frames to the nearest frame on the floor (the clip's length when never).
+    std::vector<double> framesToFloor(const std::vector<char>& floor) const {
+        const auto n = static_cast<double>(m_hi - m_lo);
+        std::vector<double> d(floor.size(), n);
+        for (std::size_t f = 0; f < d.size(); ++f)
+            d[f] = floor[f] ? 0.0 : (f > 0 ? std::min(n, d[f - 1] + 1.0) : n);
+        for (std::size_t f = d.size(); f-- > 1;)
+            d[f - 1] = std::min(d[f - 1], d[f] + 1.0);
+        return d;
+    }
+
+    const WeightSource& m_src;
+    const Score& m_source;
+    const Score& m_edited;
+    NotationSettings m_settings;
+    std::int64_t m_frames;
+    std::int64_t m_lo = 0, m_hi = 0; // the window
+    glm::dvec3 m_up;
+    double m_leg;
+    std::array<std::vector<char>, 2> m_floor, m_sourceFloor;
+    std::vector<StepSpan> m_steps;
+    std::vector<glm::dvec3> m_travel; // horizontal offset of the body
+    std::vector<double> m_rise;       // a jump's arc above the source
+    std::vector<double> m_lower;      // the pelvis's change for levels and reach
+    std::array<std::vector<Run>, 2> m_runs;
+    WeightPlan m_plan;
+};
+
+} // namespace
+
+glm::dvec3 WeightPlan::shiftAt(std::int64_t f) const {
+    if (!active() || f < first)
+        return glm::dvec3(0.0);
+    const auto i = static_cast<std::size_t>(f - first);
+    return i < rootShift.size() ? rootShift[i] : after;
+}
+
+FootAim WeightPlan::aimAt(int side, std::int64_t f) const {
+    if (!active() || f < first || static_cast<std::size_t>(f - first) >= rootShift.size())
+        return FootAim{.shift = shiftAt(f)};
+    return feet[static_cast<std::size_t>(side)][static_cast<std::size_t>(f - first)];
+}
+
+bool WeightPlan::follows(int side, std::int64_t f) const {
+    if (!active())
+        return true;
+    const FootAim aim = aimAt(side, f);
+    return aim.plant < 0 && aim.shift == shiftAt(f);
+}
+
+bool WeightPlan::sameAt(const WeightPlan& other, std::int64_t f) const {
+    if (shiftAt(f) != other.shiftAt(f))
+        return false;
+    for (int side = 0; side < 2; ++side) {
+        const FootAim x = aimAt(side, f);
+        const FootAim y = other.aimAt(side, f);
+        if (x.shift != y.shift || x.weight != y.weight || (x.plant < 0) != (y.plant < 0))
+            return false;
+        if (x.plant >= 0 && !(plants[static_cast<std::size_t>(x.plant)] ==
+                              other.plants[static_cast<std::size_t>(y.plant)]))
+            return false;
+    }
+    return true;
+}
+
+WeightPlan planWeight(const WeightPlanInput& input) {
+    return Planner(input).run();
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>>
+framesThatDiffer(const WeightPlan& a, const WeightPlan& b, std::int64_t frames) {
+    std::vector<std::pair<std::int64_t, std::int64_t>> out;
+    if (!a.active() && !b.active())
+        return out;
+    // Frame by frame over both windows; after them each plan only offsets the body.
+    std::int64_t lo = frames, hi = 0;
+    for (const WeightPlan* p : {&a, &b})
+        if (p->active()) {
+            lo = std::min(lo, p->first);
+            hi = std::max(hi, p->first + static_cast<std::int64_t>(p->rootShift.size()));
+        }
+    for (std::int64_t f = lo; f < hi; ++f) {
+        if (a.sameAt(b, f))
+            continue;
+        if (!out.empty() && out.back().second == f)
+            ++out.back().second;
+        else
+            out.push_back({f, f + 1});
+    }
+    if (hi < frames && a.shiftAt(hi) != b.shiftAt(hi)) {
+        if (!out.empty() && out.back().second == hi)
+            out.back().second = frames;
+        else
+            out.push_back({hi, frames});
+    }
+    return out;
+}
+
+} // namespace kg::core

@@ -1,0 +1,77 @@
+#pragma once
+// Where the weight goes in an edited score (docs/synthesis.md "Planted feet"): per frame, how far
+// the body moves from the source and where each foot is aimed. Built from the source's measured
+// weight and the support columns of the source notation and of the edited score:
+//
+// - where a foot is on the floor: its supported ticks, and after them as long as the source foot
+//   stays in contact (the push-off the score does not write);
+// - a changed step whose source frames do not already travel its way moves the body by a smooth
+//   ramp over the step, so that it travels `stride` in its direction (none for `place`); the body
+//   keeps that offset afterwards;
+// - a contact the source has the same frames for follows the source foot, offset as the body was
+//   when the foot landed; any other contact is a plant, one fixed pose for all its frames;
+// - a free foot goes smoothly from where it left the floor to where it lands, and is lifted clear
+//   of the floor where the source foot touched it but the score now says it is free;
+// - a gap in both columns that the source did not have is a jump: the body follows a ballistic
+//   arc; the supporting leg's level lowers or raises the pelvis; a foot out of reach lowers it.
+//
+// A plan whose support columns equal the source's is empty: nothing moves (bit-identical).
+
+#include "notation/score.h"
+#include "synthesis/weightsource.h"
+
+#include <array>
+#include <cstdint>
+#include <glm/gtc/quaternion.hpp>
+#include <utility>
+#include <vector>
+
+namespace kg::core {
+
+// A foot's fixed pose while it is planted: the ankle joint's world position and rotation.
+struct Plant {
+    glm::dvec3 ankle{0.0};
+    glm::dquat rotation{1.0, 0.0, 0.0, 0.0};
+    friend bool operator==(const Plant&, const Plant&) = default;
+};
+
+struct FootAim {
+    glm::dvec3 shift{0.0};   // world offset of the foot from its pose after the gestures
+    std::int32_t plant = -1; // the plant it stands at (weight 1) or eases toward (weight < 1)
+    double weight = 0.0;
+    friend bool operator==(const FootAim&, const FootAim&) = default;
+};
+
+// Per frame of a window (the frames around the changes); before it the source's weight, after
+// it the source's with the body moved by `after`.
+struct WeightPlan {
+    std::int64_t first = 0;                   // the window's first frame
+    std::vector<glm::dvec3> rootShift;        // per window frame, world; empty: nothing moves
+    std::array<std::vector<FootAim>, 2> feet; // per foot (0 left), per window frame
+    glm::dvec3 after{0.0};                    // the body's offset after the window
+    std::vector<Plant> plants;
+
+    bool active() const { return !rootShift.empty(); }
+    // The body's offset at frame f (any frame of the clip).
+    glm::dvec3 shiftAt(std::int64_t f) const;
+    // Where the foot is aimed at frame f (outside the window: with the body).
+    FootAim aimAt(int side, std::int64_t f) const;
+    // Whether the foot goes where the body takes it at frame f (no leg to solve).
+    bool follows(int side, std::int64_t f) const;
+    // Whether the plans do the same at frame f (an empty plan moves nothing).
+    bool sameAt(const WeightPlan& other, std::int64_t f) const;
+};
+
+struct WeightPlanInput {
+    const WeightSource* source = nullptr;
+    const Score* sourceNotation = nullptr;
+    const Score* edited = nullptr;
+};
+
+WeightPlan planWeight(const WeightPlanInput& input);
+
+// The frames [first, end) where two plans of a clip of `frames` frames differ, as sorted ranges.
+std::vector<std::pair<std::int64_t, std::int64_t>>
+framesThatDiffer(const WeightPlan& a, const WeightPlan& b, std::int64_t frames);
+
+} // namespace kg::core

@@ -1,0 +1,306 @@
+// Synthesis with planted feet (issue 13, docs/synthesis.md "Planted feet"): edits of the support
+// columns on real captures re-plan the weight, and the motion stays physical and notates back.
+
+#include "synthesisfixture.h"
+#include "testsupport.h"
+#include "weightfigures.h"
+
+#include "notation/columns.h"
+#include "notation/scoreedit.h"
+#include "notation/supportedits.h"
+#include "randomedits.h"
+
+#include <cstring>
+#include <map>
+#include <random>
+#include <sstream>
+
+using namespace kg::core;
+using kg::test::Fixture;
+
+namespace {
+
+kg::test::WeightRules rulesOf(const Fixture& fx) {
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    kg::test::WeightRules rules;
+    rules.leg = 0;
+    for (const ResolvedMapping::Segment& s : resolved->segments)
+        if (s.column.part == BodyPart::Thigh || s.column.part == BodyPart::LowerLeg) {
+            const glm::dvec3 d = [&] {
+                std::vector<glm::dvec3> rest(fx.clip.nodes.size());
+                for (std::size_t n = 0; n < rest.size(); ++n) {
+                    const int p = fx.clip.nodes[n].parent;
+                    rest[n] = (p < 0 ? glm::dvec3(0.0) : rest[static_cast<std::size_t>(p)]) +
+                              fx.clip.nodes[n].offset;
+                }
+                return rest[static_cast<std::size_t>(s.distal)] -
+                       rest[static_cast<std::size_t>(s.proximal)];
+            }();
+            rules.leg += glm::length(d) / 2;
+        }
+    rules.floor = *fx.notation.settings.supports.floorHeight;
+    rules.contactHeight = fx.notation.settings.supports.contactHeight;
+    rules.frameTime = fx.clip.frameTime;
+    rules.up = RoomAxes(fx.mapping.up).up;
+    rules.framesPerBeat = fx.notation.settings.framesPerBeat;
+    return rules;
+}
+
+std::string lineOf(const ScoreColumn* c) {
+    std::ostringstream t;
+    for (const Symbol& s : c ? c->symbols : std::vector<Symbol>{})
+        t << s.start << "+" << s.duration << " " << valueText(s.value) << ", ";
+    return t.str();
+}
+
+} // namespace
+
+namespace {
+
+// The figures of one file over many edits (issue 13's plausibility bar).
+struct FileFigures {
+    int edits = 0, exact = 0, supportEdits = 0, moved = 0;
+    int checkedSupports = 0; // supports whose foot the synthesis moved other than with the body
+    double slide = 0, offFloor = 0, below = 0;
+    int skatier = 0;        // edits whose foot-skate ratio is above the source's
+    int skatierSupport = 0; // ... of those, edits of a support column
+    int sliding = 0, offTheFloor = 0, underTheFloor = 0; // edits that break each bar
+    double worstSkate = 0, sourceSkate = 0;
+    std::string worstSlideAt, worstFloorAt, worstBelowAt; // which edit, for the message
+};
+
+std::string describe(const Edit& edit) {
+    return std::visit(
+        [](const auto& e) {
+            std::ostringstream t;
+            t << columnKeyText(e.column);
+            if constexpr (requires { e.id; })
+                t << " symbol " << e.id;
+            if constexpr (requires { e.value; })
+                t << " set " << valueText(e.value);
+            if constexpr (requires { e.delta; })
+                t << " move " << e.delta;
+            if constexpr (requires { e.duration; })
+                t << " resize " << e.start << "+" << e.duration;
+            if constexpr (requires { e.symbol; })
+                t << " insert " << e.symbol.start << "+" << e.symbol.duration << " "
+                  << valueText(e.symbol.value);
+            return t.str();
+        },
+        edit);
+}
+
+// Whether the result's foot points move as the source's, shifted rigidly (a foot that goes with
+// the body: its slide and height are the capture's own).
+bool followsSource(const std::vector<std::vector<glm::dvec3>>& result,
+                   const std::vector<std::vector<glm::dvec3>>& source,
+                   const std::vector<int>& points, std::int64_t from, std::int64_t to, double leg) {
+    for (int n : points) {
+        const auto i = static_cast<std::size_t>(n);
+        const glm::dvec3 d0 =
+            result[static_cast<std::size_t>(from)][i] - source[static_cast<std::size_t>(from)][i];
+        for (std::int64_t f = from; f < to; ++f)
+            if (glm::length(result[static_cast<std::size_t>(f)][i] -
+                            source[static_cast<std::size_t>(f)][i] - d0) > 1e-6 * leg)
+                return false;
+    }
+    return true;
+}
+
+bool standsStill(const std::vector<std::vector<glm::dvec3>>& result, const std::vector<int>& points,
+                 std::int64_t from, std::int64_t to, double leg) {
+    for (int n : points)
+        for (std::int64_t f = from + 1; f < to; ++f)
+            if (glm::length(result[static_cast<std::size_t>(f)][static_cast<std::size_t>(n)] -
+                            result[static_cast<std::size_t>(from)][static_cast<std::size_t>(n)]) >
+                1e-6 * leg)
+                return false;
+    return true;
+}
+
+// The edited supports' figures where the synthesis placed the foot itself.
+void measurePlaced(FileFigures& out, const std::vector<std::vector<glm::dvec3>>& result,
+                   const std::vector<std::vector<glm::dvec3>>& source,
+                   const kg::test::FootPoints& feet, const Score& edited,
+                   const kg::test::WeightRules& rules) {
+    const auto frames = static_cast<std::int64_t>(result.size());
+    for (int side = 0; side < 2; ++side)
+        for (auto [a, b] : kg::test::supportTicks(edited, side == 0 ? Side::Left : Side::Right)) {
+            const std::int64_t from = firstFrameAt(a, rules.framesPerBeat);
+            const std::int64_t to = std::min(frames, firstFrameAt(b, rules.framesPerBeat));
+            if (to <= from ||
+                followsSource(result, source, feet.points[static_cast<std::size_t>(side)], from, to,
+                              rules.leg))
+                continue;
+            ++out.checkedSupports;
+            // A foot the synthesis planted stands still: its figures are its own. Any other foot
+            // it placed keeps the capture's own motion on the floor, offset: what counts is how
+            // much more it slides, and how much farther from the floor it is, than the source.
+            const auto& points = feet.points[static_cast<std::size_t>(side)];
+            kg::test::WeightFigures f = kg::test::supportFigures(result, points, from, to, rules);
+            if (!standsStill(result, points, from, to, rules.leg)) {
+                const kg::test::WeightFigures s =
+                    kg::test::supportFigures(source, points, from, to, rules);
+                f.slide = std::max(0.0, f.slide - s.slide);
+                f.offFloor = std::max(0.0, f.offFloor - s.offFloor);
+            }
+            if (f.slide > out.slide)
+                out.worstSlideAt = "foot " + std::to_string(side) + " ticks " + std::to_string(a) +
+                                   "-" + std::to_string(b);
+            if (f.offFloor > out.offFloor)
+                out.worstFloorAt = "foot " + std::to_string(side) + " ticks " + std::to_string(a) +
+                                   "-" + std::to_string(b);
+            out.slide = std::max(out.slide, f.slide);
+            out.offFloor = std::max(out.offFloor, f.offFloor);
+        }
+}
+
+// How much deeper than the source any foot goes below the floor, in legs, over all frames.
+double deeperThanSource(const std::vector<std::vector<glm::dvec3>>& result,
+                        const std::vector<std::vector<glm::dvec3>>& source,
+                        const kg::test::FootPoints& feet, const kg::test::WeightRules& rules) {
+    double worst = 0;
+    for (std::size_t f = 0; f < result.size(); ++f)
+        for (const auto& points : feet.points)
+            for (int n : points) {
+                const auto i = static_cast<std::size_t>(n);
+                const double r = rules.floor - glm::dot(result[f][i], rules.up);
+                const double s = rules.floor - glm::dot(source[f][i], rules.up);
+                worst = std::max(worst, (r - std::max(0.0, s)) / rules.leg);
+            }
+    return worst;
+}
+
+bool supportsNotateBack(const Score& edited, const Score& back) {
+    for (const ColumnKey& key : supportColumns())
+        if (lineOf(edited.column(key)) != lineOf(back.column(key)))
+            return false;
+    return true;
+}
+
+} // namespace
+
+TEST_CASE("random edits of gestures and supports keep the weight physical", "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    const char* seed = std::getenv("KG_SYNTHESIS_SEED"); // other edits than the recorded ones
+    std::mt19937 random(seed ? static_cast<unsigned>(std::strtoul(seed, nullptr, 10)) : 20261215u);
+    int total = 0;
+    for (const std::string name :
+         {"pymo_av8walk_xyz_120fps.bvh", "bandai2_walk_elderly_004_allpos.bvh",
+          "cmu31_01_01_hops_zyx.bvh", "mocapbank_19j_zxy_crlf.bvh"}) {
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        const kg::test::WeightRules rules = rulesOf(fx);
+        const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+        const kg::test::FootPoints feet = kg::test::footPoints(fx.clip, *resolved);
+        const auto source = kg::test::positions(fx.clip);
+        FileFigures figures;
+        figures.sourceSkate = kg::test::skateRatio(source, feet, rules);
+        while (figures.edits < 250) {
+            Score edited = fx.notation;
+            const Edit edit = kg::test::randomEdit(edited, random);
+            Result<std::vector<Edit>> expanded = editsKeepingWeight(edited, edit);
+            if (!expanded)
+                continue; // refused (out of the score, or nothing would carry the weight)
+            std::vector<EditSpan> spans;
+            bool applied = true;
+            for (const Edit& e : *expanded) {
+                spans.push_back(editSpan(edited, e));
+                applied = applied && applyEdit(edited, e).ok();
+            }
+            if (!applied)
+                continue;
+            INFO(name << " edit " << figures.edits << " of column "
+                      << columnKeyText(spans.front().column));
+            ++figures.edits;
+            const bool support = std::ranges::any_of(
+                spans, [](const EditSpan& s) { return s.column.part == BodyPart::Support; });
+            figures.supportEdits += support ? 1 : 0;
+            // The incremental path (the editor's, one update per column) computes what a whole
+            // synthesis does.
+            REQUIRE(fx.synthesizer->synthesize(fx.notation).ok());
+            // As the editor does: one update per column, over the union of its spans.
+            std::map<ColumnKey, EditSpan> byColumn;
+            for (const EditSpan& s : spans) {
+                auto [it, fresh] = byColumn.try_emplace(s.column, s);
+                it->second.begin = std::min(it->second.begin, s.begin);
+                it->second.end = std::max(it->second.end, s.end);
+            }
+            for (bool supports : {true, false}) // the support columns first (synthesizer.h)
+                for (const auto& [column, s] : byColumn)
+                    if ((column.part == BodyPart::Support) == supports)
+                        REQUIRE(fx.synthesizer->update(edited, column, s.begin, s.end).ok());
+            const std::vector<double> incremental = fx.synthesizer->frames();
+            fx.synthesizer->forgetBlends();
+            REQUIRE(fx.synthesizer->synthesize(edited).ok());
+            const bool sameAsWhole = incremental == fx.synthesizer->frames();
+            CHECK(sameAsWhole);
+            const Clip clip = fx.synthesizer->clip();
+            const auto result = kg::test::positions(clip);
+            const double slideBefore = figures.slide, floorBefore = figures.offFloor;
+            FileFigures one;
+            measurePlaced(one, result, source, feet, edited, rules);
+            figures.sliding += one.slide >= 0.01 ? 1 : 0;
+            figures.offTheFloor += one.offFloor >= 0.02 ? 1 : 0;
+            figures.checkedSupports += one.checkedSupports;
+            figures.slide = std::max(figures.slide, one.slide);
+            figures.offFloor = std::max(figures.offFloor, one.offFloor);
+            if (one.slide > slideBefore)
+                figures.worstSlideAt = one.worstSlideAt;
+            if (one.offFloor > floorBefore)
+                figures.worstFloorAt = one.worstFloorAt;
+            if (figures.slide > slideBefore)
+                figures.worstSlideAt = describe(edit) + " at " + figures.worstSlideAt;
+            if (figures.offFloor > floorBefore)
+                figures.worstFloorAt = describe(edit) + " at " + figures.worstFloorAt;
+            const double below = deeperThanSource(result, source, feet, rules);
+            figures.underTheFloor += below >= 0.01 ? 1 : 0;
+            if (below > figures.below)
+                figures.worstBelowAt = describe(edit);
+            figures.below = std::max(figures.below, below);
+            const double skate = kg::test::skateRatio(result, feet, rules);
+            figures.worstSkate = std::max(figures.worstSkate, skate);
+            figures.skatier += skate > figures.sourceSkate ? 1 : 0;
+            figures.skatierSupport +=
+                skate > figures.sourceSkate &&
+                        std::visit([](const auto& e) { return e.column.part == BodyPart::Support; },
+                                   edit)
+                    ? 1
+                    : 0;
+            const Score back = fx.notate(clip);
+            bool exact = supportsNotateBack(edited, back);
+            for (const ScoreColumn& column : edited.columns)
+                exact = exact &&
+                        kg::test::expectedSymbols(edited, column, *fx.notation.column(column.key),
+                                                  edited.endTick()) ==
+                            kg::test::actualSymbols(*back.column(column.key));
+            figures.exact += exact ? 1 : 0;
+        }
+        WARN(name << ": " << figures.edits << " edits (" << figures.supportEdits
+                  << " changing the supports); " << figures.exact
+                  << " notate back exactly in every column; " << figures.checkedSupports
+                  << " supports placed by the synthesis: largest slide " << figures.slide
+                  << " leg, largest distance from the floor " << figures.offFloor
+                  << " leg; deepest below the floor beyond the source " << figures.below
+                  << " leg; foot-skate ratio at most " << figures.worstSkate << " (source "
+                  << figures.sourceSkate << "), above the source's in " << figures.skatier
+                  << " edits"
+                  << " (" << figures.skatierSupport
+                  << " of them of a support column); edits over the bars: slide " << figures.sliding
+                  << ", floor " << figures.offTheFloor << ", below " << figures.underTheFloor
+                  << "\n worst slide: " << figures.worstSlideAt << "\n worst floor: "
+                  << figures.worstFloorAt << "\n worst below: " << figures.worstBelowAt);
+        // The bars of issue 13 as far as they hold today (docs/supports.md section 7 names the
+        // edits that still break them): no supporting foot placed more than 0.02 leg from the
+        // floor; at most 2 edits in 100 let a foot slide 0.01 leg more than the capture's, at
+        // most 1 in 50 takes a foot 0.01 leg deeper under the floor than the capture's; at least
+        // half the edits notate back exactly in every column. The foot-skate ratio is reported:
+        // an edit of a free leg's gesture may sweep the foot fast near the floor.
+        CHECK(figures.offTheFloor == 0);
+        CHECK(figures.sliding * 50 <= figures.edits);
+        CHECK(figures.underTheFloor * 50 <= figures.edits);
+        CHECK(figures.exact * 2 >= figures.edits);
+        total += figures.edits;
+    }
+    CHECK(total >= 1000);
+}

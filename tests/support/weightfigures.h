@@ -1,0 +1,122 @@
+#pragma once
+// How physical a motion's weight is (issue 13's plausibility bar), measured here apart from the
+// code under test, straight from the node positions and the score: per support of the score, how
+// far a foot point at the floor slides; how far a supporting foot is from the floor; how deep any
+// foot goes below it; and the foot-skate ratio. Lengths in legs.
+
+#include "supportticks.h"
+
+#include "bvh/clip.h"
+#include "mapping/resolvedmapping.h"
+#include "notation/score.h"
+#include "notation/settings.h"
+
+#include <algorithm>
+#include <array>
+#include <glm/geometric.hpp>
+#include <optional>
+#include <vector>
+
+namespace kg::test {
+
+struct FootPoints {
+    std::array<std::vector<int>, 2> points; // per foot (0 left): ankle, toe, every node below
+};
+
+inline FootPoints footPoints(const core::Clip& clip, const core::ResolvedMapping& mapping) {
+    using namespace kg::core;
+    FootPoints out;
+    for (const ResolvedMapping::Segment& s : mapping.segments) {
+        const int side = s.column.side == Side::Left ? 0 : s.column.side == Side::Right ? 1 : -1;
+        if (side < 0)
+            continue;
+        auto& points = out.points[static_cast<std::size_t>(side)];
+        if (s.column.part == BodyPart::LowerLeg)
+            points.push_back(s.distal);
+        if (s.column.part == BodyPart::Foot) {
+            points.push_back(s.distal);
+            for (std::size_t n = 0; n < clip.nodes.size(); ++n)
+                for (int p = clip.nodes[n].parent; p >= 0;
+                     p = clip.nodes[static_cast<std::size_t>(p)].parent)
+                    if (p == s.distal)
+                        points.push_back(static_cast<int>(n));
+        }
+    }
+    return out;
+}
+
+struct WeightFigures {
+    double slide = 0;    // the largest slide of a foot point at the floor within one support
+    double offFloor = 0; // the largest distance of a supporting foot's lowest point from the floor
+    double skate = 0;    // frames x feet within contact height moving over 0.5 leg/s, of all
+};
+
+struct WeightRules {
+    double leg = 1, floor = 0, contactHeight = 0.10, frameTime = 1.0 / 120;
+    glm::dvec3 up{0, 1, 0};
+    int framesPerBeat = 60;
+};
+
+using Positions = std::vector<std::vector<glm::dvec3>>; // per frame, per node
+
+// Height of the lowest of `points` above the floor.
+inline double lowestOf(const std::vector<glm::dvec3>& frame, const std::vector<int>& points,
+                       const WeightRules& rules) {
+    double low = 1e300;
+    for (int n : points)
+        low = std::min(low, glm::dot(frame[static_cast<std::size_t>(n)], rules.up) - rules.floor);
+    return low;
+}
+
+// One support of one foot over frames [from, to): the largest slide of a point while it is
+// within contact height of the floor (from where it first was there), and the largest distance
+// of the foot's lowest point from the floor.
+inline WeightFigures supportFigures(const Positions& positions, const std::vector<int>& points,
+                                    std::int64_t from, std::int64_t to, const WeightRules& rules) {
+    WeightFigures out;
+    const double contact = rules.contactHeight * rules.leg;
+    for (int n : points) {
+        std::optional<glm::dvec3> start;
+        for (std::int64_t f = from; f < to; ++f) {
+            const glm::dvec3& p =
+                positions[static_cast<std::size_t>(f)][static_cast<std::size_t>(n)];
+            if (glm::dot(p, rules.up) - rules.floor >= contact)
+                continue;
+            if (!start)
+                start = p;
+            const glm::dvec3 d = p - *start;
+            out.slide =
+                std::max(out.slide, glm::length(d - rules.up * glm::dot(d, rules.up)) / rules.leg);
+        }
+    }
+    for (std::int64_t f = from; f < to; ++f)
+        out.offFloor = std::max(
+            out.offFloor,
+            std::abs(lowestOf(positions[static_cast<std::size_t>(f)], points, rules)) / rules.leg);
+    return out;
+}
+
+// The foot-skate ratio: frames x feet whose lowest point is within contact height and moves
+// faster than 0.5 leg/s horizontally, over all frames x feet.
+inline double skateRatio(const Positions& positions, const FootPoints& feet,
+                         const WeightRules& rules) {
+    int skating = 0;
+    const double contact = rules.contactHeight * rules.leg;
+    for (std::size_t f = 1; f < positions.size(); ++f)
+        for (const auto& points : feet.points) {
+            int lowest = points.front();
+            for (int n : points)
+                if (glm::dot(positions[f][static_cast<std::size_t>(n)], rules.up) <
+                    glm::dot(positions[f][static_cast<std::size_t>(lowest)], rules.up))
+                    lowest = n;
+            const glm::dvec3& p = positions[f][static_cast<std::size_t>(lowest)];
+            const glm::dvec3 d = p - positions[f - 1][static_cast<std::size_t>(lowest)];
+            if (glm::dot(p, rules.up) - rules.floor < contact &&
+                glm::length(d - rules.up * glm::dot(d, rules.up)) / rules.frameTime >
+                    0.5 * rules.leg)
+                ++skating;
+        }
+    return static_cast<double>(skating) / (2.0 * static_cast<double>(positions.size()));
+}
+
+} // namespace kg::test
