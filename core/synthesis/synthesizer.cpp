@@ -228,16 +228,20 @@ Status Synthesizer::update(const Score& edited, const ColumnKey& key, std::int64
     // Where the weight plan changed: the frames whose legs it solves, in full; elsewhere (the
     // body's offset after an edited step, to the clip's end) only the mover's channels.
     for (const auto& [from, to] : weightChanged) {
-        for (std::int64_t f = from; f < to; ++f) {
+        const std::int64_t planned = std::max(m_weightPlan.windowEnd(), before.windowEnd());
+        for (std::int64_t f = from; f < std::min(to, planned); ++f) {
             if (f >= first && f < last)
                 continue;
-            const auto i = static_cast<std::size_t>(f);
-            if (m_weightPlan.follows(0, i) && m_weightPlan.follows(1, i) && before.follows(0, i) &&
-                before.follows(1, i))
+            if (m_weightPlan.follows(0, f) && m_weightPlan.follows(1, f) && before.follows(0, f) &&
+                before.follows(1, f))
                 shiftBody(f);
             else
                 solveRange(f, f + 1);
         }
+        // After both windows every foot goes with the body: its offset alone changed.
+        for (std::int64_t f = std::max(from, planned); f < to; ++f)
+            if (f < first || f >= last)
+                shiftBody(f);
         m_touched.push_back({from, to});
     }
     std::sort(m_touched.begin(), m_touched.end());
@@ -402,9 +406,10 @@ void Synthesizer::shiftBody(std::int64_t frame) {
         return;
     const auto f = static_cast<std::size_t>(frame);
     const glm::dvec3 shift = m_weightPlan.shiftAt(frame);
-    const std::size_t stride = m_in.source->channelCount();
+    // The skeleton's channel count: the clip's counts its nodes' channels on every call.
+    const std::size_t stride = m_in.skeleton->channelCount;
     const SkeletonNode& mover = m_in.skeleton->nodes[static_cast<std::size_t>(m_weight->mover)];
-    const double* row = m_in.source->frame(f);
+    const double* row = m_in.source->frames.data() + f * stride;
     for (int k = 0; k < 3; ++k) {
         const auto c = static_cast<std::size_t>(mover.positionChannel[static_cast<std::size_t>(k)]);
         m_frames[f * stride + c] = row[c] + shift[k];

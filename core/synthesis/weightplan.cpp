@@ -222,10 +222,11 @@ private:
             for (const Symbol& s : column->symbols) {
                 if (!s.value.isDirection())
                     continue;
-                const bool kept =
-                    before && std::ranges::any_of(before->symbols, [&](const Symbol& b) {
-                        return sameSymbol(b, s);
-                    });
+                const bool kept = before && [&] {
+                    auto it =
+                        std::ranges::lower_bound(before->symbols, s.start, {}, &Symbol::start);
+                    return it != before->symbols.end() && sameSymbol(*it, s);
+                }();
                 StepSpan step{.side = side,
                               .first = std::min(m_frames - 1, firstFrameAt(s.start, fpb)),
                               .end = std::min(m_frames, firstFrameAt(s.end(), fpb)),

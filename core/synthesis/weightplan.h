@@ -52,6 +52,10 @@ struct WeightPlan {
     std::vector<Plant> plants;
 
     bool active() const { return !rootShift.empty(); }
+    // The frame after the window (0 for an empty plan).
+    std::int64_t windowEnd() const {
+        return active() ? first + static_cast<std::int64_t>(rootShift.size()) : 0;
+    }
     // The body's offset at frame f (any frame of the clip).
     glm::dvec3 shiftAt(std::int64_t f) const;
     // Where the foot is aimed at frame f (outside the window: with the body).

@@ -3,6 +3,7 @@
 //
 //   kg_bench_editor drag      mouse move on a symbol -> the preview repainted with the edited
 //                             pose, on a 10-minute 120 fps clip (the sample tiled 60 times)
+//   kg_bench_editor dragstep  the same with a step of the left foot's support column
 //   kg_bench_editor scroll    scrolling the staff of a 20-minute clip (over 10,000 symbols),
 //                             a step of 40 pixels painted and shown per frame
 //   kg_bench_editor startup KINETOGRAPH
@@ -79,13 +80,16 @@ struct OpenWindow {
     }
 };
 
-int benchDrag() {
+// `arm`: the column dragged in (a step of L.support for `dragstep`).
+int benchDrag(const kg::core::ColumnKey& arm) {
     OpenWindow w(tiledClip(10));
     kg::app::MainWindow& window = w.window;
-    const kg::core::ColumnKey arm{kg::core::Side::Left, kg::core::BodyPart::UpperArm};
-    // A symbol in the middle of the ten minutes, the playhead on it.
+    // A symbol in the middle of the ten minutes (a step, in a support column), the playhead on it.
     const kg::core::ScoreColumn& column = *window.score().column(arm);
-    const kg::core::Symbol symbol = column.symbols[column.symbols.size() / 2];
+    std::size_t middle = column.symbols.size() / 2;
+    while (middle + 1 < column.symbols.size() && !column.symbols[middle].value.isDirection())
+        ++middle;
+    const kg::core::Symbol symbol = column.symbols[middle];
     window.transport()->setFrame(static_cast<int>(symbol.source->first));
     const QRectF rect = window.staff()->symbolRect({arm, symbol.id});
     window.staffView()->centerOn(rect.center());
@@ -180,11 +184,13 @@ int main(int argc, char** argv) {
     const QStringList args = QApplication::arguments();
     const QString mode = args.value(1);
     if (mode == QStringLiteral("drag"))
-        return benchDrag();
+        return benchDrag({kg::core::Side::Left, kg::core::BodyPart::UpperArm});
+    if (mode == QStringLiteral("dragstep"))
+        return benchDrag({kg::core::Side::Left, kg::core::BodyPart::Support});
     if (mode == QStringLiteral("scroll"))
         return benchScroll();
     if (mode == QStringLiteral("startup") && args.size() > 2)
         return benchStartup(args[2]);
-    std::fprintf(stderr, "usage: kg_bench_editor drag|scroll|startup KINETOGRAPH\n");
+    std::fprintf(stderr, "usage: kg_bench_editor drag|dragstep|scroll|startup KINETOGRAPH\n");
     return 1;
 }
