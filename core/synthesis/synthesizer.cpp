@@ -385,8 +385,16 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         for (int side = 0; side < 2; ++side)
             if (legMoved(wanted, side) || !m_weightPlan.follows(side, f))
                 keepAboveFloor(side, frame);
-    // Back to channels, each modified joint in its own order, nearest the source's angles.
-    double* out = m_frames.data() + f * m_in.source->channelCount();
+    writeChannels(frame);
+    shiftBody(frame);
+}
+
+// Back to channels, each modified joint in its own order, nearest the source's angles.
+void Synthesizer::writeChannels(std::int64_t frame) {
+    const Skeleton& s = *m_in.skeleton;
+    const auto f = static_cast<std::size_t>(frame);
+    const double* row = m_in.source->frame(f);
+    double* out = m_frames.data() + f * s.channelCount;
     for (std::size_t n = 0; n < s.size(); ++n) {
         if (!m_modified[n])
             continue;
@@ -398,7 +406,6 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         for (int k = 0; k < 3; ++k)
             out[node.rotationChannel[static_cast<size_t>(k)]] = angles[static_cast<size_t>(k)];
     }
-    shiftBody(frame);
 }
 
 void Synthesizer::shiftBody(std::int64_t frame) {

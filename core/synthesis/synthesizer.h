@@ -65,6 +65,7 @@ private:
                                                  std::int64_t begin, std::int64_t end);
     void solveRange(std::int64_t first, std::int64_t end);
     void solveFrame(std::int64_t frame);
+    void writeChannels(std::int64_t frame); // the modified joints' rotation channels
     // The weight (docs/synthesis.md "Planted feet"): a new plan for `edited`, and the frames
     // [first, end) outside which it changed only the body's offset.
     std::vector<std::pair<std::int64_t, std::int64_t>> replanWeight(const Score& edited);
