@@ -135,10 +135,15 @@ Result<SuiteScore> readCollected(const json& root, KeyframeCollector& collected,
     return suite;
 }
 
+// Ticks at `ms` milliseconds, within [0, 2^52] (a time far past any score's end, or not a number,
+// would round to a tick no integer holds: the fuzzer's "start time" of 5e22 ms).
 std::int64_t tickOf(double ms, const Score& score) {
     const double beats =
         ms / 1000.0 / (score.source.frameTime * static_cast<double>(score.settings.framesPerBeat));
-    return static_cast<std::int64_t>(std::llround(beats * static_cast<double>(kTicksPerBeat)));
+    const double ticks = beats * static_cast<double>(kTicksPerBeat);
+    if (!(ticks > 0.0))
+        return 0;
+    return static_cast<std::int64_t>(std::llround(std::min(ticks, 0x1p52)));
 }
 
 double millisecondsOf(std::int64_t tick, const Score& score) {

@@ -10,6 +10,7 @@
 #include "mapping/resolvedmapping.h"
 #include "notate/notator.h"
 #include "notation/lndfile.h"
+#include "notation/suitescore.h"
 #include "synthesis/conversiontemplate.h"
 #include "util/atomicfile.h"
 
@@ -39,6 +40,20 @@ TEST_CASE("inputs that once failed a fuzzer are refused cleanly", "[fuzz]") {
         } else if (name.rfind("kinect-", 0) == 0) {
             Result<PositionCapture> capture = readKinectCsvText(text, name);
             CHECK((capture.ok() || !capture.error().message.empty()));
+        } else if (name.rfind("suite-", 0) == 0) { // as fuzz_suite runs it
+            Result<SuiteScore> suite = readSuiteScoreText(text, name);
+            CHECK((suite.ok() || !suite.error().message.empty()));
+            Score score;
+            score.source.frames = 300;
+            score.source.frameTime = 1.0 / 30;
+            score.settings.framesPerBeat = 15;
+            for (const auto& [column, key] : suiteColumnNames())
+                for (const Symbol& s : suite ? suiteSymbols(*suite, key, score, score.endTick())
+                                             : std::vector<Symbol>{}) {
+                    CHECK(s.start >= 0);
+                    CHECK(s.duration > 0);
+                    CHECK(s.end() <= score.endTick());
+                }
         } else if (name.rfind("mapping-", 0) == 0) {
             Result<JointMapping> mapping = loadMappingFile(entry.path().string());
             CHECK((mapping.ok() || !mapping.error().message.empty()));
