@@ -533,7 +533,7 @@ private:
             }
         }
         const double slope = kSettle * m_leg * m_edited.source.frameTime;
-        std::vector<double> drop = envelope(need, slope, [](std::int64_t) { return true; });
+        std::vector<double> drop = envelope(need, slope);
         for (std::size_t f = 0; f < drop.size(); ++f)
             m_lower[f] -= drop[f];
     }
@@ -544,17 +544,13 @@ private:
                m_lower[w(f)] == 0.0;
     }
 
-    // max over g of need[g] - slope * |f - g|, over runs of frames where `within` holds.
-    template <class Within>
-    std::vector<double> envelope(const std::vector<double>& need, double slope,
-                                 Within within) const {
+    // max over g of need[g] - slope * |f - g|: a tent of the given slope under every need.
+    static std::vector<double> envelope(const std::vector<double>& need, double slope) {
         std::vector<double> out(need);
         for (std::size_t f = 1; f < out.size(); ++f)
-            if (within(static_cast<std::int64_t>(f)) && within(static_cast<std::int64_t>(f - 1)))
-                out[f] = std::max(out[f], out[f - 1] - slope);
+            out[f] = std::max(out[f], out[f - 1] - slope);
         for (std::size_t f = out.size(); f-- > 1;)
-            if (within(static_cast<std::int64_t>(f)) && within(static_cast<std::int64_t>(f - 1)))
-                out[f - 1] = std::max(out[f - 1], out[f] - slope);
+            out[f - 1] = std::max(out[f - 1], out[f] - slope);
         return out;
     }
 
@@ -576,7 +572,7 @@ private:
         for (std::int64_t f = m_lo; f < m_hi; ++f)
             if (floor[w(f)])
                 need[w(f)] = 0.0;
-        std::vector<double> lift = envelope(need, slope, [](std::int64_t) { return true; });
+        std::vector<double> lift = envelope(need, slope);
         const std::vector<double> distance = framesToFloor(floor);
         for (std::int64_t f = m_lo; f < m_hi; ++f)
             if (!floor[w(f)] && lift[w(f)] > 0.0)

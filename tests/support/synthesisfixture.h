@@ -9,10 +9,12 @@
 #include "kinematics/forwardkinematics.h"
 #include "mapping/mappingsuggest.h"
 #include "notate/notator.h"
+#include "notation/scoreedit.h"
 #include "synthesis/synthesizer.h"
 
 #include <glm/vec3.hpp>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -113,6 +115,25 @@ inline Expected actualSymbols(const ScoreColumn& column) {
     for (const Symbol& s : column.symbols)
         out.push_back({s.start, s.end(), s.value});
     return out;
+}
+
+// What an edit does, for a test's message: " set V", " move N", " resize A+D", " insert A+D V".
+inline std::string editText(const Edit& edit) {
+    return std::visit(
+        [](const auto& e) {
+            std::ostringstream t;
+            if constexpr (requires { e.value; })
+                t << " set " << valueText(e.value);
+            if constexpr (requires { e.delta; })
+                t << " move " << e.delta;
+            if constexpr (requires { e.duration; })
+                t << " resize " << e.start << "+" << e.duration;
+            if constexpr (requires { e.symbol; })
+                t << " insert " << e.symbol.start << "+" << e.symbol.duration << " "
+                  << valueText(e.symbol.value);
+            return t.str();
+        },
+        edit);
 }
 
 inline std::vector<std::vector<glm::dvec3>> positions(const Clip& clip) {

@@ -48,7 +48,6 @@ inline FootPoints footPoints(const core::Clip& clip, const core::ResolvedMapping
 struct WeightFigures {
     double slide = 0;    // the largest slide of a foot point at the floor within one support
     double offFloor = 0; // the largest distance of a supporting foot's lowest point from the floor
-    double skate = 0;    // frames x feet within contact height moving over 0.5 leg/s, of all
 };
 
 struct WeightRules {

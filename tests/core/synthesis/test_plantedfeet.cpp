@@ -59,7 +59,7 @@ namespace {
 
 // The figures of one file over many edits (issue 13's plausibility bar).
 struct FileFigures {
-    int edits = 0, exact = 0, supportEdits = 0, moved = 0;
+    int edits = 0, exact = 0, supportEdits = 0;
     int checkedSupports = 0; // supports whose foot the synthesis moved other than with the body
     double slide = 0, offFloor = 0, below = 0;
     int skatier = 0;        // edits whose foot-skate ratio is above the source's
@@ -70,24 +70,15 @@ struct FileFigures {
 };
 
 std::string describe(const Edit& edit) {
-    return std::visit(
+    const std::string symbol = std::visit(
         [](const auto& e) {
-            std::ostringstream t;
-            t << columnKeyText(e.column);
+            std::string t = columnKeyText(e.column);
             if constexpr (requires { e.id; })
-                t << " symbol " << e.id;
-            if constexpr (requires { e.value; })
-                t << " set " << valueText(e.value);
-            if constexpr (requires { e.delta; })
-                t << " move " << e.delta;
-            if constexpr (requires { e.duration; })
-                t << " resize " << e.start << "+" << e.duration;
-            if constexpr (requires { e.symbol; })
-                t << " insert " << e.symbol.start << "+" << e.symbol.duration << " "
-                  << valueText(e.symbol.value);
-            return t.str();
+                t += " symbol " + std::to_string(e.id);
+            return t;
         },
         edit);
+    return symbol + kg::test::editText(edit);
 }
 
 // Whether the result's foot points move as the source's, shifted rigidly (a foot that goes with

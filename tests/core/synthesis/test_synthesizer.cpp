@@ -138,13 +138,7 @@ TEST_CASE("random edits: the motion notates back to the edited score and nothing
                     if (sym)
                         t << "symbol " << sym->start << "+" << sym->duration << " "
                           << valueText(sym->value);
-                    if constexpr (requires { e.value; })
-                        t << " set " << valueText(e.value);
-                    if constexpr (requires { e.delta; })
-                        t << " move " << e.delta;
-                    if constexpr (requires { e.duration; })
-                        t << " resize " << e.start << "+" << e.duration;
-                    return t.str();
+                    return t.str() + kg::test::editText(e);
                 },
                 *edit);
             if (!applyEdit(edited, *edit)) {
