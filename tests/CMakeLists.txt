@@ -27,7 +27,7 @@ target_compile_definitions(kg_test_support INTERFACE
   KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The ground-truth generator (motion from a known score), shared by the core tests and benchmarks.
-add_library(kg_testgen STATIC support/motiongenerator.cpp)
+add_library(kg_testgen STATIC support/motiongenerator.cpp support/weightgenerator.cpp)
 target_link_libraries(kg_testgen PUBLIC kgcore kg_test_support PRIVATE kg_warnings)
 
 add_subdirectory(core)

@@ -10,6 +10,7 @@ add_executable(kgcore_tests
   mapping/test_mapping.cpp
   notate/test_notator.cpp
   notate/test_supports.cpp
+  notate/test_weightgroundtruth.cpp
   notation/test_score.cpp
   notation/test_supportedits.cpp
   ../app/cli/test_cli_notation.cpp

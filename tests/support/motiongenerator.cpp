@@ -98,7 +98,8 @@ std::vector<Bone> bones(Family f) {
     return out;
 }
 
-// The rotation by `radians` about the unit vector `axis` (Rodrigues).
+} // namespace
+
 glm::dmat3 aboutAxis(const glm::dvec3& axis, double radians) {
     const double c = std::cos(radians), s = std::sin(radians);
     glm::dmat3 m(c);
@@ -112,6 +113,11 @@ glm::dmat3 aboutAxis(const glm::dvec3& axis, double radians) {
 
 glm::dvec3 toWorld(const glm::dvec3& yUp, core::UpAxis up) {
     return up == core::UpAxis::Y ? yUp : glm::dvec3(yUp.x, -yUp.z, yUp.y); // Y -> Z, Z -> -Y
+}
+
+LegJointNames legJointNames(Family f, Side side) {
+    return {sided(f, side, "UpLeg", "UpperLeg"), sided(f, side, "Leg", "LowerLeg"),
+            sided(f, side, "Foot", "Foot"), sided(f, side, "ToeBase", "Toes")};
 }
 
 core::Clip hierarchy(const GeneratorSpec& spec) {
@@ -140,6 +146,8 @@ core::Clip hierarchy(const GeneratorSpec& spec) {
     clip.frameCount = static_cast<std::size_t>(spec.frames);
     return clip;
 }
+
+namespace {
 
 // The value of a column at a tick, and how far into a transition to the next value.
 struct Blend {

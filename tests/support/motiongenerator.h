@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace kg::test {
@@ -41,6 +42,21 @@ KnownScore randomKnownScore(const GeneratorSpec& spec, const core::NotationSetti
 // The motion of `known` on a skeleton of `spec.family`, every joint with `spec.order`.
 core::Clip generateMotion(const GeneratorSpec& spec, const KnownScore& known,
                           const core::NotationSettings& settings);
+
+// The skeleton of `spec.family` (Y up, facing +Z, left +X, centimetres, turned to `spec.up`),
+// every joint with `spec.order`, its frames not yet written.
+core::Clip hierarchy(const GeneratorSpec& spec);
+// A direction or offset of the Y-up model in the clip's frame.
+glm::dvec3 toWorld(const glm::dvec3& yUp, core::UpAxis up);
+// The rotation by `radians` about the unit vector `axis` (Rodrigues).
+glm::dmat3 aboutAxis(const glm::dvec3& axis, double radians);
+
+// One leg's joints in `family`: the thigh's, the lower leg's and the foot's proximal joints and
+// the toe (the foot's distal joint, with the toes' End Site below it).
+struct LegJointNames {
+    std::string hip, knee, ankle, toe;
+};
+LegJointNames legJointNames(Family family, core::Side side);
 
 // The sector centre of a value as a unit vector in the performer frame (x left, y up, z forward):
 // middle horizontal, high and low 45 degrees up and down, place/high up, place/low down.
