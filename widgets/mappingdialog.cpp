@@ -13,6 +13,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace kg::widgets {
@@ -20,6 +21,18 @@ namespace {
 
 enum Column { kPart, kProximal, kDistal, kProblem };
 const QString kNone = QObject::tr("(not mapped)");
+
+// The columns in doubt (placed by shape alone, or not at all) first, each group in staff order:
+// the rows a user must look at are the ones on top.
+std::vector<core::ColumnKey> doubtsFirst(const core::MappingSuggestion& suggestion) {
+    std::vector<core::ColumnKey> out;
+    for (const core::ColumnEvidence& doubt : suggestion.doubts())
+        out.push_back(doubt.column);
+    for (const core::ColumnKey& key : core::mappableColumns())
+        if (std::find(out.begin(), out.end(), key) == out.end())
+            out.push_back(key);
+    return out;
+}
 
 bool descends(const core::Clip& clip, int node, int ancestor) {
     for (int n = clip.nodes[static_cast<std::size_t>(node)].parent; n >= 0;
@@ -33,13 +46,14 @@ bool descends(const core::Clip& clip, int node, int ancestor) {
 
 MappingDialog::MappingDialog(const core::Clip& clip, const core::MappingSuggestion& suggestion,
                              QWidget* parent)
-    : QDialog(parent), m_clip(clip), m_columns(core::mappableColumns()) {
+    : QDialog(parent), m_clip(clip), m_columns(doubtsFirst(suggestion)) {
     setObjectName(QStringLiteral("mappingDialog"));
     setWindowTitle(tr("Joint Mapping"));
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(createSureness(suggestion));
     layout->addLayout(createPresetRow());
     layout->addWidget(createTable(), 1);
+    showEvidence(suggestion);
     layout->addLayout(createFacingForm());
     m_problem = new QLabel(this);
     m_problem->setObjectName(QStringLiteral("mappingProblem"));
@@ -62,14 +76,14 @@ QLabel* MappingDialog::createSureness(const core::MappingSuggestion& suggestion)
     const int percent = static_cast<int>(std::lround(suggestion.confidence * 100));
     m_sureness->setText(
         suggestion.sure
-            ? tr("Suggested for a %1 skeleton: every column mapped by name (%2%).")
+            ? tr("Suggested for a %1 skeleton: every column placed by name, or as the mirror "
+                 "of the other side's (%2%).")
                   .arg(QString::fromStdString(suggestion.family))
                   .arg(percent)
-            : tr("<b>Not sure</b> (%1%): %2 column(s) unmapped, %3 mapped from the skeleton's "
-                 "shape rather than names. Check the rows below.")
+            : tr("<b>Not sure</b> (%1%): %2 column(s) in doubt (in bold, on top: placed by the "
+                 "skeleton's shape alone, or not at all). Check them; hover a column for why.")
                   .arg(percent)
-                  .arg(suggestion.unmapped.size())
-                  .arg(suggestion.byTopology.size()));
+                  .arg(suggestion.doubts().size()));
     return m_sureness;
 }
 
@@ -130,6 +144,24 @@ QTableWidget* MappingDialog::createTable() {
     connect(m_table, &QTableWidget::currentCellChanged, this,
             [this](int row) { highlightRow(row); });
     return m_table;
+}
+
+// What placed each column, on the column's cell: in bold where it is in doubt.
+void MappingDialog::showEvidence(const core::MappingSuggestion& suggestion) {
+    for (const core::ColumnEvidence& e : suggestion.evidence)
+        for (int row = 0; row < static_cast<int>(m_columns.size()); ++row) {
+            if (m_columns[static_cast<std::size_t>(row)] != e.column)
+                continue;
+            QTableWidgetItem* part = m_table->item(row, kPart);
+            part->setToolTip(
+                tr("By %1: %2")
+                    .arg(QString::fromStdString(std::string(core::evidenceName(e.how))),
+                         QString::fromStdString(e.why)));
+            QFont font = part->font();
+            font.setBold(e.how == core::MappingEvidence::Shape ||
+                         e.how == core::MappingEvidence::Missing);
+            part->setFont(font);
+        }
 }
 
 QLayout* MappingDialog::createFacingForm() {

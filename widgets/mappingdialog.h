@@ -48,6 +48,7 @@ private:
     // The parts of the dialog, top to bottom.
     QLabel* createSureness(const core::MappingSuggestion& suggestion);
     QLayout* createPresetRow();
+    void showEvidence(const core::MappingSuggestion& suggestion);
     QTableWidget* createTable();
     QLayout* createFacingForm();
     QComboBox* jointChooser(bool allowNone);

@@ -1,5 +1,8 @@
 #include "loading.h"
 
+#include "commands.h"
+#include "mapping/mappingsuggest.h"
+
 #include <iostream>
 
 namespace kg::cli {
@@ -39,6 +42,36 @@ ClipStart startWithClip(const std::vector<std::string>& argv, const OptionSpec& 
     if (out.args)
         out.clip = clipFromArgs(*out.args, out.exitCode);
     return out;
+}
+
+std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Clip& clip,
+                                                const std::string& path) {
+    if (auto file = args.value("--mapping")) {
+        core::Result<core::JointMapping> mapping = core::loadMappingFile(*file);
+        if (!mapping) {
+            std::cerr << mapping.error().format("error") << "\n";
+            return std::nullopt;
+        }
+        return *mapping;
+    }
+    const core::MappingSuggestion suggestion = core::suggestMapping(clip);
+    if (suggestion.sure || args.has("--accept-suggestion")) {
+        reportUnmapped(suggestion);
+        return suggestion.mapping;
+    }
+    std::cerr << path << ": error: the suggested joint mapping is not sure";
+    const std::vector<core::ColumnEvidence> doubts = suggestion.doubts();
+    if (!doubts.empty())
+        std::cerr << "; in doubt:";
+    std::cerr << "\n";
+    for (const core::ColumnEvidence& doubt : doubts)
+        std::cerr << "  " << core::columnKeyText(doubt.column) << ": " << doubt.why << "\n";
+    if (!suggestion.unresolved.empty())
+        std::cerr << "  " << suggestion.unresolved << "\n";
+    std::cerr << "Give a mapping with --mapping MAP.json (kinetograph-cli mapping " << path
+              << " -o MAP.json writes the suggestion to edit; the editor's mapping dialog saves "
+                 "presets), or go ahead with the suggestion with --accept-suggestion.\n";
+    return std::nullopt;
 }
 
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options) {

@@ -4,6 +4,7 @@
 #include "args.h"
 
 #include "capture/motionfile.h"
+#include "mapping/resolvedmapping.h"
 
 #include <optional>
 #include <string>
@@ -26,6 +27,13 @@ struct ClipStart {
 };
 ClipStart startWithClip(const std::vector<std::string>& argv, const OptionSpec& spec,
                         const char* command, const char* help, bool needsOutput = false);
+
+// The mapping of `--mapping MAP.json`, else the suggestion for the clip read from `path`. A
+// suggestion with columns in doubt (docs/mapping.md) is refused unless --accept-suggestion says
+// to go ahead: the refusal names the file, each column in doubt and why, and what to do. Nullopt
+// (message printed) when refused or the mapping file is bad: exit 2.
+std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Clip& clip,
+                                                const std::string& path);
 
 // Reads a BVH file; on failure prints the error and returns nullopt.
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options);

@@ -18,8 +18,10 @@ constexpr const char* kMappingHelp = R"(usage: kinetograph-cli mapping FILE.bvh 
 
 Suggests a joint mapping for the file's skeleton and prints it as JSON (or saves it to MAP.json,
 a preset that notate --mapping reads). The "suggestion" member says which skeleton family was
-recognised, how sure the suggestion is, and which columns could not be mapped; those columns
-are also named on standard error.
+recognised, how sure the suggestion is, which columns could not be mapped (also named on
+standard error), and for every column what placed it ("by": name, mirror, shape, not in the rig,
+missing) and why. notate and roundtrip refuse a suggestion with a column placed by shape alone
+or missing, unless given --accept-suggestion.
 )";
 
 } // namespace
@@ -32,11 +34,14 @@ nlohmann::json suggestionJson(const core::MappingSuggestion& suggestion) {
     nlohmann::json topology = nlohmann::json::array();
     for (const core::ColumnKey& key : suggestion.byTopology)
         topology.push_back(core::columnKeyText(key));
-    json["suggestion"] = {{"family", suggestion.family},
-                          {"confidence", suggestion.confidence},
-                          {"sure", suggestion.sure},
-                          {"unmapped", unmapped},
-                          {"by_topology", topology}};
+    nlohmann::json evidence = nlohmann::json::array();
+    for (const core::ColumnEvidence& e : suggestion.evidence)
+        evidence.push_back({{"column", core::columnKeyText(e.column)},
+                            {"by", core::evidenceName(e.how)},
+                            {"why", e.why}});
+    json["suggestion"] = {{"family", suggestion.family}, {"confidence", suggestion.confidence},
+                          {"sure", suggestion.sure},     {"unmapped", unmapped},
+                          {"by_topology", topology},     {"columns", evidence}};
     return json;
 }
 

@@ -22,12 +22,15 @@ namespace kg::cli {
 namespace {
 
 constexpr const char* kNotateHelp =
-    R"(usage: kinetograph-cli notate FILE.bvh|FILE.csv [--mapping MAP.json] [--frames-per-beat N]
+    R"(usage: kinetograph-cli notate FILE.bvh|FILE.csv [--mapping MAP.json | --accept-suggestion]
+                              [--frames-per-beat N]
                               [--beats-per-bar N] [--subdivision N] [--torso-frame]
                               [--no-supports] [SUPPORT OPTIONS] -o SCORE.lnd
 
 Notates the motion as a Labanotation score. Uses the suggested joint mapping unless one is
-given; a column it cannot map is left out and named on standard error. Defaults: frames per
+given; a column the rig does not have is left out and named on standard error. Where the
+suggestion is not sure of a column (placed by the skeleton's shape alone, or not at all) it
+names each one and why, and exits 2: give --mapping, or --accept-suggestion to go ahead. Defaults: frames per
 beat = half a second of frames (120 BPM), 4 beats per bar, boundaries on quarter beats.
 --torso-frame measures directions in a frame that tilts with the torso (forward = the normal of
 the shoulders and spine-middle plane), as the LabanotationSuite does; the default measures them
@@ -76,20 +79,6 @@ std::optional<int> setting(const Args& args, const char* option, int fallback) {
     if (!n || *n > 100000)
         return std::nullopt;
     return static_cast<int>(*n);
-}
-
-std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Clip& clip) {
-    if (auto path = args.value("--mapping")) {
-        core::Result<core::JointMapping> mapping = core::loadMappingFile(*path);
-        if (!mapping) {
-            std::cerr << mapping.error().format("error") << "\n";
-            return std::nullopt;
-        }
-        return *mapping;
-    }
-    core::MappingSuggestion suggestion = core::suggestMapping(clip);
-    reportUnmapped(suggestion);
-    return suggestion.mapping;
 }
 
 // Turns "1.5" (beats) into ticks; nullopt when not a finite decimal number.
@@ -175,7 +164,7 @@ int runNotate(const Arguments& argv) {
                      {{"-o", "--mapping", "--frames-per-beat", "--beats-per-bar", "--subdivision",
                        "--position-rule", "--contact-height", "--contact-speed", "--still-speed",
                        "--place-distance", "--bent-knee", "--raised-foot", "--floor-height"},
-                      {"--torso-frame", "--no-supports"}},
+                      {"--torso-frame", "--no-supports", "--accept-suggestion"}},
                      "notate", kNotateHelp, 1, true);
     if (!start.args)
         return start.exitCode;
@@ -188,7 +177,7 @@ int runNotate(const Arguments& argv) {
     std::optional<core::Clip> clip = loadClip(path, *options);
     if (!clip)
         return kBadInput;
-    std::optional<core::JointMapping> mapping = chooseMapping(*args, *clip);
+    std::optional<core::JointMapping> mapping = chooseMapping(*args, *clip, path);
     if (!mapping)
         return kBadInput;
     if (mapping->positionRule && !options->positionRule &&

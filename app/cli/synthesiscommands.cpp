@@ -28,10 +28,12 @@ offsets, channel orders, frame count and frame time. The source is the one the s
 unless --force. The conversion template is the built-in default unless --template names one.
 )";
 
-constexpr const char* kRoundtripHelp = R"(usage: kinetograph-cli roundtrip FILE.bvh
+constexpr const char* kRoundtripHelp =
+    R"(usage: kinetograph-cli roundtrip FILE.bvh [--mapping MAP.json | --accept-suggestion]
 
-Notates the file with the suggested mapping, synthesizes the unedited score, and prints the
-largest difference between a synthesized and a source channel value (0 when right).
+Notates the file with the given or the suggested mapping, synthesizes the unedited score, and
+prints the largest difference between a synthesized and a source channel value (0 when right).
+A suggestion not sure of a column is refused as notate refuses it (exit 2).
 )";
 
 std::string sourcePath(const Args& args, const core::Score& score, const std::string& scorePath) {
@@ -80,12 +82,18 @@ int runSynthesize(const Arguments& argv) {
 }
 
 int runRoundtrip(const Arguments& argv) {
-    ClipStart start = startWithClip(argv, {{"--position-rule"}, {}}, "roundtrip", kRoundtripHelp);
+    ClipStart start =
+        startWithClip(argv, {{"--position-rule", "--mapping"}, {"--accept-suggestion"}},
+                      "roundtrip", kRoundtripHelp);
     if (!start.clip)
         return start.exitCode;
     const Args* args = &*start.args;
     std::optional<core::Clip>& clip = start.clip;
-    const core::JointMapping mapping = core::suggestMapping(*clip).mapping;
+    const std::optional<core::JointMapping> chosen =
+        chooseMapping(*args, *clip, args->positionals[0]);
+    if (!chosen)
+        return kBadInput;
+    const core::JointMapping& mapping = *chosen;
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
     if (failed(skeleton))
         return kBadInput;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <map>
 
 namespace kg::core {
 namespace {
@@ -63,11 +64,19 @@ public:
     explicit Suggester(const Clip& clip) : m_clip(clip) {
         m_names.reserve(clip.nodes.size());
         m_depth.assign(clip.nodes.size(), 0);
+        m_rest.reserve(clip.nodes.size());
         for (std::size_t i = 0; i < clip.nodes.size(); ++i) {
             m_names.push_back(clip.nodes[i].endSite ? JointName{}
                                                     : parseJointName(clip.nodes[i].name));
-            if (clip.nodes[i].parent >= 0)
+            m_rest.push_back(glm::dvec3(0.0)); // parents come first in a clip
+            m_children.emplace_back();
+            if (clip.nodes[i].parent >= 0) {
                 m_depth[i] = m_depth[static_cast<size_t>(clip.nodes[i].parent)] + 1;
+                m_rest[i] =
+                    m_rest[static_cast<size_t>(clip.nodes[i].parent)] + clip.nodes[i].offset;
+                m_children[static_cast<size_t>(clip.nodes[i].parent)].push_back(
+                    static_cast<int>(i));
+            }
         }
     }
 
@@ -80,6 +89,7 @@ public:
             arms(side, out.mapping);
         }
         spineAndHead(pelvis, out.mapping);
+        mirrorMissingSides(out.mapping);
         out.mapping.name = "suggested (" + out.family + ")";
         out.mapping.up = upAxis(out.mapping);
         // The shape of the hierarchy fills in only where names mostly failed: next to limbs found
@@ -129,12 +139,8 @@ private:
 
     std::string nameOf(int node) const { return m_clip.displayName(node); }
 
-    std::vector<int> children(int node) const {
-        std::vector<int> out;
-        for (std::size_t i = 0; i < m_clip.nodes.size(); ++i)
-            if (m_clip.nodes[i].parent == node)
-                out.push_back(static_cast<int>(i));
-        return out;
+    const std::vector<int>& children(int node) const {
+        return m_children[static_cast<std::size_t>(node)];
     }
 
     // The end of a limb below `joint`: a descendant of `role` by name, else its End Site, else
@@ -201,7 +207,7 @@ private:
 
     // Maps a column unless its segment has no length at rest (Bandai Namco's hands end in an End
     // Site at offset 0: such a segment has no direction to notate).
-    void put(JointMapping& mapping, ColumnKey key, int proximal, int distal) const {
+    void put(JointMapping& mapping, ColumnKey key, int proximal, int distal) {
         if (proximal < 0 || distal < 0 || !descends(distal, proximal))
             return;
         glm::dvec3 rest(0.0);
@@ -209,9 +215,134 @@ private:
             rest += m_clip.nodes[static_cast<size_t>(n)].offset;
         if (glm::length(rest) > 0.0)
             mapping.columns[key] = {nameOf(proximal), nameOf(distal)};
+        else
+            m_notInRig[key] = {proximal, distal,
+                               nameOf(proximal) + " and " + nameOf(distal) +
+                                   " sit on one point at rest: the segment has no direction"};
     }
 
-    void legs(Side side, JointMapping& mapping) const {
+    // The node that mirrors `node` across the body: below the nearest ancestor with a second
+    // branch whose offsets match those on the way down to `node` in size (a rig's left and
+    // right are built alike; a capture's own rig only nearly so: CMU's differ by 4 %), on the
+    // other side of that ancestor. Of several such branches the closest; -1 when none.
+    int mirrorOf(int node) const {
+        if (node < 0)
+            return -1;
+        std::vector<int> path; // from just below an ancestor down to `node`
+        for (int n = node; n >= 0 && path.size() < kMirrorDepth;
+             n = m_clip.nodes[static_cast<size_t>(n)].parent) {
+            path.insert(path.begin(), n);
+            const int ancestor = m_clip.nodes[static_cast<size_t>(n)].parent;
+            if (ancestor < 0)
+                return -1;
+            std::pair<double, int> best{1e300, -1};
+            for (int start : children(ancestor)) {
+                const double first = mirrorMismatch(start, path.front());
+                if (start == path.front() || first > kMirrorTolerance)
+                    continue;
+                const auto found = mirrorPath(start, path, 1);
+                if (found.second >= 0 && acrossTheBody(path, found.second, ancestor))
+                    best = std::min(best, std::pair{first + found.first, found.second});
+            }
+            if (best.second >= 0)
+                return best.second;
+        }
+        return -1;
+    }
+
+    static constexpr double kMirrorTolerance = 0.15; // of an offset's length, per axis
+    // The longest way searched from a branch to a mirrored joint: a body's longest, pelvis to
+    // fingertip, is under 20 joints; a hostile file's million nested joints are not searched.
+    static constexpr std::size_t kMirrorDepth = 32;
+
+    // Whether the joints of `path` and those above `end` to the same depth stand on opposite
+    // sides of their branching joint at rest, one pair at least, along some axis, each by a fifth
+    // of its distance from it (an identical copy of a branch does not; a leg's hips do, where
+    // its ankles are too near the middle to say).
+    bool acrossTheBody(const std::vector<int>& path, int end, int branch) const {
+        for (auto k = path.size(); k-- > 0; end = m_clip.nodes[static_cast<size_t>(end)].parent) {
+            const glm::dvec3 x = m_rest[static_cast<size_t>(path[k])] -
+                                 m_rest[static_cast<size_t>(branch)],
+                             y = m_rest[static_cast<size_t>(end)] -
+                                 m_rest[static_cast<size_t>(branch)];
+            const double least = 0.2 * std::max(glm::length(x), glm::length(y));
+            for (int axis = 0; axis < 3; ++axis)
+                if (x[axis] * y[axis] < 0 && std::fabs(x[axis]) > least &&
+                    std::fabs(y[axis]) > least)
+                    return true;
+        }
+        return false;
+    }
+
+    // How far two offsets are from mirror images: the largest difference of an axis's size, as
+    // a share of the longer offset.
+    double mirrorMismatch(int a, int b) const {
+        const glm::dvec3 x = m_clip.nodes[static_cast<size_t>(a)].offset,
+                         y = m_clip.nodes[static_cast<size_t>(b)].offset;
+        const double length = std::max(glm::length(x), glm::length(y));
+        if (length == 0.0)
+            return 0.0;
+        const glm::dvec3 d = glm::abs(glm::abs(x) - glm::abs(y));
+        return std::max({d.x, d.y, d.z}) / length;
+    }
+
+    // The closest mirror image of path[i..] below `at`: (its total mismatch, its last joint), or
+    // (infinity, -1) where some step has no child within the tolerance. Every child within it is
+    // tried (MakeHuman's hands have metacarpals with equal offsets and different fingers).
+    std::pair<double, int> mirrorPath(int at, const std::vector<int>& path, std::size_t i) const {
+        if (i == path.size())
+            return {0.0, at};
+        std::pair<double, int> best{1e300, -1};
+        for (int child : children(at))
+            if (const double mismatch = mirrorMismatch(child, path[i]);
+                mismatch <= kMirrorTolerance)
+                if (auto below = mirrorPath(child, path, i + 1); below.second >= 0)
+                    best = std::min(best, std::pair{mismatch + below.first, below.second});
+        return best;
+    }
+
+    // The mirror of a segment (proximal -> distal) whose proximal joint mirrors to `start`: down
+    // from there along the mirror image of the way from `proximal` to `distal`.
+    int mirrorBelow(int start, int proximal, int distal) const {
+        if (start < 0 || distal < 0)
+            return -1;
+        std::vector<int> path;
+        for (int n = distal; n != proximal && n >= 0;
+             n = m_clip.nodes[static_cast<size_t>(n)].parent) {
+            path.insert(path.begin(), n);
+            if (path.size() > kMirrorDepth)
+                return -1;
+        }
+        return mirrorPath(start, path, 0).second;
+    }
+
+    // A side's column that names left unmapped, as the mirror of the other side's.
+    void mirrorMissingSides(JointMapping& mapping) {
+        for (const ColumnKey& key : mappableColumns()) {
+            if (key.side == Side::Centre || mapping.columns.count(key) || m_notInRig.count(key))
+                continue;
+            const ColumnKey other{key.side == Side::Left ? Side::Right : Side::Left, key.part};
+            if (auto none = m_notInRig.find(other); none != m_notInRig.end()) {
+                // Nor on this side, where the mirror image has no length either.
+                const int proximal = mirrorOf(none->second.proximal);
+                put(mapping, key, proximal,
+                    mirrorBelow(proximal, none->second.proximal, none->second.distal));
+                continue;
+            }
+            auto named = mapping.columns.find(other);
+            if (named == mapping.columns.end() || m_mirrored.count(other))
+                continue;
+            const int from = findNode(m_clip, named->second.proximal);
+            const int proximal = mirrorOf(from);
+            put(mapping, key, proximal,
+                mirrorBelow(proximal, from, findNode(m_clip, named->second.distal)));
+            if (mapping.columns.count(key))
+                m_mirrored[key] = columnKeyText(other) + " (" + named->second.proximal + " -> " +
+                                  named->second.distal + ")";
+        }
+    }
+
+    void legs(Side side, JointMapping& mapping) {
         const int hip = find(Role::Hip, side, -1);
         const int knee = find(Role::Knee, side, hip);
         const int ankle = find(Role::Ankle, side, knee);
@@ -220,7 +351,7 @@ private:
         put(mapping, {side, BodyPart::Foot}, ankle, awayFrom(endBelow(ankle, Role::Toe)));
     }
 
-    void arms(Side side, JointMapping& mapping) const {
+    void arms(Side side, JointMapping& mapping) {
         const int shoulder = find(Role::Shoulder, side, -1);
         const int elbow = find(Role::Elbow, side, shoulder);
         const int wrist = find(Role::Wrist, side, elbow);
@@ -229,7 +360,7 @@ private:
         put(mapping, {side, BodyPart::Hand}, wrist, awayFrom(endBelow(wrist, Role::HandEnd)));
     }
 
-    void spineAndHead(int pelvis, JointMapping& mapping) const {
+    void spineAndHead(int pelvis, JointMapping& mapping) {
         if (pelvis < 0)
             pelvis = m_clip.nodes.empty() ? -1 : 0;
         const int neck = find(Role::Neck, Side::Centre, pelvis);
@@ -329,26 +460,78 @@ private:
     }
 
     void finish(MappingSuggestion& out) const {
-        for (const ColumnKey& key : mappableColumns())
+        for (const ColumnKey& key : mappableColumns()) {
+            out.evidence.push_back(evidenceFor(out, key));
             if (!out.mapping.columns.count(key))
                 out.unmapped.push_back(key);
+        }
         const double total = static_cast<double>(mappableColumns().size());
         const double mapped = static_cast<double>(out.mapping.columns.size()) -
                               0.5 * static_cast<double>(out.byTopology.size());
         out.confidence = mapped / total;
-        out.sure = out.unmapped.empty() && out.byTopology.empty() &&
-                   resolveMapping(out.mapping, m_clip).ok();
+        if (Result<ResolvedMapping> resolved = resolveMapping(out.mapping, m_clip); !resolved)
+            out.unresolved = resolved.error().message;
+        out.sure = out.doubts().empty() && out.unresolved.empty();
+    }
+
+    ColumnEvidence evidenceFor(const MappingSuggestion& out, const ColumnKey& key) const {
+        auto mapped = out.mapping.columns.find(key);
+        if (mapped == out.mapping.columns.end()) {
+            if (auto none = m_notInRig.find(key); none != m_notInRig.end())
+                return {key, MappingEvidence::NotInRig, none->second.why};
+            return {key, MappingEvidence::Missing,
+                    "no joint is named for it, and no other side or shape places it"};
+        }
+        const std::string joints = mapped->second.proximal + " -> " + mapped->second.distal;
+        if (std::find(out.byTopology.begin(), out.byTopology.end(), key) != out.byTopology.end())
+            return {key, MappingEvidence::Shape,
+                    joints + " from the hierarchy's shape alone (names say nothing)"};
+        if (auto mirror = m_mirrored.find(key); mirror != m_mirrored.end())
+            return {key, MappingEvidence::Mirror, joints + ", mirroring " + mirror->second};
+        return {key, MappingEvidence::Name, joints + " by name"};
     }
 
     const Clip& m_clip;
     std::vector<JointName> m_names;
     std::vector<int> m_depth;
+    std::vector<glm::dvec3> m_rest; // rest positions, the root at the origin
+    std::vector<std::vector<int>> m_children;
+    struct NoSegment {
+        int proximal, distal;
+        std::string why;
+    };
+    std::map<ColumnKey, NoSegment> m_notInRig;   // the rig has no such segment
+    std::map<ColumnKey, std::string> m_mirrored; // the column each mirrors
 };
 
 } // namespace
 
 MappingSuggestion suggestMapping(const Clip& clip) {
     return Suggester(clip).run();
+}
+
+std::vector<ColumnEvidence> MappingSuggestion::doubts() const {
+    std::vector<ColumnEvidence> out;
+    for (const ColumnEvidence& e : evidence)
+        if (e.how == MappingEvidence::Shape || e.how == MappingEvidence::Missing)
+            out.push_back(e);
+    return out;
+}
+
+std::string_view evidenceName(MappingEvidence how) {
+    switch (how) {
+    case MappingEvidence::Name:
+        return "name";
+    case MappingEvidence::Mirror:
+        return "mirror";
+    case MappingEvidence::Shape:
+        return "shape";
+    case MappingEvidence::NotInRig:
+        return "not in the rig";
+    case MappingEvidence::Missing:
+        break;
+    }
+    return "missing";
 }
 
 } // namespace kg::core

@@ -4,7 +4,10 @@
 
 #include "notation/lndfile.h"
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 using kg::test::runCli;
 
@@ -176,4 +179,65 @@ TEST_CASE("notate takes the support thresholds into the score, and --no-supports
     CHECK(word.exitCode == 1);
     CHECK(word.err.find("--bent-knee expects a decimal number, not 'steep'") != std::string::npos);
     std::filesystem::remove(score);
+}
+
+namespace {
+
+// The file at `path` with every joint renamed "J<n>" (names that say nothing), written to a
+// fresh temporary file whose path is returned.
+std::string withAnonymousJoints(const std::string& path) {
+    std::istringstream in(kg::test::slurp(path));
+    std::string text, line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        const auto word = line.find_first_not_of(" \t");
+        for (const std::string keyword : {"ROOT ", "JOINT "})
+            if (word != std::string::npos && line.compare(word, keyword.size(), keyword) == 0) {
+                const bool cr = !line.empty() && line.back() == '\r';
+                line =
+                    line.substr(0, word) + keyword + "J" + std::to_string(n++) + (cr ? "\r" : "");
+            }
+        text += line + "\n";
+    }
+    const std::string out = kg::test::tempPath(".bvh");
+    std::ofstream(out, std::ios::binary) << text;
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("cli: an unsure mapping suggestion is refused with the columns in doubt, exit 2",
+          "[cli][mapping][shared]") {
+    const std::string source = kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh");
+    if (source.empty())
+        return;
+    const std::string anonymous = withAnonymousJoints(source);
+    const std::string score = kg::test::tempPath(".lnd");
+    const auto refused = runCli("notate " + quote(anonymous) + " -o " + quote(score));
+    CHECK(refused.exitCode == 2);
+    CHECK(refused.err.find(anonymous + ": error: the suggested joint mapping is not sure") !=
+          std::string::npos);
+    CHECK(refused.err.find("  L.thigh: ") != std::string::npos);
+    CHECK(refused.err.find("from the hierarchy's shape alone") != std::string::npos);
+    CHECK(refused.err.find("--mapping MAP.json") != std::string::npos);
+    CHECK(refused.err.find("--accept-suggestion") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(score)); // nothing written on a guess
+    CHECK(runCli("roundtrip " + quote(anonymous)).exitCode == 2);
+
+    // Told to go ahead, or given a mapping, it does.
+    CHECK(
+        runCli("notate " + quote(anonymous) + " --accept-suggestion -o " + quote(score)).exitCode ==
+        0);
+    CHECK(std::filesystem::exists(score));
+    CHECK(runCli("roundtrip " + quote(anonymous) + " --accept-suggestion").exitCode == 0);
+    const std::string mapping = kg::test::tempPath(".json");
+    REQUIRE(runCli("mapping " + quote(anonymous) + " -o " + quote(mapping)).exitCode == 0);
+    const std::string fromFile = kg::test::tempPath(".lnd");
+    CHECK(runCli("notate " + quote(anonymous) + " --mapping " + quote(mapping) + " -o " +
+                 quote(fromFile))
+              .exitCode == 0);
+    // A sure suggestion needs neither.
+    CHECK(runCli("notate " + quote(source) + " -o " + quote(fromFile)).exitCode == 0);
+    for (const std::string& p : {anonymous, score, mapping, fromFile})
+        std::filesystem::remove(p);
 }

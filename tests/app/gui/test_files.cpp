@@ -7,6 +7,7 @@
 #include "testsupport.h"
 
 #include "bvh/bvhreader.h"
+#include "mapping/mappingsuggest.h"
 #include "notation/lndfile.h"
 #include "widgets/mappingdialog.h"
 #include "widgets/settingsdialog.h"
@@ -129,6 +130,22 @@ TEST_CASE("a file whose suggested mapping is not sure opens the mapping dialog",
     CHECK(dialog->findChild<QLabel*>(QStringLiteral("mappingSureness"))
               ->text()
               .contains(QStringLiteral("Not sure")));
+    // The rows in doubt come first, in bold, each saying why on hover; then the others.
+    const std::vector<ColumnEvidence> doubts = suggestMapping(readBvhFile(path).value()).doubts();
+    REQUIRE_FALSE(doubts.empty());
+    auto* table = dialog->findChild<QTableWidget*>(QStringLiteral("mappingTable"));
+    REQUIRE(table);
+    const int count = static_cast<int>(doubts.size());
+    REQUIRE(table->rowCount() > count);
+    for (int row = 0; row < count; ++row) {
+        const QTableWidgetItem* part = table->item(row, 0);
+        CHECK(part->text().toStdString() ==
+              columnKeyText(doubts[static_cast<std::size_t>(row)].column));
+        CHECK(part->font().bold());
+        CHECK(part->toolTip().contains(
+            QString::fromStdString(doubts[static_cast<std::size_t>(row)].why)));
+    }
+    CHECK_FALSE(table->item(count, 0)->font().bold());
 }
 
 TEST_CASE("changing the notation settings re-notates", "[gui][settings]") {

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 
 using namespace kg::core;
@@ -227,4 +228,86 @@ TEST_CASE("a wrong preset is refused with a message naming the place", "[mapping
             R"({"format": "kinetograph-mapping", "version": 1, "up_axis": "X", "columns": {}})") ==
         "preset.json: /up_axis: must be \"Y\" or \"Z\", not \"X\"");
     CHECK(refuse(head + R"("columns": []})") == "preset.json: /columns: must be an object");
+}
+
+namespace {
+
+// The clip with every joint of one side renamed "J<index>" (a name that says nothing), and the
+// old name of each renamed joint -> its new one.
+std::pair<Clip, std::map<std::string, std::string>> withSideRenamed(const Clip& clip, Side side) {
+    Clip renamed = clip;
+    std::map<std::string, std::string> names;
+    for (std::size_t i = 0; i < renamed.nodes.size(); ++i) {
+        ClipNode& node = renamed.nodes[i];
+        if (node.endSite || parseJointName(node.name).side != side)
+            continue;
+        names[node.name] = "J" + std::to_string(i);
+        node.name = names[node.name];
+    }
+    return {renamed, names};
+}
+
+std::string renamedJoint(const std::string& name, const std::map<std::string, std::string>& names) {
+    const std::string end = "_End";
+    if (auto it = names.find(name); it != names.end())
+        return it->second;
+    if (name.size() > end.size() && name.ends_with(end))
+        return renamedJoint(name.substr(0, name.size() - end.size()), names) + end;
+    return name;
+}
+
+} // namespace
+
+TEST_CASE("with one side's names meaningless, the other side's mirror maps it the same",
+          "[mapping][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    int files = 0, columns = 0, same = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
+        const std::string stem = entry.path().stem().string();
+        const Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+        const MappingSuggestion named = suggestMapping(clip);
+        for (Side side : {Side::Left, Side::Right}) {
+            INFO(stem << (side == Side::Left ? ", left renamed" : ", right renamed"));
+            const auto [renamed, names] = withSideRenamed(clip, side);
+            const MappingSuggestion got = suggestMapping(renamed);
+            for (const auto& [key, joints] : named.mapping.columns) {
+                INFO(columnKeyText(key));
+                ++columns;
+                auto it = got.mapping.columns.find(key);
+                const bool right = it != got.mapping.columns.end() &&
+                                   it->second == SegmentJoints{renamedJoint(joints.proximal, names),
+                                                               renamedJoint(joints.distal, names)};
+                same += right;
+                CHECK(right);
+            }
+            // As sure as with the names: a mirrored column is not a guess.
+            CHECK(got.sure == named.sure);
+            CHECK(got.mapping.columns.size() == named.mapping.columns.size());
+        }
+        ++files;
+    }
+    WARN("one side renamed: " << same << " of " << columns << " columns as with the names, over "
+                              << files << " files, each side in turn");
+    CHECK(files == 18);
+}
+
+TEST_CASE("a left thigh named like nothing known is mapped as the right one's mirror",
+          "[mapping][shared]") {
+    const std::string path = kg::test::sharedPath("bvh/cmu31_xia_angry_13_120fps.bvh");
+    if (path.empty())
+        return;
+    Clip clip = readBvhFile(path).value();
+    clip.nodes[static_cast<std::size_t>(findNode(clip, "LeftUpLeg"))].name = "LeftUpLegX";
+    const MappingSuggestion got = suggestMapping(clip);
+    CHECK(got.sure);
+    CHECK(got.mapping.columns.at({Side::Left, BodyPart::Thigh}) ==
+          SegmentJoints{"LeftUpLegX", "LeftLeg"});
+    CHECK(got.mapping.leftHip == "LeftUpLegX");
+    CHECK(std::any_of(got.evidence.begin(), got.evidence.end(), [](const ColumnEvidence& e) {
+        return e.column == ColumnKey{Side::Left, BodyPart::Thigh} &&
+               e.how == MappingEvidence::Mirror &&
+               e.why == "LeftUpLegX -> LeftLeg, mirroring R.thigh (RightUpLeg -> RightLeg)";
+    }));
 }
