@@ -4,166 +4,411 @@
 #include "kinematics/forwardkinematics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <optional>
 
 namespace kg::core {
 namespace {
 
-class Topology {
+// A pair of branches of one joint that mirror each other: a limb on each side.
+struct LimbPair {
+    int branch = -1;      // the joint they leave
+    int first[2]{-1, -1}; // the first joint of each branch
+    double reach = 0;     // how far the branches reach from the joint, at rest
+};
+
+constexpr double kTolerance = 0.15; // of an offset's length, per axis (docs/notation.md)
+
+class Shape {
 public:
-    Topology(const Clip& clip, UpAxis up) : m_clip(clip), m_upIndex(up == UpAxis::Y ? 1 : 2) {
-        Result<Skeleton> skeleton = compileSkeleton(clip);
-        if (!skeleton || clip.frameCount == 0)
-            return;
-        m_positions.resize(skeleton->size());
-        std::vector<glm::dmat3> rotations(skeleton->size());
-        if (!ForwardKinematicsJob{
-                &*skeleton, {clip.frame(0), skeleton->channelCount}, m_positions, rotations}
-                 .run())
-            m_positions.clear();
+    explicit Shape(const Clip& clip) : m_clip(clip) {
+        const std::size_t n = clip.nodes.size();
+        m_children.resize(n);
+        m_rest.assign(n, glm::dvec3(0.0));
+        for (std::size_t i = 0; i < n; ++i)
+            if (const int p = clip.nodes[i].parent; p >= 0) {
+                m_children[static_cast<std::size_t>(p)].push_back(static_cast<int>(i));
+                m_rest[i] = m_rest[static_cast<std::size_t>(p)] + clip.nodes[i].offset;
+            }
+        m_reach.assign(n, 0.0);
+        for (std::size_t i = n; i-- > 0;) // children come after their parents
+            for (int c : m_children[i])
+                m_reach[i] = std::max(m_reach[i], m_reach[static_cast<std::size_t>(c)] +
+                                                      glm::length(offset(c)));
+        m_pose = m_rest;
+        if (Result<Skeleton> skeleton = compileSkeleton(clip); skeleton && clip.frameCount > 0) {
+            std::vector<glm::dmat3> rotations(skeleton->size());
+            std::vector<glm::dvec3> positions(skeleton->size());
+            if (ForwardKinematicsJob{
+                    &*skeleton, {clip.frame(0), skeleton->channelCount}, positions, rotations}
+                    .run())
+                m_pose = positions;
+        }
     }
 
     std::vector<ColumnKey> fill(JointMapping& mapping) {
+        std::vector<LimbPair> pairs = limbPairs();
+        if (pairs.size() < 2)
+            return {};
+        // The two pairs reaching furthest are the legs and the arms: the legs branch nearer the
+        // root.
+        std::sort(pairs.begin(), pairs.end(),
+                  [](const LimbPair& a, const LimbPair& b) { return a.reach > b.reach; });
+        LimbPair legs = pairs[0], arms = pairs[1];
+        if (depth(arms.branch) < depth(legs.branch))
+            std::swap(legs, arms);
+        if (!descends(arms.branch, legs.branch) && arms.branch != legs.branch)
+            return {};
+        const int neck = spineAbove(arms);
         std::vector<ColumnKey> filled;
-        if (m_positions.empty())
-            return filled;
-        double low = up(0), high = up(0);
-        for (std::size_t i = 0; i < m_positions.size(); ++i) {
-            low = std::min(low, up(static_cast<int>(i)));
-            high = std::max(high, up(static_cast<int>(i)));
+        const glm::dvec3 left = leftOf(legs, neck);
+        const bool legsSwap = firstIsRight(legs, left), armsSwap = firstIsRight(arms, left);
+        for (int k = 0; k < 2; ++k) {
+            const Side side = (k == 0) != legsSwap ? Side::Left : Side::Right;
+            leg(side, legs.first[k], legs.branch, mapping, filled);
         }
-        const double height = std::max(high - low, 1e-9);
-        std::vector<int> leaves = leafNodes();
-        // Legs end in the lowest leaf on each side well below the root; arms in the leaf farthest
-        // out on each side above it. Sides are first taken from X, then from the direction the
-        // toes point (forward), which tells left from right whatever way the performer faces.
-        int feet[2] = {-1, -1};
-        int hands[2] = {-1, -1};
-        for (int pass = 0; pass < 2; ++pass) {
-            feet[0] = feet[1] = hands[0] = hands[1] = -1;
-            for (int leaf : leaves) {
-                const int side = lateralSigned(leaf) > 0 ? 0 : 1;
-                if (up(0) - up(leaf) > 0.3 * height) {
-                    if (feet[side] < 0 || up(leaf) < up(feet[side]))
-                        feet[side] = leaf;
-                } else if (up(leaf) > up(0) &&
-                           (hands[side] < 0 || lateral(leaf) > lateral(hands[side]))) {
-                    hands[side] = leaf;
-                }
-            }
-            if (pass == 0)
-                m_left = leftFromToes(feet);
+        for (int k = 0; k < 2; ++k) {
+            const Side side = (k == 0) != armsSwap ? Side::Left : Side::Right;
+            arm(side, arms.first[k], arms.branch, mapping, filled);
         }
-        limb(feet, {BodyPart::Thigh, BodyPart::LowerLeg, BodyPart::Foot}, mapping, filled);
-        limb(hands, {BodyPart::UpperArm, BodyPart::LowerArm, BodyPart::Hand}, mapping, filled);
-        torsoAndHead(leaves, mapping, filled);
+        if (neck >= 0) {
+            put(mapping, filled, {Side::Centre, BodyPart::Torso}, legs.branch, neck);
+            put(mapping, filled, {Side::Centre, BodyPart::Head}, neck, headTop(neck));
+        }
         return filled;
     }
 
 private:
-    double up(int node) const { return m_positions[static_cast<size_t>(node)][m_upIndex]; }
-    double lateralSigned(int node) const {
-        return glm::dot(m_positions[static_cast<size_t>(node)] - m_positions[0], m_left);
+    glm::dvec3 offset(int n) const { return m_clip.nodes[static_cast<std::size_t>(n)].offset; }
+    int parent(int n) const { return m_clip.nodes[static_cast<std::size_t>(n)].parent; }
+    int depth(int n) const {
+        int d = 0;
+        for (int p = parent(n); p >= 0; p = parent(p))
+            ++d;
+        return d;
     }
-    double lateral(int node) const { return std::abs(lateralSigned(node)); }
+    bool descends(int node, int ancestor) const {
+        for (int p = parent(node); p >= 0; p = parent(p))
+            if (p == ancestor)
+                return true;
+        return false;
+    }
 
-    // Left = up x forward, forward being where the feet's last segments point (horizontally).
-    glm::dvec3 leftFromToes(const int (&feet)[2]) const {
-        glm::dvec3 upAxis(0.0);
-        upAxis[m_upIndex] = 1.0;
-        glm::dvec3 forward(0.0);
-        for (int foot : feet) {
-            if (foot < 0)
+    // Whether the pair's first branch is the right one: its first joint away from the branch
+    // lies less far toward `left` than the other's.
+    bool firstIsRight(const LimbPair& pair, const glm::dvec3& left) const {
+        const std::vector<int> a = chainFrom(pair.first[0], pair.branch),
+                               b = chainFrom(pair.first[1], pair.branch);
+        if (a.empty() || b.empty())
+            return false;
+        return glm::dot(m_pose[static_cast<std::size_t>(a.front())] -
+                            m_pose[static_cast<std::size_t>(b.front())],
+                        left) < 0;
+    }
+
+    double mismatch(int a, int b) const {
+        const glm::dvec3 x = offset(a), y = offset(b);
+        const double length = std::max(glm::length(x), glm::length(y));
+        if (length == 0.0)
+            return 0.0;
+        const glm::dvec3 d = glm::abs(glm::abs(x) - glm::abs(y));
+        return std::max({d.x, d.y, d.z}) / length;
+    }
+
+    // How many joints of the two subtrees pair up as mirror images, each child with its closest
+    // match; 0 when `a` and `b` themselves do not.
+    int mirrored(int a, int b, int levels) const {
+        if (mismatch(a, b) > kTolerance)
+            return 0;
+        int count = 1;
+        if (levels == 0)
+            return count;
+        for (int ca : m_children[static_cast<std::size_t>(a)]) {
+            std::pair<double, int> best{kTolerance, -1};
+            for (int cb : m_children[static_cast<std::size_t>(b)])
+                best = std::min(best, std::pair{mismatch(ca, cb), cb});
+            if (best.second >= 0)
+                count += mirrored(ca, best.second, levels - 1);
+        }
+        return count;
+    }
+
+    // Pairs of a joint's branches that mirror each other across it, three joints deep at least,
+    // and are not inside another such pair (fingers inside arms, toes inside legs).
+    std::vector<LimbPair> limbPairs() const {
+        std::vector<LimbPair> out;
+        std::vector<char> inside(m_clip.nodes.size(), 0);
+        for (std::size_t j = 0; j < m_clip.nodes.size(); ++j) {
+            if (j > 0 && inside[static_cast<std::size_t>(parent(static_cast<int>(j)))])
+                inside[j] = 1;
+            if (inside[j])
                 continue;
-            const std::vector<int> chain = chainTo(foot); // zero-length End Sites left out
+            const std::vector<int>& kids = m_children[j];
+            for (std::size_t x = 0; x < kids.size(); ++x)
+                for (std::size_t y = x + 1; y < kids.size(); ++y) {
+                    const int a = kids[x], b = kids[y];
+                    if (mirrored(a, b, 8) < 3 || !apart(a, b, static_cast<int>(j)))
+                        continue;
+                    const double reach =
+                        std::min(m_reach[static_cast<std::size_t>(a)] + glm::length(offset(a)),
+                                 m_reach[static_cast<std::size_t>(b)] + glm::length(offset(b)));
+                    out.push_back({static_cast<int>(j), {a, b}, reach});
+                }
+            // Everything below a pair found here is inside it.
+            for (const LimbPair& pair : out)
+                if (pair.branch == static_cast<int>(j))
+                    for (int f : pair.first)
+                        markInside(f, inside);
+        }
+        return out;
+    }
+
+    void markInside(int node, std::vector<char>& inside) const {
+        std::vector<int> stack{node};
+        while (!stack.empty()) {
+            const int n = stack.back();
+            stack.pop_back();
+            inside[static_cast<std::size_t>(n)] = 1;
+            for (int c : m_children[static_cast<std::size_t>(n)])
+                stack.push_back(c);
+        }
+    }
+
+    // Whether two branches stand on opposite sides of their joint along some axis, at rest,
+    // somewhere in their first three joints (CMU's hip joints sit on the root itself).
+    bool apart(int a, int b, int branch) const {
+        for (int level = 0; level < 3 && a >= 0 && b >= 0; ++level) {
+            const glm::dvec3 x = m_rest[static_cast<std::size_t>(a)] -
+                                 m_rest[static_cast<std::size_t>(branch)],
+                             y = m_rest[static_cast<std::size_t>(b)] -
+                                 m_rest[static_cast<std::size_t>(branch)];
+            const double least = 0.2 * std::max(glm::length(x), glm::length(y));
+            for (int axis = 0; axis < 3; ++axis)
+                if (x[axis] * y[axis] < 0 && std::fabs(x[axis]) > least &&
+                    std::fabs(y[axis]) > least)
+                    return true;
+            a = mainChild(a);
+            b = mainChild(b);
+        }
+        return false;
+    }
+
+    // The child reaching furthest: the way a limb goes on (not a thumb, not an eye).
+    int mainChild(int node) const {
+        int best = -1;
+        double reach = -1;
+        for (int c : m_children[static_cast<std::size_t>(node)]) {
+            const double r = m_reach[static_cast<std::size_t>(c)] + glm::length(offset(c));
+            if (r > reach) {
+                reach = r;
+                best = c;
+            }
+        }
+        return best;
+    }
+
+    // The chain from `first` along the main children, joints at the same place as the one
+    // before them (or as `from`) left out.
+    std::vector<int> chainFrom(int first, int from) const {
+        std::vector<int> chain;
+        glm::dvec3 last = m_rest[static_cast<std::size_t>(from)];
+        for (int n = first; n >= 0; n = mainChild(n)) {
+            if (glm::distance(m_rest[static_cast<std::size_t>(n)], last) > 1e-9)
+                chain.push_back(n);
+            last = m_rest[static_cast<std::size_t>(n)];
+        }
+        return chain;
+    }
+
+    double along(const std::vector<int>& chain, std::size_t from, std::size_t to) const {
+        double sum = 0;
+        for (std::size_t k = from + 1; k <= to; ++k)
+            sum += glm::distance(m_rest[static_cast<std::size_t>(chain[k])],
+                                 m_rest[static_cast<std::size_t>(chain[k - 1])]);
+        return sum;
+    }
+
+    // The proximal (shoulder or hip) and middle (elbow or knee) joints before `end` (wrist or
+    // ankle) on the chain: upper and lower limb are nearly equal in length, and together they
+    // are most of the way (a collar bone or a pelvis bone before them makes the upper one too
+    // long; the two halves of a forearm split by a twist joint are equal, but short).
+    std::optional<std::pair<std::size_t, std::size_t>> upperAndMiddle(const std::vector<int>& chain,
+                                                                      std::size_t end) const {
+        std::optional<std::pair<std::size_t, std::size_t>> best;
+        const double whole = along(chain, 0, end);
+        double bestScore = 1e300;
+        for (std::size_t s = 0; s + 1 < end; ++s)
+            for (std::size_t m = s + 1; m < end; ++m) {
+                const double upper = along(chain, s, m), lower = along(chain, m, end);
+                if (upper <= 0 || lower <= 0)
+                    continue;
+                const double score =
+                    std::fabs(std::log(upper / lower)) + (1.0 - (upper + lower) / whole);
+                if (score < bestScore) {
+                    bestScore = score;
+                    best = std::pair{s, m};
+                }
+            }
+        return best;
+    }
+
+    double turnAt(const std::vector<int>& chain, std::size_t k) const {
+        const glm::dvec3 in = m_rest[static_cast<std::size_t>(chain[k])] -
+                              m_rest[static_cast<std::size_t>(chain[k - 1])],
+                         out = m_rest[static_cast<std::size_t>(chain[k + 1])] -
+                               m_rest[static_cast<std::size_t>(chain[k])];
+        return std::acos(std::clamp(glm::dot(glm::normalize(in), glm::normalize(out)), -1.0, 1.0));
+    }
+
+    void leg(Side side, int first, int branch, JointMapping& mapping,
+             std::vector<ColumnKey>& filled) const {
+        const std::vector<int> chain = chainFrom(first, branch);
+        if (chain.size() < 4)
+            return;
+        // The ankle: where the chain turns most toward the toes, in its lower half (a pelvis
+        // bone turns into the thigh at the top; toes bend a little below); where it never turns
+        // by 35 degrees, the joint before the toe.
+        std::size_t ankle = chain.size() - 2;
+        double sharpest = 35.0 * 3.14159265358979 / 180.0;
+        const double whole = along(chain, 0, chain.size() - 1);
+        for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+            if (along(chain, 0, k) >= 0.5 * whole && turnAt(chain, k) > sharpest) {
+                sharpest = turnAt(chain, k);
+                ankle = k;
+            }
+        const auto upper = upperAndMiddle(chain, ankle);
+        if (!upper || ankle + 1 >= chain.size())
+            return;
+        put(mapping, filled, {side, BodyPart::Thigh}, chain[upper->first], chain[upper->second]);
+        put(mapping, filled, {side, BodyPart::LowerLeg}, chain[upper->second], chain[ankle]);
+        put(mapping, filled, {side, BodyPart::Foot}, chain[ankle], chain[ankle + 1]);
+    }
+
+    void arm(Side side, int first, int branch, JointMapping& mapping,
+             std::vector<ColumnKey>& filled) const {
+        const std::vector<int> chain = chainFrom(first, branch);
+        if (chain.size() < 3)
+            return;
+        // The wrist: the first joint past the elbow where fingers branch (two children or more:
+        // a thumb and the others), else the chain's last joint (not an End Site).
+        std::size_t wrist = chain.size() - 1;
+        if (m_clip.nodes[static_cast<std::size_t>(chain[wrist])].endSite)
+            --wrist;
+        for (std::size_t k = 2; k < chain.size(); ++k)
+            if (m_children[static_cast<std::size_t>(chain[k])].size() >= 2) {
+                wrist = k;
+                break;
+            }
+        const auto upper = upperAndMiddle(chain, wrist);
+        if (!upper)
+            return;
+        put(mapping, filled, {side, BodyPart::UpperArm}, chain[upper->first], chain[upper->second]);
+        put(mapping, filled, {side, BodyPart::LowerArm}, chain[upper->second], chain[wrist]);
+        const glm::dvec3 forearm = m_rest[static_cast<std::size_t>(chain[wrist])] -
+                                   m_rest[static_cast<std::size_t>(chain[upper->second])];
+        put(mapping, filled, {side, BodyPart::Hand}, chain[wrist], handEnd(chain[wrist], forearm));
+    }
+
+    // The hand's end: of the wrist's children the one going on most along the forearm (the
+    // middle finger, not the thumb), past joints at the wrist's own place.
+    int handEnd(int wrist, const glm::dvec3& forearm) const {
+        int at = wrist;
+        for (int guard = 0; guard < 64; ++guard) {
+            int best = -1;
+            double straightest = -2;
+            for (int c : m_children[static_cast<std::size_t>(at)]) {
+                const double length = glm::length(offset(c));
+                const double cosine =
+                    length > 0 ? glm::dot(offset(c), forearm) / (length * glm::length(forearm))
+                               : 2; // at the same place: go on through it
+                if (cosine > straightest) {
+                    straightest = cosine;
+                    best = c;
+                }
+            }
+            if (best < 0 || glm::length(offset(best)) > 0)
+                return best;
+            at = best;
+        }
+        return -1;
+    }
+
+    // The first joint of the spine above the arms' branch: its branch reaching furthest but the
+    // arms (the neck; the head where there is no neck).
+    int spineAbove(const LimbPair& arms) const {
+        int best = -1;
+        double reach = -1;
+        for (int c : m_children[static_cast<std::size_t>(arms.branch)])
+            if (c != arms.first[0] && c != arms.first[1] &&
+                m_reach[static_cast<std::size_t>(c)] + glm::length(offset(c)) > reach) {
+                reach = m_reach[static_cast<std::size_t>(c)] + glm::length(offset(c));
+                best = c;
+            }
+        return best;
+    }
+
+    // From the neck up the single chain to the head: where it branches (eyes, jaw) the joint
+    // there; at its end the last joint or End Site with a length.
+    int headTop(int neck) const {
+        int at = neck;
+        while (m_children[static_cast<std::size_t>(at)].size() == 1) {
+            const int next = m_children[static_cast<std::size_t>(at)].front();
+            if (glm::length(offset(next)) == 0.0)
+                break;
+            at = next;
+        }
+        return at == neck ? -1 : at;
+    }
+
+    // Left = up x forward: up from the pelvis to the neck, forward where the toes point, in the
+    // first frame (a rest pose may lie down or spread the legs).
+    glm::dvec3 leftOf(const LimbPair& legs, int neck) const {
+        const glm::dvec3 pelvis = m_pose[static_cast<std::size_t>(legs.branch)];
+        glm::dvec3 up =
+            neck >= 0 ? m_pose[static_cast<std::size_t>(neck)] - pelvis : glm::dvec3(0, 1, 0);
+        up = glm::length(up) > 0 ? glm::normalize(up) : glm::dvec3(0, 1, 0);
+        glm::dvec3 forward(0.0);
+        for (int first : legs.first) {
+            const std::vector<int> chain = chainFrom(first, legs.branch);
             if (chain.size() < 2)
                 continue;
-            const glm::dvec3 toe = m_positions[static_cast<size_t>(chain.back())] -
-                                   m_positions[static_cast<size_t>(chain[chain.size() - 2])];
-            forward += toe - upAxis * glm::dot(toe, upAxis);
+            // From the joint where the chain turns most in its lower half (the ankle) to its end.
+            std::size_t ankle = chain.size() - 2;
+            double sharpest = -1;
+            const double whole = along(chain, 0, chain.size() - 1);
+            for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+                if (along(chain, 0, k) >= 0.5 * whole && turnAt(chain, k) > sharpest) {
+                    sharpest = turnAt(chain, k);
+                    ankle = k;
+                }
+            const glm::dvec3 toe = m_pose[static_cast<std::size_t>(chain.back())] -
+                                   m_pose[static_cast<std::size_t>(chain[ankle])];
+            forward += toe - up * glm::dot(toe, up);
         }
         if (glm::length(forward) < 1e-9)
-            return m_left;
-        return glm::normalize(glm::cross(upAxis, glm::normalize(forward)));
-    }
-
-    std::vector<int> leafNodes() const {
-        std::vector<bool> hasChild(m_clip.nodes.size(), false);
-        for (const ClipNode& node : m_clip.nodes)
-            if (node.parent >= 0)
-                hasChild[static_cast<size_t>(node.parent)] = true;
-        std::vector<int> out;
-        for (std::size_t i = 0; i < hasChild.size(); ++i)
-            if (!hasChild[i])
-                out.push_back(static_cast<int>(i));
-        return out;
-    }
-
-    // The nodes from the root down to `leaf`, leaving out those at the same place as their parent.
-    std::vector<int> chainTo(int leaf) const {
-        std::vector<int> chain;
-        for (int n = leaf; n >= 0; n = m_clip.nodes[static_cast<size_t>(n)].parent)
-            chain.push_back(n);
-        std::reverse(chain.begin(), chain.end());
-        std::vector<int> out;
-        for (int n : chain)
-            if (out.empty() || glm::distance(m_positions[static_cast<size_t>(n)],
-                                             m_positions[static_cast<size_t>(out.back())]) > 1e-9)
-                out.push_back(n);
-        return out;
+            return {1, 0, 0};
+        return glm::normalize(glm::cross(up, glm::normalize(forward)));
     }
 
     void put(JointMapping& mapping, std::vector<ColumnKey>& filled, ColumnKey key, int proximal,
              int distal) const {
-        if (mapping.columns.count(key) || proximal < 0 || distal < 0)
+        if (mapping.columns.count(key) || proximal < 0 || distal < 0 || proximal == distal)
             return;
         mapping.columns[key] = {m_clip.displayName(proximal), m_clip.displayName(distal)};
         filled.push_back(key);
     }
 
-    // The last four joints of the chain to each end (left, right): proximal joint, middle, end,
-    // tip.
-    void limb(const int (&ends)[2], std::array<BodyPart, 3> parts, JointMapping& mapping,
-              std::vector<ColumnKey>& filled) const {
-        for (int i = 0; i < 2; ++i) {
-            if (ends[i] < 0)
-                continue;
-            std::vector<int> chain = chainTo(ends[i]);
-            if (chain.size() < 5)
-                continue;
-            const std::size_t n = chain.size();
-            const Side side = i == 0 ? Side::Left : Side::Right;
-            for (std::size_t k = 0; k < 3; ++k)
-                put(mapping, filled, {side, parts[k]}, chain[n - 4 + k], chain[n - 3 + k]);
-        }
-    }
-
-    void torsoAndHead(const std::vector<int>& leaves, JointMapping& mapping,
-                      std::vector<ColumnKey>& filled) const {
-        int top = -1;
-        for (int leaf : leaves)
-            if (top < 0 || up(leaf) > up(top))
-                top = leaf;
-        if (top < 0)
-            return;
-        std::vector<int> chain = chainTo(top);
-        if (chain.size() < 3)
-            return;
-        const int neck = chain[chain.size() - 2];
-        put(mapping, filled, {Side::Centre, BodyPart::Torso}, chain.front(), neck);
-        put(mapping, filled, {Side::Centre, BodyPart::Head}, neck, top);
-    }
-
     const Clip& m_clip;
-    int m_upIndex;
-    std::vector<glm::dvec3> m_positions;
-    glm::dvec3 m_left{1.0, 0.0, 0.0};
+    std::vector<std::vector<int>> m_children;
+    std::vector<glm::dvec3> m_rest, m_pose; // at rest (the root at the origin), in frame 0
+    std::vector<double> m_reach; // the furthest path length from a joint down to a descendant
 };
 
 } // namespace
 
-std::vector<ColumnKey> mapByTopology(const Clip& clip, UpAxis up, JointMapping& mapping) {
-    return Topology(clip, up).fill(mapping);
+std::vector<ColumnKey> mapByTopology(const Clip& clip, UpAxis, JointMapping& mapping) {
+    return Shape(clip).fill(mapping);
 }
 
 } // namespace kg::core

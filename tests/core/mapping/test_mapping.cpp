@@ -311,3 +311,45 @@ TEST_CASE("a left thigh named like nothing known is mapped as the right one's mi
                e.why == "LeftUpLegX -> LeftLeg, mirroring R.thigh (RightUpLeg -> RightLeg)";
     }));
 }
+
+TEST_CASE("with every name meaningless, the shape alone maps the columns the names do, unsure",
+          "[mapping][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    int columns = 0, same = 0;
+    std::string report;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
+        const std::string stem = entry.path().stem().string();
+        const Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+        const MappingSuggestion named = suggestMapping(clip);
+        Clip anonymous = clip;
+        std::map<std::string, std::string> names;
+        for (std::size_t i = 0; i < anonymous.nodes.size(); ++i)
+            if (!anonymous.nodes[i].endSite) {
+                names[anonymous.nodes[i].name] = anonymousName(static_cast<int>(i));
+                anonymous.nodes[i].name = names[anonymous.nodes[i].name];
+            }
+        const MappingSuggestion got = suggestMapping(anonymous);
+        INFO(stem);
+        CHECK_FALSE(got.sure); // a guess is never sure
+        int right = 0;
+        std::string wrong;
+        for (const auto& [key, joints] : named.mapping.columns) {
+            auto it = got.mapping.columns.find(key);
+            if (it != got.mapping.columns.end() &&
+                it->second == SegmentJoints{renamedJoint(joints.proximal, names),
+                                            renamedJoint(joints.distal, names)})
+                ++right;
+            else
+                wrong += " " + columnKeyText(key);
+        }
+        columns += static_cast<int>(named.mapping.columns.size());
+        same += right;
+        report += "\n  " + stem + ": " + std::to_string(right) + " of " +
+                  std::to_string(named.mapping.columns.size()) +
+                  (wrong.empty() ? "" : ", not" + wrong);
+    }
+    WARN("every name meaningless: " << same << " of " << columns << " columns as with the names"
+                                    << report);
+}
