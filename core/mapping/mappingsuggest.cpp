@@ -38,11 +38,11 @@ roleWords() {
     static const std::array<std::vector<std::string_view>, static_cast<std::size_t>(Role::Count)>
         words = {{
             {"upleg", "upperleg", "thigh", "hip", "leg_upper"},
-            {"leg", "lowerleg", "shin", "knee", "calf"},
+            {"leg", "lowerleg", "loleg", "shin", "knee", "calf"},
             {"ankle", "foot"},
             {"toebase", "toe", "toes", "ball", "footend", "toeend", "toe1", "foot"},
-            {"arm", "upperarm", "shldr", "shoulder"},
-            {"forearm", "lowerarm", "elbow"},
+            {"arm", "upperarm", "uparm", "shldr", "shoulder"},
+            {"forearm", "lowerarm", "loarm", "elbow"},
             {"wrist", "hand"}, // a wrist joint before a hand one (Kinect has both)
             {"handmiddle", "middle", "fingerbase", "finger3", "handtip", "handend"},
             {"hips", "hip", "pelvis", "spinebase", "root"},
@@ -94,8 +94,22 @@ public:
         out.mapping.up = upAxis(out.mapping);
         // The shape of the hierarchy fills in only where names mostly failed: next to limbs found
         // by name it would take their joints for the missing ones (a lower arm for a hand).
-        if (out.mapping.columns.size() < mappableColumns().size() / 2)
+        // Elsewhere it checks the names: a column whose proximal joint the shape puts elsewhere
+        // is in doubt (names shuffled, or a word read the wrong way).
+        JointMapping shape;
+        mapByTopology(m_clip, out.mapping.up, shape);
+        if (out.mapping.columns.size() < mappableColumns().size() / 2) {
             out.byTopology = mapByTopology(m_clip, out.mapping.up, out.mapping);
+        } else {
+            findConflicts(out.mapping, shape);
+            // What names and mirrors left out, the shape proposes: in doubt, for the user to
+            // check (a rig the names only half fit).
+            for (const auto& [key, joints] : shape.columns)
+                if (!out.mapping.columns.count(key) && !m_notInRig.count(key)) {
+                    out.mapping.columns[key] = joints;
+                    out.byTopology.push_back(key);
+                }
+        }
         for (auto [side, hip] : {std::pair{Side::Left, &out.mapping.leftHip},
                                  std::pair{Side::Right, &out.mapping.rightHip}})
             if (auto thigh = out.mapping.columns.find({side, BodyPart::Thigh});
@@ -316,6 +330,16 @@ private:
         return mirrorPath(start, path, 0).second;
     }
 
+    void findConflicts(const JointMapping& named, const JointMapping& shape) {
+        for (const auto& [key, joints] : named.columns) {
+            auto other = shape.columns.find(key);
+            if (other != shape.columns.end() && other->second.proximal != joints.proximal)
+                m_conflicts[key] = joints.proximal + " -> " + joints.distal +
+                                   " by name, but the skeleton's shape puts it at " +
+                                   other->second.proximal + " -> " + other->second.distal;
+        }
+    }
+
     // A side's column that names left unmapped, as the mirror of the other side's.
     void mirrorMissingSides(JointMapping& mapping) {
         for (const ColumnKey& key : mappableColumns()) {
@@ -483,6 +507,8 @@ private:
                     "no joint is named for it, and no other side or shape places it"};
         }
         const std::string joints = mapped->second.proximal + " -> " + mapped->second.distal;
+        if (auto conflict = m_conflicts.find(key); conflict != m_conflicts.end())
+            return {key, MappingEvidence::Conflict, conflict->second};
         if (std::find(out.byTopology.begin(), out.byTopology.end(), key) != out.byTopology.end())
             return {key, MappingEvidence::Shape,
                     joints + " from the hierarchy's shape alone (names say nothing)"};
@@ -500,8 +526,9 @@ private:
         int proximal, distal;
         std::string why;
     };
-    std::map<ColumnKey, NoSegment> m_notInRig;   // the rig has no such segment
-    std::map<ColumnKey, std::string> m_mirrored; // the column each mirrors
+    std::map<ColumnKey, NoSegment> m_notInRig;    // the rig has no such segment
+    std::map<ColumnKey, std::string> m_mirrored;  // the column each mirrors
+    std::map<ColumnKey, std::string> m_conflicts; // where names and shape disagree
 };
 
 } // namespace
@@ -513,7 +540,8 @@ MappingSuggestion suggestMapping(const Clip& clip) {
 std::vector<ColumnEvidence> MappingSuggestion::doubts() const {
     std::vector<ColumnEvidence> out;
     for (const ColumnEvidence& e : evidence)
-        if (e.how == MappingEvidence::Shape || e.how == MappingEvidence::Missing)
+        if (e.how == MappingEvidence::Shape || e.how == MappingEvidence::Missing ||
+            e.how == MappingEvidence::Conflict)
             out.push_back(e);
     return out;
 }
@@ -528,6 +556,8 @@ std::string_view evidenceName(MappingEvidence how) {
         return "shape";
     case MappingEvidence::NotInRig:
         return "not in the rig";
+    case MappingEvidence::Conflict:
+        return "names against shape";
     case MappingEvidence::Missing:
         break;
     }

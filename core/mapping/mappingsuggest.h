@@ -15,6 +15,7 @@ enum class MappingEvidence {
     Name,     // its joints' names say what they are
     Mirror,   // the mirror image of the other side's column, found by name
     Shape,    // the hierarchy's shape alone: a guess
+    Conflict, // by name, but the hierarchy's shape puts it elsewhere: one of them is wrong
     NotInRig, // the rig has no such segment (its joints sit on one point): nothing to guess
     Missing,  // nothing placed it
 };
@@ -35,11 +36,12 @@ struct MappingSuggestion {
     std::vector<ColumnEvidence> evidence; // every mappable column, in staff order
     std::string unresolved; // why the mapping does not resolve on the clip; empty when it does
 
-    // The columns a user must look at: placed by shape alone, or by nothing.
+    // The columns a user must look at: placed by shape alone, by names the shape contradicts, or
+    // by nothing.
     std::vector<ColumnEvidence> doubts() const;
 };
 
-// "name", "mirror", "shape", "not in the rig", "missing".
+// "name", "mirror", "shape", "names against shape", "not in the rig", "missing".
 std::string_view evidenceName(MappingEvidence how);
 
 // A suggestion for `clip` (never fails; an unrecognisable skeleton gives an empty mapping).

@@ -19,6 +19,11 @@ struct LimbPair {
 };
 
 constexpr double kTolerance = 0.15; // of an offset's length, per axis (docs/notation.md)
+// A body's joints branch a few ways (a hand into five fingers, MakeHuman's head into its face)
+// and its limbs are a few dozen joints long: a hostile file's star of ten thousand children or
+// chain of a million is not searched.
+constexpr std::size_t kMaxBranches = 32;
+constexpr std::size_t kMaxChain = 64;
 
 class Shape {
 public:
@@ -62,8 +67,17 @@ public:
             return {};
         const int neck = spineAbove(arms);
         std::vector<ColumnKey> filled;
-        const glm::dvec3 left = leftOf(legs, neck);
-        const bool legsSwap = firstIsRight(legs, left), armsSwap = firstIsRight(arms, left);
+        const glm::dvec3 left = leftOf(legs, arms, neck);
+        const bool legsSwap = firstIsRight(legs, left);
+        // The arms' sides from the hips' (left hip minus right hip), not from the toes: a dancer's
+        // feet turn out, the torso turns with the hips.
+        const std::vector<int> leftLeg = chainFrom(legs.first[legsSwap ? 1 : 0], legs.branch),
+                               rightLeg = chainFrom(legs.first[legsSwap ? 0 : 1], legs.branch);
+        const glm::dvec3 hips = leftLeg.empty() || rightLeg.empty()
+                                    ? left
+                                    : (*m_sides)[static_cast<std::size_t>(leftLeg.front())] -
+                                          (*m_sides)[static_cast<std::size_t>(rightLeg.front())];
+        const bool armsSwap = firstIsRight(arms, glm::length(hips) > 0 ? hips : left);
         for (int k = 0; k < 2; ++k) {
             const Side side = (k == 0) != legsSwap ? Side::Left : Side::Right;
             leg(side, legs.first[k], legs.branch, mapping, filled);
@@ -95,16 +109,20 @@ private:
         return false;
     }
 
-    // Whether the pair's first branch is the right one: its first joint away from the branch
-    // lies less far toward `left` than the other's.
+    // Whether the pair's first branch is the right one: the first of its joints that stands
+    // apart from the other branch's (MakeHuman's two pelvis joints share one place) lies less
+    // far toward `left`.
     bool firstIsRight(const LimbPair& pair, const glm::dvec3& left) const {
         const std::vector<int> a = chainFrom(pair.first[0], pair.branch),
                                b = chainFrom(pair.first[1], pair.branch);
-        if (a.empty() || b.empty())
-            return false;
-        return glm::dot(m_pose[static_cast<std::size_t>(a.front())] -
-                            m_pose[static_cast<std::size_t>(b.front())],
-                        left) < 0;
+        for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+            const double across = glm::dot((*m_sides)[static_cast<std::size_t>(a[k])] -
+                                               (*m_sides)[static_cast<std::size_t>(b[k])],
+                                           left);
+            if (std::fabs(across) > 1e-9)
+                return across < 0;
+        }
+        return false;
     }
 
     double mismatch(int a, int b) const {
@@ -142,9 +160,9 @@ private:
         for (std::size_t j = 0; j < m_clip.nodes.size(); ++j) {
             if (j > 0 && inside[static_cast<std::size_t>(parent(static_cast<int>(j)))])
                 inside[j] = 1;
-            if (inside[j])
-                continue;
             const std::vector<int>& kids = m_children[j];
+            if (inside[j] || kids.size() > kMaxBranches)
+                continue;
             for (std::size_t x = 0; x < kids.size(); ++x)
                 for (std::size_t y = x + 1; y < kids.size(); ++y) {
                     const int a = kids[x], b = kids[y];
@@ -213,7 +231,7 @@ private:
     std::vector<int> chainFrom(int first, int from) const {
         std::vector<int> chain;
         glm::dvec3 last = m_rest[static_cast<std::size_t>(from)];
-        for (int n = first; n >= 0; n = mainChild(n)) {
+        for (int n = first; n >= 0 && chain.size() < kMaxChain; n = mainChild(n)) {
             if (glm::distance(m_rest[static_cast<std::size_t>(n)], last) > 1e-9)
                 chain.push_back(n);
             last = m_rest[static_cast<std::size_t>(n)];
@@ -291,12 +309,15 @@ private:
         if (chain.size() < 3)
             return;
         // The wrist: the first joint past the elbow where fingers branch (two children or more:
-        // a thumb and the others), else the chain's last joint (not an End Site).
+        // a thumb and the others) or where the chain goes on at under half the length of the
+        // step before it (a hand with one finger chain), else the chain's last joint (not an End
+        // Site).
         std::size_t wrist = chain.size() - 1;
         if (m_clip.nodes[static_cast<std::size_t>(chain[wrist])].endSite)
             --wrist;
-        for (std::size_t k = 2; k < chain.size(); ++k)
-            if (m_children[static_cast<std::size_t>(chain[k])].size() >= 2) {
+        for (std::size_t k = 2; k + 1 < chain.size(); ++k)
+            if (m_children[static_cast<std::size_t>(chain[k])].size() >= 2 ||
+                along(chain, k, k + 1) < 0.5 * along(chain, k - 1, k)) {
                 wrist = k;
                 break;
             }
@@ -310,28 +331,27 @@ private:
         put(mapping, filled, {side, BodyPart::Hand}, chain[wrist], handEnd(chain[wrist], forearm));
     }
 
-    // The hand's end: of the wrist's children the one going on most along the forearm (the
-    // middle finger, not the thumb), past joints at the wrist's own place.
+    // The hand's end: of the wrist's branches the one going on most along the forearm (the
+    // middle finger, not the thumb), at its first joint away from the wrist's place.
     int handEnd(int wrist, const glm::dvec3& forearm) const {
-        int at = wrist;
-        for (int guard = 0; guard < 64; ++guard) {
-            int best = -1;
-            double straightest = -2;
-            for (int c : m_children[static_cast<std::size_t>(at)]) {
-                const double length = glm::length(offset(c));
-                const double cosine =
-                    length > 0 ? glm::dot(offset(c), forearm) / (length * glm::length(forearm))
-                               : 2; // at the same place: go on through it
-                if (cosine > straightest) {
-                    straightest = cosine;
-                    best = c;
-                }
+        int best = -1;
+        double straightest = -2;
+        for (int c : m_children[static_cast<std::size_t>(wrist)]) {
+            int away = c;
+            while (away >= 0 && glm::distance(m_rest[static_cast<std::size_t>(away)],
+                                              m_rest[static_cast<std::size_t>(wrist)]) == 0.0)
+                away = mainChild(away);
+            if (away < 0)
+                continue;
+            const glm::dvec3 d =
+                m_rest[static_cast<std::size_t>(away)] - m_rest[static_cast<std::size_t>(wrist)];
+            const double cosine = glm::dot(d, forearm) / (glm::length(d) * glm::length(forearm));
+            if (cosine > straightest) {
+                straightest = cosine;
+                best = away;
             }
-            if (best < 0 || glm::length(offset(best)) > 0)
-                return best;
-            at = best;
         }
-        return -1;
+        return best;
     }
 
     // The first joint of the spine above the arms' branch: its branch reaching furthest but the
@@ -361,18 +381,47 @@ private:
         return at == neck ? -1 : at;
     }
 
-    // Left = up x forward: up from the pelvis to the neck, forward where the toes point, in the
-    // first frame (a rest pose may lie down or spread the legs).
-    glm::dvec3 leftOf(const LimbPair& legs, int neck) const {
-        const glm::dvec3 pelvis = m_pose[static_cast<std::size_t>(legs.branch)];
-        glm::dvec3 up =
-            neck >= 0 ? m_pose[static_cast<std::size_t>(neck)] - pelvis : glm::dvec3(0, 1, 0);
-        up = glm::length(up) > 0 ? glm::normalize(up) : glm::dvec3(0, 1, 0);
+    // Left = up x forward: up from the pelvis to the neck, forward where the toes point. In the
+    // rest pose where the feet point mostly across the body's length there (a rest pose may lie
+    // down or spread the legs, as Bandai Namco's does), else in the first frame; the pose it is
+    // read in is kept for telling the sides apart.
+    glm::dvec3 leftOf(const LimbPair& legs, const LimbPair& arms, int neck) {
+        for (const std::vector<glm::dvec3>* pose : {&m_rest, &m_pose})
+            if (auto left = leftIn(*pose, legs, neck);
+                left && across(*pose, legs, *left) && across(*pose, arms, *left)) {
+                m_sides = pose;
+                return *left;
+            }
+        m_sides = &m_pose;
+        return {1, 0, 0};
+    }
+
+    // Whether the pair's branches stand apart along `left` in `pose` (Bandai Namco's rest pose
+    // parts the hips along one axis and the shoulders along another: no sides to read there).
+    bool across(const std::vector<glm::dvec3>& pose, const LimbPair& pair,
+                const glm::dvec3& left) const {
+        const std::vector<int> a = chainFrom(pair.first[0], pair.branch),
+                               b = chainFrom(pair.first[1], pair.branch);
+        for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+            const glm::dvec3 d =
+                pose[static_cast<std::size_t>(a[k])] - pose[static_cast<std::size_t>(b[k])];
+            if (glm::length(d) > 1e-9)
+                return std::fabs(glm::dot(glm::normalize(d), left)) > 0.7;
+        }
+        return false;
+    }
+
+    std::optional<glm::dvec3> leftIn(const std::vector<glm::dvec3>& pose, const LimbPair& legs,
+                                     int neck) const {
+        const glm::dvec3 pelvis = pose[static_cast<std::size_t>(legs.branch)];
+        if (neck < 0 || glm::length(pose[static_cast<std::size_t>(neck)] - pelvis) == 0.0)
+            return std::nullopt;
+        const glm::dvec3 up = glm::normalize(pose[static_cast<std::size_t>(neck)] - pelvis);
         glm::dvec3 forward(0.0);
         for (int first : legs.first) {
             const std::vector<int> chain = chainFrom(first, legs.branch);
-            if (chain.size() < 2)
-                continue;
+            if (chain.size() < 3)
+                return std::nullopt;
             // From the joint where the chain turns most in its lower half (the ankle) to its end.
             std::size_t ankle = chain.size() - 2;
             double sharpest = -1;
@@ -382,12 +431,15 @@ private:
                     sharpest = turnAt(chain, k);
                     ankle = k;
                 }
-            const glm::dvec3 toe = m_pose[static_cast<std::size_t>(chain.back())] -
-                                   m_pose[static_cast<std::size_t>(chain[ankle])];
-            forward += toe - up * glm::dot(toe, up);
+            const glm::dvec3 toe = pose[static_cast<std::size_t>(chain.back())] -
+                                   pose[static_cast<std::size_t>(chain[ankle])];
+            const glm::dvec3 across = toe - up * glm::dot(toe, up);
+            if (glm::length(across) < 0.5 * glm::length(toe))
+                return std::nullopt; // the foot points along the body: no front to read
+            forward += across;
         }
         if (glm::length(forward) < 1e-9)
-            return {1, 0, 0};
+            return std::nullopt;
         return glm::normalize(glm::cross(up, glm::normalize(forward)));
     }
 
@@ -402,6 +454,7 @@ private:
     const Clip& m_clip;
     std::vector<std::vector<int>> m_children;
     std::vector<glm::dvec3> m_rest, m_pose; // at rest (the root at the origin), in frame 0
+    const std::vector<glm::dvec3>* m_sides = &m_rest; // the one left and right are read in
     std::vector<double> m_reach; // the furthest path length from a joint down to a descendant
 };
 

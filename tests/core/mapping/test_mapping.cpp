@@ -13,6 +13,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 
 using namespace kg::core;
 
@@ -352,4 +353,172 @@ TEST_CASE("with every name meaningless, the shape alone maps the columns the nam
     }
     WARN("every name meaningless: " << same << " of " << columns << " columns as with the names"
                                     << report);
+}
+
+TEST_CASE("with names shuffled between joints, the suggestion is never sure of a wrong column",
+          "[mapping][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    int files = 0, wrongButSure = 0, inDoubt = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
+        const std::string stem = entry.path().stem().string();
+        const Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+        const MappingSuggestion named = suggestMapping(clip);
+        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+            INFO(stem << " shuffle " << seed);
+            Clip shuffled = clip;
+            std::vector<std::size_t> joints;
+            for (std::size_t i = 0; i < clip.nodes.size(); ++i)
+                if (!clip.nodes[i].endSite)
+                    joints.push_back(i);
+            std::vector<std::size_t> order = joints;
+            std::mt19937_64 random(seed);
+            std::shuffle(order.begin(), order.end(), random);
+            std::map<std::string, std::string> names; // the joint's own name -> its new one
+            for (std::size_t k = 0; k < joints.size(); ++k) {
+                shuffled.nodes[joints[k]].name = clip.nodes[order[k]].name;
+                names[clip.nodes[joints[k]].name] = clip.nodes[order[k]].name;
+            }
+            const MappingSuggestion got = suggestMapping(shuffled);
+            // Right = the columns on the joints the real names gave (whatever they are called).
+            bool right = got.mapping.columns.size() == named.mapping.columns.size();
+            for (const auto& [key, segment] : named.mapping.columns) {
+                auto it = got.mapping.columns.find(key);
+                right = right && it != got.mapping.columns.end() &&
+                        it->second == SegmentJoints{renamedJoint(segment.proximal, names),
+                                                    renamedJoint(segment.distal, names)};
+            }
+            if (got.sure)
+                CHECK(right);
+            wrongButSure += got.sure && !right;
+            inDoubt += !got.doubts().empty();
+        }
+        ++files;
+    }
+    WARN("names shuffled: " << inDoubt << " of " << 3 * files << " suggestions in doubt, "
+                            << wrongButSure << " wrong but sure");
+    CHECK(wrongButSure == 0);
+}
+
+namespace {
+
+// A game-engine rig with short names: UpArm_L, LoArm_L, UpLeg_L, LoLeg_L, five fingers on each
+// hand, eyes under the head. Y up, facing +Z, left +X.
+std::string gameRig(bool shortNames) {
+    std::string text = "HIERARCHY\n";
+    int depth = 0;
+    auto open = [&](const std::string& name, double x, double y, double z) {
+        text += std::string(depth, ' ') + (depth == 0 ? "ROOT " : "JOINT ") + name + "\n" +
+                std::string(depth, ' ') + "{\nOFFSET " + std::to_string(x) + " " +
+                std::to_string(y) + " " + std::to_string(z) +
+                "\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+        ++depth;
+    };
+    auto end = [&](double x, double y, double z) {
+        text += "End Site\n{\nOFFSET " + std::to_string(x) + " " + std::to_string(y) + " " +
+                std::to_string(z) + "\n}\n";
+    };
+    auto close = [&](int n) {
+        for (int i = 0; i < n; ++i) {
+            text += "}\n";
+            --depth;
+        }
+    };
+    open("Pelvis", 0, 95, 0);
+    for (const char* s : {"L", "R"}) {
+        const double x = std::string(s) == "L" ? 1 : -1;
+        open(std::string(shortNames ? "UpLeg_" : "Thigh_") + s, 9 * x, -6, 0);
+        open(std::string(shortNames ? "LoLeg_" : "Calf_") + s, 0, -42, 0);
+        open(std::string("Foot_") + s, 0, -41, 0);
+        open(std::string("Toe_") + s, 0, -6, 13);
+        end(0, 0, 6);
+        close(4);
+    }
+    open("Spine", 0, 12, 0);
+    open("Chest", 0, 25, 0);
+    for (const char* s : {"L", "R"}) {
+        const double x = std::string(s) == "L" ? 1 : -1;
+        open(std::string("Clavicle_") + s, 4 * x, 12, 0);
+        open(std::string(shortNames ? "UpArm_" : "UpperArm_") + s, 14 * x, 0, 0);
+        open(std::string(shortNames ? "LoArm_" : "LowerArm_") + s, 28 * x, 0, 0);
+        open(std::string("Hand_") + s, 25 * x, 0, 0);
+        const char* fingers[] = {"Thumb", "Index", "Middle", "Ring", "Pinky"};
+        for (int f = 0; f < 5; ++f) {
+            open(std::string(fingers[f]) + "1_" + s, (f == 0 ? 3 : 9) * x, 0, 3.0 - 1.5 * f);
+            open(std::string(fingers[f]) + "2_" + s, 3 * x, 0, 0);
+            end(2 * x, 0, 0);
+            close(2);
+        }
+        close(4);
+    }
+    open("Neck", 0, 15, 0);
+    open("Head", 0, 8, 1);
+    end(0, 17, 0);
+    for (const char* s : {"L", "R"}) {
+        open(std::string("Eye_") + s, (std::string(s) == "L" ? 3 : -3), 6, 8);
+        end(0, 0, 1);
+        close(1);
+    }
+    close(5); // head, neck, chest, spine, pelvis
+    text += "MOTION\nFrames: 1\nFrame Time: 0.0333333\n";
+    for (std::size_t at = text.find("CHANNELS 3"); at != std::string::npos;
+         at = text.find("CHANNELS 3", at + 1))
+        text += "0 0 0 ";
+    text += "\n";
+    return text;
+}
+
+} // namespace
+
+TEST_CASE("a game-engine rig's short names map, and where names and shape disagree it is unsure",
+          "[mapping]") {
+    Clip rig = readBvhText(gameRig(true), "game.bvh").value();
+    MappingSuggestion got = suggestMapping(rig);
+    INFO(got.unresolved);
+    CHECK(got.sure);
+    CHECK(got.mapping.columns.at({Side::Left, BodyPart::UpperArm}) ==
+          SegmentJoints{"UpArm_L", "LoArm_L"});
+    CHECK(got.mapping.columns.at({Side::Left, BodyPart::LowerArm}) ==
+          SegmentJoints{"LoArm_L", "Hand_L"});
+    CHECK(got.mapping.columns.at({Side::Right, BodyPart::Thigh}) ==
+          SegmentJoints{"UpLeg_R", "LoLeg_R"});
+    CHECK(got.mapping.columns.at({Side::Right, BodyPart::LowerLeg}) ==
+          SegmentJoints{"LoLeg_R", "Foot_R"});
+    CHECK(got.mapping.columns.at({Side::Left, BodyPart::Hand}).proximal == "Hand_L");
+    CHECK(got.mapping.columns.at({Side::Centre, BodyPart::Head}).proximal == "Neck");
+    CHECK(got.mapping.columns.at({Side::Centre, BodyPart::Torso}) ==
+          SegmentJoints{"Pelvis", "Neck"});
+    // The same rig with its upper arms' names swapped between the sides: the names no longer
+    // make an arm; the shape places both, and the suggestion says they are its guess.
+    std::string swapped = gameRig(true);
+    for (auto [a, b] : {std::pair{"UpArm_L", "UpArm_X"}, std::pair{"UpArm_R", "UpArm_L"},
+                        std::pair{"UpArm_X", "UpArm_R"}})
+        for (std::size_t at = swapped.find(a); at != std::string::npos; at = swapped.find(a))
+            swapped.replace(at, std::string(a).size(), b);
+    MappingSuggestion doubted = suggestMapping(readBvhText(swapped, "swapped.bvh").value());
+    CHECK_FALSE(doubted.sure);
+    const std::vector<ColumnEvidence> doubts = doubted.doubts();
+    CHECK(std::any_of(doubts.begin(), doubts.end(), [](const ColumnEvidence& e) {
+        return e.column == ColumnKey{Side::Left, BodyPart::UpperArm} &&
+               e.how == MappingEvidence::Shape && e.why.find("UpArm_R -> LoArm_L") == 0;
+    }));
+    // And names that make whole limbs on the wrong joints: the legs' names swapped between the
+    // sides, which the shape (the toes point forward, left = up x forward) contradicts.
+    std::string misnamed = gameRig(true);
+    for (const std::string joint : {"UpLeg_", "LoLeg_", "Foot_", "Toe_"})
+        for (auto [a, b] : {std::pair{"L", "X"}, std::pair{"R", "L"}, std::pair{"X", "R"}})
+            for (std::size_t at = misnamed.find(joint + a); at != std::string::npos;
+                 at = misnamed.find(joint + a))
+                misnamed.replace(at, joint.size() + 1, joint + b);
+    const MappingSuggestion contradicted =
+        suggestMapping(readBvhText(misnamed, "misnamed.bvh").value());
+    CHECK_FALSE(contradicted.sure);
+    const std::vector<ColumnEvidence> conflicts = contradicted.doubts();
+    CHECK(std::any_of(conflicts.begin(), conflicts.end(), [](const ColumnEvidence& e) {
+        return e.column == ColumnKey{Side::Left, BodyPart::Thigh} &&
+               e.how == MappingEvidence::Conflict &&
+               e.why == "UpLeg_L -> LoLeg_L by name, but the skeleton's shape puts it at UpLeg_R "
+                        "-> LoLeg_R";
+    }));
 }
