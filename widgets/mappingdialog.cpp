@@ -81,7 +81,9 @@ QLabel* MappingDialog::createSureness(const core::MappingSuggestion& suggestion)
                   .arg(QString::fromStdString(suggestion.family))
                   .arg(percent)
             : tr("<b>Not sure</b> (%1%): %2 column(s) in doubt (in bold, on top: placed by the "
-                 "skeleton's shape alone, or not at all). Check them; hover a column for why.")
+                 "skeleton's shape alone, by names it contradicts, or not at all). Check them; "
+                 "hover a "
+                 "column for why.")
                   .arg(percent)
                   .arg(suggestion.doubts().size()));
     return m_sureness;

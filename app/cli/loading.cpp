@@ -74,6 +74,14 @@ std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Cl
     return std::nullopt;
 }
 
+void hintAtMapping(const Args& args, const std::string& path) {
+    if (auto file = args.value("--mapping"))
+        std::cerr << "The mapping " << *file
+                  << " does not fit this skeleton: correct it, write one "
+                  << "for it with kinetograph-cli mapping " << path
+                  << " -o MAP.json, or leave --mapping out to use the suggestion.\n";
+}
+
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options) {
     core::Result<core::Clip> clip = core::readMotionFile(path, options);
     if (!clip) {

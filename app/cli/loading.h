@@ -35,6 +35,9 @@ ClipStart startWithClip(const std::vector<std::string>& argv, const OptionSpec& 
 std::optional<core::JointMapping> chooseMapping(const Args& args, const core::Clip& clip,
                                                 const std::string& path);
 
+// After a failure with a mapping from --mapping: says what the user can do about it.
+void hintAtMapping(const Args& args, const std::string& path);
+
 // Reads a BVH file; on failure prints the error and returns nullopt.
 std::optional<core::Clip> loadClip(const std::string& path, const core::BvhReadOptions& options);
 

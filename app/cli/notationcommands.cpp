@@ -202,6 +202,7 @@ int runNotate(const Arguments& argv) {
     core::Result<core::Score> score = job.run();
     if (!score) {
         std::cerr << path << ": error: " << score.error().message << "\n";
+        hintAtMapping(*args, path);
         return kBadInput;
     }
     if (core::Status s = core::saveScoreFile(*score, *output); failed(s))

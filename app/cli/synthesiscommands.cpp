@@ -111,6 +111,8 @@ int runRoundtrip(const Arguments& argv) {
               : core::Result<std::unique_ptr<core::Synthesizer>>(score.error());
     if (!synthesizer) {
         std::cerr << args->positionals[0] << ": error: " << synthesizer.error().message << "\n";
+        if (!score)
+            hintAtMapping(*args, args->positionals[0]);
         return kBadInput;
     }
     double largest = 0.0;

@@ -368,17 +368,51 @@ private:
         return best;
     }
 
-    // From the neck up the single chain to the head: where it branches (eyes, jaw) the joint
-    // there; at its end the last joint or End Site with a length.
+    // From the neck up the chain to the head's top. Where it branches (eyes, jaw) it goes on
+    // only into a branch that keeps the chain's way and reaches further than the others (a
+    // head-top joint beside the eyes), else the joint there is the top; an End Site under a quarter
+    // of the step before it is no further top (Mixamo's HeadTop_End joint ends in one a centimetre
+    // long).
     int headTop(int neck) const {
         int at = neck;
-        while (m_children[static_cast<std::size_t>(at)].size() == 1) {
-            const int next = m_children[static_cast<std::size_t>(at)].front();
-            if (glm::length(offset(next)) == 0.0)
+        for (std::size_t guard = 0; guard < kMaxChain; ++guard) {
+            const int next = upwardBranch(at);
+            if (next < 0 || glm::length(offset(next)) == 0.0)
+                break;
+            if (m_clip.nodes[static_cast<std::size_t>(next)].endSite && at != neck &&
+                glm::length(offset(next)) < 0.25 * glm::length(offset(at)))
                 break;
             at = next;
         }
         return at == neck ? -1 : at;
+    }
+
+    // The child that goes on the way the chain came (within 25 degrees) and reaches a third
+    // further than any other; -1 where there is none.
+    int upwardBranch(int at) const {
+        const std::vector<int>& kids = m_children[static_cast<std::size_t>(at)];
+        if (kids.size() == 1)
+            return kids.front();
+        const glm::dvec3 way = offset(at);
+        if (glm::length(way) == 0.0)
+            return -1;
+        auto reachOf = [&](int c) {
+            return m_reach[static_cast<std::size_t>(c)] + glm::length(offset(c));
+        };
+        auto cosine = [&](int c) {
+            const double l = glm::length(offset(c));
+            return l > 0 ? glm::dot(way, offset(c)) / (glm::length(way) * l) : -1.0;
+        };
+        int best = -1;
+        for (int c : kids)
+            if (best < 0 || cosine(c) > cosine(best))
+                best = c;
+        if (cosine(best) < 0.9)
+            return -1;
+        for (int c : kids)
+            if (c != best && 1.3 * reachOf(c) > reachOf(best))
+                return -1;
+        return best;
     }
 
     // Left = up x forward: up from the pelvis to the neck, forward where the toes point. In the

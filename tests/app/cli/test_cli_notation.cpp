@@ -236,6 +236,16 @@ TEST_CASE("cli: an unsure mapping suggestion is refused with the columns in doub
     CHECK(runCli("notate " + quote(anonymous) + " --mapping " + quote(mapping) + " -o " +
                  quote(fromFile))
               .exitCode == 0);
+    // A mapping of another skeleton: refused, naming the file, the joint, and what to do.
+    const std::string other = kg::test::tempPath(".json");
+    REQUIRE(runCli("mapping " + quote(kg::test::kSample) + " -o " + quote(other)).exitCode == 0);
+    const auto misfit =
+        runCli("notate " + quote(source) + " --mapping " + quote(other) + " -o " + quote(score));
+    CHECK(misfit.exitCode == 2);
+    CHECK(misfit.err.find(source + ": error: notation: ") != std::string::npos);
+    CHECK(misfit.err.find("The mapping " + other + " does not fit this skeleton") !=
+          std::string::npos);
+    std::filesystem::remove(other);
     // A sure suggestion needs neither.
     CHECK(runCli("notate " + quote(source) + " -o " + quote(fromFile)).exitCode == 0);
     for (const std::string& p : {anonymous, score, mapping, fromFile})

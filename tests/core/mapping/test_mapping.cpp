@@ -1,6 +1,7 @@
 // Joint mapping: name reading, suggestions against reviewed expectations for every human
 // skeleton of ../shared/bvh, the topology fallback, resolving, and preset files.
 
+#include "motiongenerator.h"
 #include "testsupport.h"
 
 #include "bvh/bvhreader.h"
@@ -233,6 +234,30 @@ TEST_CASE("a wrong preset is refused with a message naming the place", "[mapping
 
 namespace {
 
+// Every human skeleton the suggestion is reviewed on (../shared/bvh, by its expectation file),
+// and the test generator's three families (CMU, Mixamo, Bandai names), each with a motion.
+std::vector<std::pair<std::string, Clip>> humanClips() {
+    std::vector<std::pair<std::string, Clip>> out;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
+        const std::string stem = entry.path().stem().string();
+        out.emplace_back(stem, readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value());
+    }
+    for (auto family :
+         {kg::test::Family::Cmu, kg::test::Family::Mixamo, kg::test::Family::Bandai}) {
+        const kg::test::GeneratorSpec spec{family, {2, 1, 0}, UpAxis::Y, 30, 60, 0, 0, 7};
+        const NotationSettings settings = NotationSettings::defaultsFor(1.0 / spec.fps);
+        out.emplace_back(
+            "generated family " + std::to_string(static_cast<int>(family)),
+            kg::test::generateMotion(spec, kg::test::randomKnownScore(spec, settings), settings));
+    }
+    return out;
+}
+
+} // namespace
+
+namespace {
+
 // The clip with every joint of one side renamed "J<index>" (a name that says nothing), and the
 // old name of each renamed joint -> its new one.
 std::pair<Clip, std::map<std::string, std::string>> withSideRenamed(const Clip& clip, Side side) {
@@ -264,10 +289,7 @@ TEST_CASE("with one side's names meaningless, the other side's mirror maps it th
     if (kg::test::sharedPath("bvh").empty())
         return;
     int files = 0, columns = 0, same = 0;
-    for (const auto& entry :
-         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
-        const std::string stem = entry.path().stem().string();
-        const Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+    for (const auto& [stem, clip] : humanClips()) {
         const MappingSuggestion named = suggestMapping(clip);
         for (Side side : {Side::Left, Side::Right}) {
             INFO(stem << (side == Side::Left ? ", left renamed" : ", right renamed"));
@@ -291,7 +313,7 @@ TEST_CASE("with one side's names meaningless, the other side's mirror maps it th
     }
     WARN("one side renamed: " << same << " of " << columns << " columns as with the names, over "
                               << files << " files, each side in turn");
-    CHECK(files == 18);
+    CHECK(files == 21);
 }
 
 TEST_CASE("a left thigh named like nothing known is mapped as the right one's mirror",
@@ -311,6 +333,13 @@ TEST_CASE("a left thigh named like nothing known is mapped as the right one's mi
                e.how == MappingEvidence::Mirror &&
                e.why == "LeftUpLegX -> LeftLeg, mirroring R.thigh (RightUpLeg -> RightLeg)";
     }));
+    // A name with a letter outside ASCII says nothing either; the mirror places it the same.
+    clip.nodes[static_cast<std::size_t>(findNode(clip, "LeftUpLegX"))].name =
+        "Oberschenkel_\xc3\x9c";
+    const MappingSuggestion umlaut = suggestMapping(clip);
+    CHECK(umlaut.sure);
+    CHECK(umlaut.mapping.columns.at({Side::Left, BodyPart::Thigh}) ==
+          SegmentJoints{"Oberschenkel_\xc3\x9c", "LeftLeg"});
 }
 
 TEST_CASE("with every name meaningless, the shape alone maps the columns the names do, unsure",
@@ -319,10 +348,7 @@ TEST_CASE("with every name meaningless, the shape alone maps the columns the nam
         return;
     int columns = 0, same = 0;
     std::string report;
-    for (const auto& entry :
-         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
-        const std::string stem = entry.path().stem().string();
-        const Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+    for (const auto& [stem, clip] : humanClips()) {
         const MappingSuggestion named = suggestMapping(clip);
         Clip anonymous = clip;
         std::map<std::string, std::string> names;
@@ -360,10 +386,7 @@ TEST_CASE("with names shuffled between joints, the suggestion is never sure of a
     if (kg::test::sharedPath("bvh").empty())
         return;
     int files = 0, wrongButSure = 0, inDoubt = 0;
-    for (const auto& entry :
-         std::filesystem::directory_iterator(kg::test::dataPath("mappings/expected"))) {
-        const std::string stem = entry.path().stem().string();
-        const Clip clip = readBvhFile(kg::test::sharedPath("bvh/" + stem + ".bvh")).value();
+    for (const auto& [stem, clip] : humanClips()) {
         const MappingSuggestion named = suggestMapping(clip);
         for (std::uint64_t seed = 1; seed <= 3; ++seed) {
             INFO(stem << " shuffle " << seed);
