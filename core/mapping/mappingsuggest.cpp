@@ -78,6 +78,7 @@ public:
                     static_cast<int>(i));
             }
         }
+        orderTree();
     }
 
     MappingSuggestion run() {
@@ -121,14 +122,40 @@ public:
     }
 
 private:
+    // By the order of a walk through the tree (a subtree's nodes come between its root's entry
+    // and exit): a hostile file's chain of 50,000 joints all named alike is not walked up once
+    // per candidate.
     bool descends(int node, int ancestor) const {
-        if (node < 0 || ancestor < 0)
+        if (node < 0 || ancestor < 0 || node == ancestor)
             return false;
-        for (int p = m_clip.nodes[static_cast<size_t>(node)].parent; p >= 0;
-             p = m_clip.nodes[static_cast<size_t>(p)].parent)
-            if (p == ancestor)
-                return true;
-        return false;
+        const auto n = static_cast<std::size_t>(node), a = static_cast<std::size_t>(ancestor);
+        return m_enter[a] < m_enter[n] && m_exit[n] <= m_exit[a];
+    }
+
+    void orderTree() {
+        const std::size_t count = m_clip.nodes.size();
+        m_enter.assign(count, 0);
+        m_exit.assign(count, 0);
+        std::size_t clock = 0;
+        std::vector<std::pair<int, std::size_t>> stack; // node, next child to visit
+        for (std::size_t root = 0; root < count; ++root) {
+            if (m_clip.nodes[root].parent >= 0)
+                continue;
+            stack.push_back({static_cast<int>(root), 0});
+            m_enter[root] = clock++;
+            while (!stack.empty()) {
+                auto& [node, next] = stack.back();
+                const std::vector<int>& kids = m_children[static_cast<std::size_t>(node)];
+                if (next < kids.size()) {
+                    const int child = kids[next++];
+                    m_enter[static_cast<std::size_t>(child)] = clock++;
+                    stack.push_back({child, 0});
+                } else {
+                    m_exit[static_cast<std::size_t>(node)] = clock++;
+                    stack.pop_back();
+                }
+            }
+        }
     }
 
     // The best node of `role` on `side`, below `under` when given (>= 0).
@@ -522,6 +549,7 @@ private:
     std::vector<int> m_depth;
     std::vector<glm::dvec3> m_rest; // rest positions, the root at the origin
     std::vector<std::vector<int>> m_children;
+    std::vector<std::size_t> m_enter, m_exit; // a walk's clock on entering and leaving a node
     struct NoSegment {
         int proximal, distal;
         std::string why;

@@ -5,6 +5,7 @@
 #include "bvh/bvhreader.h"
 #include "bvh/skeleton.h"
 #include "kinematics/forwardkinematics.h"
+#include "mapping/mappingsuggest.h"
 #include "notation/lndfile.h"
 
 #include <chrono>
@@ -80,6 +81,31 @@ TEST_CASE("100,000 nested joints read, compile and solve", "[hostile]") {
                 .run()
                 .ok());
     CHECK(positions.back().y == Approx(depth - 1));
+    CHECK(seconds(start) < 10.0);
+}
+
+TEST_CASE("100,000 nested joints all named like a knee get a mapping suggestion, unsure",
+          "[hostile]") {
+    // Every joint a candidate for the same role, each below all the others: a search that walks
+    // up from each candidate takes minutes here.
+    std::string text =
+        "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    const int depth = 100000;
+    for (int i = 1; i < depth; ++i)
+        text += i % 2
+                    ? "JOINT LeftLeg\n{\nOFFSET 1 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+                    : "JOINT LeftLeg\n{\nOFFSET -1 1 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    text.append(static_cast<std::size_t>(depth), '}');
+    text += "\nMOTION\nFrames: 1\nFrame Time: 0.1\n";
+    for (int i = 0; i < 3 * depth; ++i)
+        text += "0 ";
+    text += "\n";
+    Result<Clip> clip = readBvhText(text, "knees.bvh");
+    REQUIRE(clip.ok());
+    const auto start = std::chrono::steady_clock::now();
+    const MappingSuggestion suggestion = suggestMapping(*clip);
+    CHECK_FALSE(suggestion.sure);
+    CHECK_FALSE(suggestion.doubts().empty());
     CHECK(seconds(start) < 10.0);
 }
 
