@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <glm/geometric.hpp>
 
 namespace kg::core {
 
@@ -148,6 +149,35 @@ Status fillUntracked(std::vector<CapturedFrame>& frames, PositionCapture& out,
     return Done{};
 }
 
+// The sensor's foot joint (the toe) snaps between two estimates for runs of frames while the
+// ankle stands still, marked tracked throughout (docs/capture.md): a foot sample that leaves
+// its place beside the ankle by more than kFootSnap while the ankle has moved less than
+// kAnkleStill since the last sample kept is held at the offset kept. A foot that moves with its
+// ankle (a step) is kept as it comes.
+constexpr double kFootSnap = 0.03;   // metres
+constexpr double kAnkleStill = 0.02; // metres
+
+void holdSnappingFeet(std::vector<CapturedFrame>& frames, PositionCapture& out) {
+    constexpr std::size_t kAnkle[2] = {14, 18}, kFoot[2] = {15, 19}; // left, right
+    for (int side = 0; side < 2; ++side) {
+        const std::size_t ankle = kAnkle[side], foot = kFoot[side];
+        glm::dvec3 kept = frames[0].position[foot] - frames[0].position[ankle];
+        glm::dvec3 keptAnkle = frames[0].position[ankle];
+        for (std::size_t f = 1; f < frames.size(); ++f) {
+            const glm::dvec3 a = frames[f].position[ankle];
+            const glm::dvec3 offset = frames[f].position[foot] - a;
+            if (glm::distance(offset, kept) > kFootSnap &&
+                glm::distance(a, keptAnkle) < kAnkleStill) {
+                frames[f].position[foot] = a + kept;
+                ++out.heldFootSamples;
+                continue;
+            }
+            kept = offset;
+            keptAnkle = a;
+        }
+    }
+}
+
 // The time between frames: the mean of the spacings that are not gaps (the timestamps jitter by
 // a few per cent around the sensor's 30 Hz; a gap is above 1.5 times the median).
 double frameStep(const std::vector<double>& steps) {
@@ -274,6 +304,7 @@ Result<PositionCapture> readKinectCsvText(std::string_view text, const std::stri
     out.capturedFrames = frames.size();
     if (Status filled = fillUntracked(frames, out, fileName); !filled)
         return filled.error();
+    holdSnappingFeet(frames, out);
     if (Status resampled = resample(frames, out, fileName); !resampled)
         return resampled.error();
     if (out.untrackedSamples > 0)
@@ -284,6 +315,11 @@ Result<PositionCapture> readKinectCsvText(std::string_view text, const std::stri
     if (out.inferredSamples > 0)
         out.warnings.push_back(
             {std::to_string(out.inferredSamples) + " joint samples inferred by the sensor", 0});
+    if (out.heldFootSamples > 0)
+        out.warnings.push_back({std::to_string(out.heldFootSamples) +
+                                    " foot samples held beside a still ankle (the sensor's foot "
+                                    "joint jumped)",
+                                0});
     return out;
 }
 

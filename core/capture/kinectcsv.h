@@ -31,6 +31,7 @@ struct PositionCapture {
     std::size_t filledFrames = 0;      // grid frames no line was near (gaps in time)
     std::size_t inferredSamples = 0;   // joint samples the sensor marked as inferred
     std::size_t untrackedSamples = 0;  // joint samples not tracked, filled from neighbours
+    std::size_t heldFootSamples = 0;   // foot samples that jumped beside a still ankle, held
     std::vector<Warning> warnings;     // what was filled, in words
 
     const glm::dvec3& at(std::size_t frame, std::size_t joint) const {

@@ -3,6 +3,8 @@
 
 #include "testsupport.h"
 
+#include <algorithm>
+
 #include "bvh/bvhreader.h"
 #include "bvh/bvhwriter.h"
 #include "bvh/skeleton.h"
@@ -74,6 +76,42 @@ TEST_CASE("a joint that was not tracked is filled from its neighbours in time", 
     CHECK(capture.untrackedSamples == 1);
     CHECK(capture.at(1, 5).x == Approx(5.0 + 1.0).margin(1e-5));
     CHECK(capture.at(1, 4).x == Approx(4.0 + 1.0)); // a tracked joint keeps its value
+}
+
+TEST_CASE("a foot joint that jumps beside a still ankle is held, one that moves with it is not",
+          "[capture]") {
+    // Joints 18 and 19 are the right ankle and foot. The foot jumps 5 cm down and forward for
+    // two frames while the ankle stays (the sensor's snapping); then ankle and foot move 30 cm
+    // together (a step).
+    auto line = [](std::int64_t time, double footY, double footZ, double ankleX) {
+        std::string text = std::to_string(time);
+        for (int j = 0; j < 25; ++j) {
+            glm::dvec3 p(j * 0.1, 1.0, 2.5);
+            if (j == 18)
+                p = {ankleX, -1.0, 2.75};
+            if (j == 19)
+                p = {ankleX, footY, footZ};
+            text += "," + std::to_string(p.x) + "," + std::to_string(p.y) + "," +
+                    std::to_string(p.z) + ",2";
+        }
+        return text + ",\n";
+    };
+    std::string text;
+    const double up = -1.02, down = -1.07, back = 2.65, front = 2.73;
+    const double feet[][3] = {{up, back, 0}, {up, back, 0},   {down, front, 0}, {down, front, 0},
+                              {up, back, 0}, {up, back, 0.3}, {up, back, 0.3}};
+    for (std::size_t f = 0; f < std::size(feet); ++f)
+        text += line(static_cast<std::int64_t>(f) * 333333, feet[f][0], feet[f][1], feet[f][2]);
+    const PositionCapture capture = readKinectCsvText(text, "snap.csv").value();
+    CHECK(capture.heldFootSamples == 2);
+    for (std::size_t f : {2, 3}) { // held at the place it had beside the ankle
+        CHECK(capture.at(f, 19).y == Approx(up).margin(1e-6));
+        CHECK(capture.at(f, 19).z == Approx(back).margin(1e-6));
+    }
+    CHECK(capture.at(5, 19).x == Approx(0.3).margin(1e-6)); // moved with its ankle: kept
+    CHECK(std::any_of(capture.warnings.begin(), capture.warnings.end(), [](const Warning& w) {
+        return w.message.find("2 foot samples held beside a still ankle") == 0;
+    }));
 }
 
 TEST_CASE("malformed Kinect CSV lines are refused with their line and column", "[capture]") {

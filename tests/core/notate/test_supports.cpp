@@ -161,6 +161,37 @@ TEST_CASE("supports: the hops leave the floor as often as both feet rise togethe
     CHECK(jumps == counted);
 }
 
+TEST_CASE("supports: the Kinect captures step as often as their feet swing", "[supports]") {
+    // Standing upper-body gestures (their ankles stay within a centimetre or two): what the
+    // notation says of the weight against swings of the feet counted from the rebuilt
+    // skeleton's heights (a rise and fall of a tenth of a leg: the sensor's jitter at the feet is
+    // a few centimetres).
+    if (kg::test::sharedPath("labanotationsuite/kinect").empty())
+        return;
+    const std::vector<std::string> names = {"wavehand", "balancinghands", "drawlines",
+                                            "comehere", "demopoint",      "chickenwing"};
+    std::string report;
+    for (std::size_t n = 0; n < names.size(); ++n) {
+        const std::string name =
+            "labanotationsuite/kinect/Ges0" + std::to_string(n + 1) + "_" + names[n] + ".csv";
+        const std::string path = kg::test::sharedPath(name);
+        REQUIRE_FALSE(path.empty());
+        INFO(name);
+        const Measured m = measure(path);
+        for (Side side : {Side::Left, Side::Right}) {
+            const int swings = countSwings(footHeights(m, side), 0.10 * m.supports.leg);
+            // Left out of the check, reported: in wavehand the rebuilt skeleton's feet rise 9 cm
+            // and come down while the captured ankles stay still (the rebuild's fixed bone
+            // lengths against the sensor's varying ones, docs/supports.md section 3).
+            if (names[n] != "wavehand")
+                CHECK(stepsOf(m.supports, side) == static_cast<std::size_t>(swings));
+            report += " " + names[n] + (side == Side::Left ? " L " : " R ") +
+                      std::to_string(stepsOf(m.supports, side)) + "/" + std::to_string(swings);
+        }
+    }
+    WARN("steps / swings:" << report);
+}
+
 TEST_CASE("supports: a skeleton without legs is refused with the reason", "[supports]") {
     const std::string path = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
     if (path.empty())
