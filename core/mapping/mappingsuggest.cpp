@@ -93,24 +93,7 @@ public:
         mirrorMissingSides(out.mapping);
         out.mapping.name = "suggested (" + out.family + ")";
         out.mapping.up = upAxis(out.mapping);
-        // The shape of the hierarchy fills in only where names mostly failed: next to limbs found
-        // by name it would take their joints for the missing ones (a lower arm for a hand).
-        // Elsewhere it checks the names: a column whose proximal joint the shape puts elsewhere
-        // is in doubt (names shuffled, or a word read the wrong way).
-        JointMapping shape;
-        mapByTopology(m_clip, out.mapping.up, shape);
-        if (out.mapping.columns.size() < mappableColumns().size() / 2) {
-            out.byTopology = mapByTopology(m_clip, out.mapping.up, out.mapping);
-        } else {
-            findConflicts(out.mapping, shape);
-            // What names and mirrors left out, the shape proposes: in doubt, for the user to
-            // check (a rig the names only half fit).
-            for (const auto& [key, joints] : shape.columns)
-                if (!out.mapping.columns.count(key) && !m_notInRig.count(key)) {
-                    out.mapping.columns[key] = joints;
-                    out.byTopology.push_back(key);
-                }
-        }
+        applyShape(out);
         for (auto [side, hip] : {std::pair{Side::Left, &out.mapping.leftHip},
                                  std::pair{Side::Right, &out.mapping.rightHip}})
             if (auto thigh = out.mapping.columns.find({side, BodyPart::Thigh});
@@ -122,6 +105,23 @@ public:
     }
 
 private:
+    // The skeleton's shape alone (docs/notation.md "Shape"): where names mostly failed it places
+    // every column they left; elsewhere it checks them (a named column whose proximal joint the
+    // shape puts elsewhere is in doubt: names shuffled, or a word read the wrong way) and
+    // proposes what names and mirrors left out (in doubt, for the user to check).
+    void applyShape(MappingSuggestion& out) {
+        JointMapping shape;
+        mapByTopology(m_clip, out.mapping.up, shape);
+        const bool namesFailed = out.mapping.columns.size() < mappableColumns().size() / 2;
+        if (!namesFailed)
+            findConflicts(out.mapping, shape);
+        for (const auto& [key, joints] : shape.columns)
+            if (!out.mapping.columns.count(key) && !m_notInRig.count(key)) {
+                out.mapping.columns[key] = joints;
+                out.byTopology.push_back(key);
+            }
+    }
+
     // By the order of a walk through the tree (a subtree's nodes come between its root's entry
     // and exit): a hostile file's chain of 50,000 joints all named alike is not walked up once
     // per candidate.
