@@ -391,6 +391,8 @@ private:
     // further than any other; -1 where there is none.
     int upwardBranch(int at) const {
         const std::vector<int>& kids = m_children[static_cast<std::size_t>(at)];
+        if (kids.empty())
+            return -1;
         if (kids.size() == 1)
             return kids.front();
         const glm::dvec3 way = offset(at);
