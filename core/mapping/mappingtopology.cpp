@@ -279,22 +279,26 @@ private:
         return std::acos(std::clamp(glm::dot(glm::normalize(in), glm::normalize(out)), -1.0, 1.0));
     }
 
+    // The ankle on a leg's chain: where it turns most toward the toes, by more than `least`
+    // radians, in its lower half (a pelvis bone turns into the thigh at the top; toes bend a
+    // little below); where it never does, the joint before the toe.
+    std::size_t ankleOf(const std::vector<int>& chain, double least) const {
+        std::size_t ankle = chain.size() - 2;
+        const double whole = along(chain, 0, chain.size() - 1);
+        for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+            if (along(chain, 0, k) >= 0.5 * whole && turnAt(chain, k) > least) {
+                least = turnAt(chain, k);
+                ankle = k;
+            }
+        return ankle;
+    }
+
     void leg(Side side, int first, int branch, JointMapping& mapping,
              std::vector<ColumnKey>& filled) const {
         const std::vector<int> chain = chainFrom(first, branch);
         if (chain.size() < 4)
             return;
-        // The ankle: where the chain turns most toward the toes, in its lower half (a pelvis
-        // bone turns into the thigh at the top; toes bend a little below); where it never turns
-        // by 35 degrees, the joint before the toe.
-        std::size_t ankle = chain.size() - 2;
-        double sharpest = 35.0 * 3.14159265358979 / 180.0;
-        const double whole = along(chain, 0, chain.size() - 1);
-        for (std::size_t k = 1; k + 1 < chain.size(); ++k)
-            if (along(chain, 0, k) >= 0.5 * whole && turnAt(chain, k) > sharpest) {
-                sharpest = turnAt(chain, k);
-                ankle = k;
-            }
+        const std::size_t ankle = ankleOf(chain, 35.0 * 3.14159265358979 / 180.0);
         const auto upper = upperAndMiddle(chain, ankle);
         if (!upper || ankle + 1 >= chain.size())
             return;
@@ -458,15 +462,7 @@ private:
             const std::vector<int> chain = chainFrom(first, legs.branch);
             if (chain.size() < 3)
                 return std::nullopt;
-            // From the joint where the chain turns most in its lower half (the ankle) to its end.
-            std::size_t ankle = chain.size() - 2;
-            double sharpest = -1;
-            const double whole = along(chain, 0, chain.size() - 1);
-            for (std::size_t k = 1; k + 1 < chain.size(); ++k)
-                if (along(chain, 0, k) >= 0.5 * whole && turnAt(chain, k) > sharpest) {
-                    sharpest = turnAt(chain, k);
-                    ankle = k;
-                }
+            const std::size_t ankle = ankleOf(chain, -1.0); // from the ankle to the chain's end
             const glm::dvec3 toe = pose[static_cast<std::size_t>(chain.back())] -
                                    pose[static_cast<std::size_t>(chain[ankle])];
             const glm::dvec3 across = toe - up * glm::dot(toe, up);
