@@ -74,6 +74,8 @@ core::Result<Recovered> recoverJournal(const QString& path, ScoreDocument& docum
         QFile::rename(aside, path);
         return adopted.error();
     }
+    if (journal->title)
+        document.setTitle(QString::fromStdString(*journal->title));
     Recovered recovered{.journalled = journal->index};
     for (int i = 0; i < journal->index; ++i)
         recovered.made += document.edit(journal->steps[static_cast<std::size_t>(i)],

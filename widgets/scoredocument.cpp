@@ -148,6 +148,7 @@ core::Status ScoreDocument::start(core::Score source, core::Score edited) {
         return synth.error();
     }
     m_synth = std::move(synth).value();
+    m_titleChanged = false;
     m_pushing = true; // clearing is no undo
     m_undo.clear();
     m_pushing = false;
@@ -180,11 +181,23 @@ core::Status ScoreDocument::setConversion(const core::ConversionTemplate& conver
     return core::Done{};
 }
 
+void ScoreDocument::setTitle(const QString& title) {
+    const std::string text = title.toStdString();
+    if (!m_synth || text == m_score.title)
+        return;
+    m_score.title = text;
+    m_titleChanged = true;
+    noteJournal(m_journal.appendTitle(text));
+    emit modifiedChanged();
+}
+
 core::Status ScoreDocument::save(const QString& path) {
     if (core::Status s = core::saveScoreFile(m_score, path.toStdString()); !s)
         return s;
     m_path = path;
+    m_titleChanged = false;
     m_undo.setClean();
+    emit modifiedChanged();
     placeJournal(); // beside the score now that it has a file
     return core::Done{};
 }

@@ -25,7 +25,6 @@ namespace {
 
 const QColor kStaffLine(40, 40, 40);
 const QColor kBarLine(120, 120, 120);
-constexpr double kStartHeight = 24.0; // the starting position's symbols, below the double bar
 constexpr double kLabelHeight = 40.0;
 
 QString beats(std::int64_t ticks) {
@@ -58,12 +57,6 @@ std::optional<core::Symbol> startingSymbol(const core::Score& score,
     if (!first && !(both && core::symbolAt(*both, 0)))
         return std::nullopt;
     return core::Symbol{.value = {core::Direction::Place, core::Level::Middle}};
-}
-
-// "thigh" -> "thigh", "lower_arm" -> "lower arm": the label under a column.
-QString partLabel(const core::ColumnKey& key) {
-    return QString::fromUtf8(core::bodyPartName(key.part).data())
-        .replace(QLatin1Char('_'), QLatin1Char('\n'));
 }
 
 } // namespace
@@ -104,6 +97,24 @@ void StaffScene::setDocument(ScoreDocument* document) {
     reset();
 }
 
+QString StaffScene::columnLabel(const core::ColumnKey& key) {
+    return QString::fromUtf8(core::bodyPartName(key.part).data())
+        .replace(QLatin1Char('_'), QLatin1Char('\n'));
+}
+
+double StaffScene::staffLeft() {
+    return columnCentre({core::Side::Left, core::BodyPart::Hand}) - kColumnWidth / 2;
+}
+
+double StaffScene::staffRight() {
+    return columnCentre({core::Side::Centre, core::BodyPart::Head}) + kColumnWidth / 2;
+}
+
+void StaffScene::setPrinting(bool printing) {
+    m_printing = printing;
+    rebuild();
+}
+
 void StaffScene::setPixelsPerBeat(double pixels) {
     m_pixelsPerBeat = std::clamp(pixels, 6.0, 600.0);
     rebuild();
@@ -140,19 +151,21 @@ void StaffScene::rebuild() {
     if (!m_score)
         return;
     // The staff always spans the legs and arms on both sides; torso and head stand beyond.
-    m_left = columnCentre({core::Side::Left, core::BodyPart::Hand}) - kColumnWidth / 2;
-    m_right = columnCentre({core::Side::Centre, core::BodyPart::Head}) + kColumnWidth / 2;
+    m_left = staffLeft();
+    m_right = staffRight();
     const double top = yOfTick(m_score->endTick());
     addStaffLines(m_left, top);
     for (const core::ScoreColumn& column : m_score->columns)
         addColumn(column);
+    setSceneRect(QRectF(m_left - 60, top - 40, m_right - m_left + 100,
+                        -top + kStartHeight + kLabelHeight + 60));
+    if (m_printing)
+        return;
     QPen playhead(QColor(220, 40, 40), 2);
     playhead.setCosmetic(true);
     m_playheadItem =
         addLine(m_left - 10, yOfTick(m_playhead), m_right + 10, yOfTick(m_playhead), playhead);
     m_playheadItem->setZValue(10);
-    setSceneRect(QRectF(m_left - 60, top - 40, m_right - m_left + 100,
-                        -top + kStartHeight + kLabelHeight + 60));
 }
 
 void StaffScene::addStaffLines(double left, double top) {
@@ -172,29 +185,34 @@ void StaffScene::addStaffLines(double left, double top) {
         const double y = yOfTick(t);
         if (t % bar == 0) {
             addLine(-outer, y, outer, y, QPen(kBarLine, 1));
+            if (m_printing)
+                continue;
             QGraphicsTextItem* number = addText(QString::number(t / bar + 1), small);
             number->setPos(left - 34, y - 10);
         } else {
             addLine(-4, y, 4, y, QPen(kStaffLine, 1)); // a beat tick on the centre line
         }
     }
+    if (m_printing)
+        return;
     QGraphicsTextItem* first = addText(QStringLiteral("1"), small);
     first->setPos(left - 34, -10);
 }
 
 void StaffScene::addColumn(const core::ScoreColumn& column) {
     addColumnSymbols(column);
-    if (column.key.part == core::BodyPart::Support && column.key.side == core::Side::Centre)
+    if (m_printing ||
+        (column.key.part == core::BodyPart::Support && column.key.side == core::Side::Centre))
         return; // signs across both support columns: under their labels
     QFont small;
     small.setPointSizeF(5.5);
     const double centre = columnCentre(column.key);
-    QGraphicsTextItem* label = addText(partLabel(column.key), small);
+    QGraphicsTextItem* label = addText(columnLabel(column.key), small);
     label->setTextWidth(kColumnWidth * 1.2);
     label->setPos(centre - kColumnWidth * 0.6, kStartHeight + 12);
     label->setHtml(
         QStringLiteral("<div align='center'>%1</div>")
-            .arg(partLabel(column.key).replace(QLatin1Char('\n'), QStringLiteral("<br>"))));
+            .arg(columnLabel(column.key).replace(QLatin1Char('\n'), QStringLiteral("<br>"))));
 }
 
 SymbolItem* StaffScene::newSymbolItem(const core::ScoreColumn& column, const core::Symbol& s,

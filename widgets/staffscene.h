@@ -36,6 +36,17 @@ public:
     void setDocument(ScoreDocument* document);
     const core::Score* score() const { return m_score; }
 
+    // For print (docs/printing.md): no bar numbers, column labels or playhead, which the page
+    // draws itself per staff.
+    void setPrinting(bool printing);
+    // The staff's outer edges (the left hand's column to the head's) and the height of the
+    // starting position below time 0, in scene units.
+    static double staffLeft();
+    static double staffRight();
+    static constexpr double kStartHeight = 24.0;
+    // "thigh", "lower\narm": a column's label, a line per word.
+    static QString columnLabel(const core::ColumnKey& key);
+
     // Vertical scale: pixels per beat (zoom in time).
     void setPixelsPerBeat(double pixels);
     double pixelsPerBeat() const { return m_pixelsPerBeat; }
@@ -106,6 +117,7 @@ private:
     const core::Score* m_score = nullptr;
     ScoreDocument* m_document = nullptr;
     double m_pixelsPerBeat = 48.0;
+    bool m_printing = false;
     std::int64_t m_playhead = 0;
     QGraphicsLineItem* m_playheadItem = nullptr;
     double m_left = 0, m_right = 0;

@@ -26,8 +26,10 @@ Commands:
   synthesize SCORE.lnd -o OUT.bvh [--source FILE.bvh] [--template FILE] [--force]
                                     the score back to motion, as BVH
   roundtrip FILE.bvh                notate, synthesize unedited, print the largest difference
-  render SCORE.lnd -o FILE.svg|pdf|png
-                                    the staff, drawn without a window (not in builds without Qt)
+  render SCORE.lnd -o OUT.pdf|svg|png [--paper P] [--landscape] [--scale S]
+         [--bars-per-staff N] [--title T] [--key] [--dpi N] [--staff]
+                                    the score's pages (or its staff), drawn without a window
+                                    (not in builds without Qt)
   suite-export SCORE.lnd -o OUT.json [--name NAME]
                                     the head and arms as a LabanotationSuite JSON score
   suite-import SUITE.json SCORE.lnd -o OUT.lnd

@@ -1,11 +1,12 @@
-// render: the staff of a score as SVG, PDF or PNG, without a window. The drawing needs Qt, which
-// the other commands must not load (a tiny `info` would spend most of its time loading Qt), so
+// render: the score laid out on pages (or its whole staff) as PDF, SVG or PNG, without a window.
+// The the other commands must not load (a tiny `info` would spend most of its time loading Qt), so
 // it lives in its own program, kinetograph-render, built beside kinetograph-cli in the Qt build:
 // this command checks the arguments and hands over to it. Without it (a build without Qt) it
 // says that render is not built in.
 
 #include "args.h"
 #include "commands.h"
+#include "renderrequest.h"
 
 #include <filesystem>
 #include <iostream>
@@ -13,13 +14,6 @@
 
 namespace kg::cli {
 namespace {
-
-constexpr const char* kRenderHelp =
-    R"(usage: kinetograph-cli render SCORE.lnd -o FILE.svg|FILE.pdf|FILE.png
-
-Draws the score's staff (the same drawing as the editor's) into an SVG, PDF or PNG file, chosen
-by the extension. Needs no display.
-)";
 
 // kinetograph-render in the folder this program was started from; empty when it is not there.
 std::filesystem::path renderProgram() {
@@ -34,8 +28,8 @@ std::filesystem::path renderProgram() {
 } // namespace
 
 int runRender(const Arguments& argv) {
-    Start start = startCommand(argv, {{"-o"}, {}}, "render", kRenderHelp, 1, true);
-    if (!start.args)
+    RenderStart start = parseRenderRequest(argv);
+    if (!start.request)
         return start.exitCode;
     const std::filesystem::path program = renderProgram();
     if (program.empty()) {
@@ -43,13 +37,15 @@ int runRender(const Arguments& argv) {
                      "kinetograph-cli: it was built without Qt)\n";
         return kUsage;
     }
-    std::string programText = program.string();
-    std::string score = start.args->positionals[0];
-    std::string flag = "-o";
-    std::string output = *start.args->value("-o");
-    char* args[] = {programText.data(), score.data(), flag.data(), output.data(), nullptr};
-    ::execv(programText.c_str(), args);
-    std::cerr << "kinetograph-cli: error: could not start " << programText << "\n";
+    // The same arguments, checked already; kinetograph-render reads them with the same parser.
+    std::vector<std::string> texts{program.string()};
+    texts.insert(texts.end(), argv.begin(), argv.end());
+    std::vector<char*> args;
+    for (std::string& text : texts)
+        args.push_back(text.data());
+    args.push_back(nullptr);
+    ::execv(texts[0].c_str(), args.data());
+    std::cerr << "kinetograph-cli: error: could not start " << texts[0] << "\n";
     return kBadInput;
 }
 

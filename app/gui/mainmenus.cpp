@@ -96,7 +96,8 @@ void MainWindow::createExportActions(QMenu* file) {
     addFileAction(file, tr("&Export BVH..."), FileDialog::Save, tr("BVH motion (*.bvh)"),
                   [this](const QString& path) { exportBvh(path); })
         ->setObjectName(QStringLiteral("exportBvhAction"));
-    addFileAction(file, tr("Export Score as SVG, PDF or PNG..."), FileDialog::Save,
+    createPrintActions(file);
+    addFileAction(file, tr("Export Staff as One Picture (SVG, PDF or PNG)..."), FileDialog::Save,
                   tr("SVG (*.svg);;PDF (*.pdf);;PNG (*.png)"), [this](const QString& path) {
                       if (core::Status s = widgets::exportStaff(score(), path); !s)
                           showError(tr("Cannot export the score"),

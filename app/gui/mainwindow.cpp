@@ -100,6 +100,8 @@ void MainWindow::connectViews() {
             });
     connect(&m_scoreDocument.undoStack(), &QUndoStack::cleanChanged, this,
             &MainWindow::updateTitle);
+    connect(&m_scoreDocument, &widgets::ScoreDocument::modifiedChanged, this,
+            &MainWindow::updateTitle);
     connect(m_transport, &widgets::TransportBar::frameChanged, this, &MainWindow::showFrame);
     connect(m_staff, &widgets::StaffScene::seekRequested, this, [this](std::int64_t tick) {
         m_transport->setFrame(

@@ -4,6 +4,7 @@
 // the logic lives in widgets/ and core/. Menus are in mainmenus.cpp, files in mainfiles.cpp.
 
 #include "widgets/motiondocument.h"
+#include "widgets/printlayout.h"
 #include "widgets/scoredocument.h"
 
 #include <QMainWindow>
@@ -14,6 +15,7 @@ class QAction;
 class QLabel;
 class QMenu;
 class QMessageBox;
+class QPrinter;
 class QSplitter;
 
 namespace kg::widgets {
@@ -47,6 +49,12 @@ public:
     // columns by the suite's keyframes as one undoable edit; export writes them for its robot.
     bool importSuiteScore(const QString& path);
     bool exportSuiteScore(const QString& path);
+    // The score's pages (docs/printing.md) as File > Page Setup left them: written as PDF, SVG
+    // or PNG pages (false, with an error shown, when they cannot be), or to a printer.
+    bool exportPages(const QString& path);
+    void printPages(QPrinter& printer);
+    const widgets::PrintOptions& printOptions() const { return m_printOptions; }
+    void setPrintOptions(const widgets::PrintOptions& options) { m_printOptions = options; }
     // Opens a .bvh or .lnd file by its extension (drops, recent files, the command line).
     bool openFile(const QString& path);
 
@@ -84,6 +92,10 @@ private:
     void createFileMenu();
     void createOpenActions(QMenu* file);
     void createExportActions(QMenu* file);
+    void createPrintActions(QMenu* file); // in mainprint.cpp
+    void openPageSetup();
+    void openPrintPreview();
+    void openPrintDialog();
     enum class FileDialog { Open, Save };
     // An action that asks for a file (its dialog titled as the action) and hands it to `use`.
     QAction* addFileAction(QMenu* menu, const QString& text, FileDialog dialog,
@@ -132,6 +144,8 @@ private:
     QMenu* m_recentMenu = nullptr;
     QMessageBox* m_errorDialog = nullptr;
     bool m_askMappingWhenUnsure = true;
+    widgets::PrintOptions m_printOptions; // the title empty: the score's own
+    int m_printDpi = 150;                 // PNG pages
 };
 
 } // namespace kg::app

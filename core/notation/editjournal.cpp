@@ -129,6 +129,10 @@ Status EditJournal::appendDo(const std::vector<Edit>& edits) {
     return appendLine(nlohmann::json{{"do", list}}.dump());
 }
 
+Status EditJournal::appendTitle(const std::string& title) {
+    return appendLine(nlohmann::json{{"title", title}}.dump());
+}
+
 Status EditJournal::appendIndex(int index) {
     return appendLine(nlohmann::json{{"index", index}}.dump());
 }
@@ -203,6 +207,8 @@ Result<RecoveredJournal> readJournal(const std::string& path) {
             journal.steps.resize(static_cast<std::size_t>(journal.index));
             journal.steps.push_back(std::move(step));
             journal.index = static_cast<int>(journal.steps.size());
+        } else if (json.contains("title") && json["title"].is_string()) {
+            journal.title = json["title"].get<std::string>();
         } else if (json.contains("index") && json["index"].is_number_integer()) {
             journal.index =
                 std::clamp(json["index"].get<int>(), 0, static_cast<int>(journal.steps.size()));

@@ -164,6 +164,11 @@ public:
                 return s.error();
         if (auto t = json.find("template"); t != json.end() && t->is_string())
             score.conversionTemplate = t->get<std::string>();
+        if (auto t = json.find("title"); t != json.end()) { // version 3 on; optional
+            if (!t->is_string())
+                return error("/title", "must be a string");
+            score.title = t->get<std::string>();
+        }
         return score;
     }
 
@@ -471,6 +476,7 @@ nlohmann::json scoreToJson(const Score& score) {
             {"mapping", mappingToJson(score.mapping)},
             {"settings", settingsJson(score.settings)},
             {"template", score.conversionTemplate},
+            {"title", score.title},
             {"facing", facingJson(score.facing)},
             {"next_id", score.nextId},
             {"columns", columns}};
@@ -489,13 +495,14 @@ std::string scoreText(const Score& score) {
     head.mapping = score.mapping;
     head.settings = score.settings;
     head.conversionTemplate = score.conversionTemplate;
+    head.title = score.title;
     head.facing = score.facing;
     head.nextId = score.nextId;
     const nlohmann::json json = scoreToJson(head);
     std::string out = "{\n";
     out.reserve(score.symbolCount() * 100 + 65536); // a symbol's line is 80 to 100 bytes
     for (const char* key :
-         {"format", "version", "source", "settings", "template", "next_id", "facing"})
+         {"format", "version", "source", "title", "settings", "template", "next_id", "facing"})
         out += "\t\"" + std::string(key) + "\": " + dumpJson(json[key]) + ",\n";
     std::string mapping = dumpJson(json["mapping"], 1, '\t');
     for (std::size_t at = mapping.find('\n'); at != std::string::npos;

@@ -52,6 +52,7 @@ struct Score {
     JointMapping mapping;
     NotationSettings settings;
     std::string conversionTemplate = "default"; // the template synthesis uses (issue 4)
+    std::string title; // printed in the title block (docs/printing.md); empty: the file's name
     std::vector<std::uint8_t> facing; // per frame: k, facing k*45 degrees left of the room's front
     std::vector<ScoreColumn> columns; // the mapped columns, in staff order
     std::uint64_t nextId = 1;

@@ -1,7 +1,7 @@
 // kg_journal_child STEPS [SCORE.lnd]: the editor as the crash-recovery test drives it. Opens the
 // sample (from its file), saves the score as SCORE.lnd when given, makes STEPS random edits,
-// undoing now and then, prints after each step "step N <hash of the score>", then waits to be
-// killed.
+// undoing and retitling now and then, prints after each step "step N <hash of the score>", then
+// waits to be killed.
 
 #include "mainwindow.h"
 #include "randomedits.h"
@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
     for (int step = 1; step <= steps;) {
         if (step % 7 == 0 && window.scoreDocument().undoStack().canUndo())
             window.scoreDocument().undoStack().undo();
+        else if (step % 5 == 3) // the printed title: not an undo step, journalled all the same
+            window.scoreDocument().setTitle(QStringLiteral("Take %1").arg(step));
         else if (!window.scoreDocument().edit({kg::test::randomEdit(window.score(), random)},
                                               QStringLiteral("edit")))
             continue;

@@ -73,28 +73,62 @@ TEST_CASE("synthesize writes the edited motion and refuses another source", "[cl
         std::filesystem::remove(f);
 }
 
-TEST_CASE("render draws the staff as PNG, SVG or PDF (or says it is not built in)", "[cli]") {
+TEST_CASE("render lays the score out on pages as PDF, SVG or PNG (or says it is not built in)",
+          "[cli]") {
     const std::string score = kg::test::dataPath("golden/kinetograph_sample.lnd");
 #ifdef KG_CLI_HAS_RENDER
-    for (const char* extension : {".png", ".svg", ".pdf"}) {
+    // The sample at twice the scale: three pages. PDF in one file, SVG and PNG one per page.
+    for (const char* extension : {".pdf", ".svg", ".png"}) {
         INFO(extension);
-        const std::string out = kg::test::tempPath(extension);
-        kg::test::CliRun run = runCli("render " + quote(score) + " -o " + quote(out));
+        const std::string base = kg::test::tempPath("");
+        const std::string out = base + extension;
+        kg::test::CliRun run = runCli("render " + quote(score) + " -o " + quote(out) +
+                                      " --scale 2 --title 'A title' --dpi 40");
         CHECK(run.exitCode == 0);
-        const std::string bytes = kg::test::slurp(out);
-        if (std::string(extension) == ".png")
-            CHECK(bytes.rfind("\x89PNG", 0) == 0);
-        else if (std::string(extension) == ".svg")
-            CHECK(bytes.find("<svg") != std::string::npos);
+        std::vector<std::string> files;
+        if (std::string(extension) == ".pdf")
+            files = {out};
         else
-            CHECK(bytes.rfind("%PDF", 0) == 0);
-        CHECK(bytes.size() > 10000);
-        std::filesystem::remove(out);
+            for (int page = 1; page <= 3; ++page)
+                files.push_back(base + "-" + std::to_string(page) + extension);
+        std::string listed;
+        for (const std::string& file : files)
+            listed += file + "\n";
+        CHECK(run.out == listed);
+        for (const std::string& file : files) {
+            const std::string bytes = kg::test::slurp(file);
+            if (std::string(extension) == ".png")
+                CHECK(bytes.rfind("\x89PNG", 0) == 0);
+            else if (std::string(extension) == ".svg")
+                CHECK(bytes.find("<svg") != std::string::npos);
+            else
+                CHECK(bytes.rfind("%PDF", 0) == 0);
+            CHECK(bytes.size() > 5000);
+            std::filesystem::remove(file);
+        }
     }
+    // The whole staff as one picture, as before pages.
+    const std::string staff = kg::test::tempPath(".png");
+    CHECK(runCli("render " + quote(score) + " -o " + quote(staff) + " --staff").exitCode == 0);
+    CHECK(kg::test::slurp(staff).rfind("\x89PNG", 0) == 0);
+    std::filesystem::remove(staff);
     kg::test::CliRun unknown =
         runCli("render " + quote(score) + " -o " + quote(kg::test::tempPath(".txt")));
     CHECK(unknown.exitCode == 2);
-    CHECK(unknown.err.find("unknown format: use .svg, .pdf or .png") != std::string::npos);
+    CHECK(unknown.err.find("unknown format: use .pdf, .svg or .png") != std::string::npos);
+    // Wrong options are usage errors (1) before anything is drawn; a broken score is bad input.
+    for (const char* wrong : {"--paper B7", "--scale 0", "--scale x", "--bars-per-staff 0",
+                              "--bars-per-staff 65", "--dpi 5", "--title"}) {
+        INFO(wrong);
+        kg::test::CliRun refused = runCli("render " + quote(score) + " -o " +
+                                          quote(kg::test::tempPath(".pdf")) + " " + wrong);
+        CHECK(refused.exitCode == 1);
+        CHECK_FALSE(refused.err.empty());
+    }
+    kg::test::CliRun broken = runCli("render " + quote(kg::test::dataPath("bvh/bad/empty.bvh")) +
+                                     " -o " + quote(kg::test::tempPath(".pdf")));
+    CHECK(broken.exitCode == 2);
+    CHECK(broken.err.find("empty.bvh") != std::string::npos);
 #else
     kg::test::CliRun run = runCli("render " + quote(score) + " -o out.png");
     CHECK(run.exitCode == 1);

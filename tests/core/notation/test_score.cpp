@@ -142,8 +142,8 @@ TEST_CASE("a bad score file is refused naming the place, and nothing loads", "[s
     CHECK(refuse("") ==
           "bad.lnd:1:1: JSON: syntax error while parsing value - unexpected end of input; expected "
           "'[', '{', or a literal");
-    CHECK(refuse(edited([](auto& j) { j["version"] = 3; })) ==
-          "bad.lnd: /version: version 3 is not supported (this program reads 1 to 2; a newer "
+    CHECK(refuse(edited([](auto& j) { j["version"] = 4; })) ==
+          "bad.lnd: /version: version 4 is not supported (this program reads 1 to 3; a newer "
           "Kinetograph wrote it?)");
     CHECK(refuse(edited([](auto& j) { j["format"] = "kinetograph-mapping"; })) ==
           "bad.lnd: /format: is \"kinetograph-mapping\", expected \"kinetograph-lnd\"");
@@ -215,8 +215,34 @@ TEST_CASE("a version 1 score (before supports) still opens, and saves as the cur
     CHECK(thigh->symbols.front().start == 0);
     CHECK(thigh->symbols.back().end() == old->endTick());
     const std::string text = scoreText(*old);
-    CHECK(text.find("\"version\": 2,") != std::string::npos);
+    CHECK(text.find("\"version\": 3,") != std::string::npos);
     CHECK(loadScoreText(text, "again.lnd").value() == *old);
+}
+
+TEST_CASE("a version 2 score (before titles) still opens, and its title saves from version 3 on",
+          "[score][lnd]") {
+    // Written by the release before titles (the supports release): no title member.
+    const std::string path = kg::test::dataPath("lnd/version2-sample.lnd");
+    CHECK(kg::test::slurp(path).find("\"version\": 2,") != std::string::npos);
+    CHECK(kg::test::slurp(path).find("\"title\"") == std::string::npos);
+    Result<Score> old = loadScoreFile(path);
+    REQUIRE(old.ok());
+    CHECK(old->title.empty());
+    CHECK(old->column({Side::Left, BodyPart::Support})); // its supports as that release wrote them
+    Score titled = *old;
+    titled.title = "Étude in four bars, \"à deux\"";
+    const std::string text = scoreText(titled);
+    CHECK(text.find("\"version\": 3,") != std::string::npos);
+    Result<Score> again = loadScoreText(text, "again.lnd");
+    REQUIRE(again.ok());
+    CHECK(again->title == titled.title);
+    CHECK(*again == titled);
+    // A title that is not text is refused with its place.
+    std::string wrong = text;
+    wrong.replace(wrong.find("\"title\": \""), 10, "\"title\": 7, \"x\": \"");
+    Result<Score> refused = loadScoreText(wrong, "wrong.lnd");
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().message.find("/title") != std::string::npos);
 }
 
 TEST_CASE("support values read and write as the CLI and the file spell them", "[score][supports]") {

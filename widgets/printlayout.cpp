@@ -1,0 +1,113 @@
+#include "widgets/printlayout.h"
+
+#include "widgets/staffscene.h"
+
+#include <QFileInfo>
+
+#include <algorithm>
+#include <cmath>
+
+namespace kg::widgets {
+namespace {
+
+constexpr double kMargin = 36;         // points: half an inch on every side
+constexpr double kTitleHeight = 64;    // points: the title block on the first page
+constexpr double kPointsPerUnit = 0.6; // at scale 1: a 24-unit column 5 mm wide
+constexpr double kScreenUnitsPerBeat = 48;
+constexpr double kHeadRoom = 8;       // units above a staff's last bar line
+constexpr double kBarNumberBand = 30; // units left of a staff for its bar numbers
+constexpr double kStaffGap = 36;      // units between one staff's right edge and the next band
+constexpr double kFoot = StaffScene::kStartHeight + 44; // units: starting position and labels
+
+std::int64_t barTicks(const core::Score& score) {
+    return core::kTicksPerBeat * std::max(1, score.settings.beatsPerBar);
+}
+
+// How many whole bars of `barHeight` points fit in `height` (at least one).
+int barsThatFit(double height, double barHeight) {
+    return std::max(1, static_cast<int>(std::floor(height / barHeight + 1e-9)));
+}
+
+} // namespace
+
+int barCount(const core::Score& score) {
+    const std::int64_t bar = barTicks(score);
+    return static_cast<int>((score.endTick() + bar - 1) / bar);
+}
+
+QString printedTitle(const core::Score& score, const PrintOptions& options) {
+    if (!options.title.isEmpty())
+        return options.title;
+    if (!score.title.empty())
+        return QString::fromStdString(score.title);
+    return QFileInfo(QString::fromStdString(score.source.path)).completeBaseName();
+}
+
+PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
+    PageLayout layout;
+    layout.page = QPageSize(options.paper).size(QPageSize::Point);
+    if (options.landscape)
+        layout.page.transpose();
+    layout.margin = kMargin;
+    layout.titleHeight = kTitleHeight;
+    layout.bars = barCount(score);
+    double perUnit = kPointsPerUnit * std::clamp(options.scale, 0.1, 10.0);
+    double perBeat = kScreenUnitsPerBeat;
+    const int beatsPerBar = std::max(1, score.settings.beatsPerBar);
+    // The height the first page leaves for the bars of a staff (the smallest of all pages).
+    auto timeHeight = [&](bool firstPage) {
+        return layout.page.height() - 2 * kMargin - (kFoot + kHeadRoom) * perUnit -
+               (firstPage ? kTitleHeight : 0);
+    };
+    if (options.barsPerStaff > 0) {
+        // Set bars per staff: the time axis stretches or shrinks so that they fill the staff.
+        perBeat = timeHeight(true) / (options.barsPerStaff * beatsPerBar * perUnit);
+        if (perBeat < 6) { // the staff's closest zoom; below it the whole staff shrinks
+            perBeat = 6;
+            perUnit = (layout.page.height() - 2 * kMargin - kTitleHeight) /
+                      (options.barsPerStaff * beatsPerBar * perBeat + kFoot + kHeadRoom);
+        }
+        perBeat = std::min(perBeat, 600.0);
+    }
+    layout.pointsPerUnit = perUnit;
+    layout.unitsPerBeat = perBeat;
+    layout.staffWidth = (StaffScene::staffRight() - StaffScene::staffLeft()) * perUnit;
+    layout.footHeight = kFoot * perUnit;
+    const double pitch = (kBarNumberBand + kStaffGap) * perUnit + layout.staffWidth;
+    const double usableWidth = layout.page.width() - 2 * kMargin;
+    layout.stavesPerPage = std::max(
+        1, static_cast<int>(std::floor((usableWidth + kStaffGap * perUnit) / pitch + 1e-9)));
+    const double barHeight = beatsPerBar * perBeat * perUnit;
+    const int firstBars =
+        options.barsPerStaff > 0 ? options.barsPerStaff : barsThatFit(timeHeight(true), barHeight);
+    layout.barsPerStaff =
+        options.barsPerStaff > 0 ? options.barsPerStaff : barsThatFit(timeHeight(false), barHeight);
+    // The staves of a page stand centred across it, their first bars on one line.
+    const double groupWidth = layout.stavesPerPage * pitch - kStaffGap * perUnit;
+    const double firstLeft = (layout.page.width() - groupWidth) / 2 + kBarNumberBand * perUnit;
+    const double startY = layout.page.height() - kMargin - layout.footHeight;
+    const std::int64_t bar = barTicks(score);
+    int nextBar = 0;
+    do {
+        PrintedPage page;
+        const int bars = layout.pages.empty() ? firstBars : layout.barsPerStaff;
+        for (int s = 0; s < layout.stavesPerPage && (nextBar < layout.bars || s == 0); ++s) {
+            PrintedStaff staff;
+            staff.firstBar = nextBar;
+            staff.endBar = std::min(layout.bars, nextBar + bars);
+            staff.startTick = staff.firstBar * bar;
+            staff.endTick = std::min(score.endTick(), staff.endBar * bar);
+            staff.left = firstLeft + s * pitch;
+            staff.startY = startY;
+            staff.first = nextBar == 0;
+            page.staves.push_back(staff);
+            nextBar = staff.endBar;
+        }
+        layout.pages.push_back(std::move(page));
+    } while (nextBar < layout.bars);
+    if (options.key)
+        layout.pages.push_back(PrintedPage{.staves = {}, .key = true});
+    return layout;
+}
+
+} // namespace kg::widgets

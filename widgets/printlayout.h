@@ -1,0 +1,67 @@
+#pragma once
+// Where a score goes on printed pages (docs/printing.md): staves side by side, read left to right
+// and each bottom to top, whole bars only; the title block on the first page, a key page at the
+// end if asked for. Only geometry, in points (1/72 inch) from the page's top-left corner: the
+// drawing is scoreprint's.
+
+#include "notation/score.h"
+
+#include <QDate>
+#include <QPageSize>
+#include <QRectF>
+#include <QString>
+
+#include <vector>
+
+namespace kg::widgets {
+
+struct PrintOptions {
+    QPageSize::PageSizeId paper = QPageSize::A4;
+    bool landscape = false;
+    double scale = 1.0;   // 1: a beat 10 mm tall, the staff 81 mm wide
+    int barsPerStaff = 0; // 0: as many whole bars as the page holds; else exactly these
+    QString title;        // empty: the score's title, else the source file's name
+    bool key = false;     // a last page with the symbols the score uses
+    QDate date = QDate::currentDate();
+};
+
+struct PrintedStaff {
+    int firstBar = 0; // bars counted from 0; the staff holds [firstBar, endBar)
+    int endBar = 0;
+    std::int64_t startTick = 0;
+    std::int64_t endTick = 0;
+    double left = 0;    // the staff's left edge (its left hand column's), in points
+    double startY = 0;  // where its first bar starts (time runs up from here)
+    bool first = false; // the first staff: the double bar and the starting position below it
+};
+
+struct PrintedPage {
+    std::vector<PrintedStaff> staves; // none on the key page
+    bool key = false;
+};
+
+struct PageLayout {
+    QSizeF page;              // points, as oriented
+    double margin = 0;        // points on every side
+    double pointsPerUnit = 0; // staff scene units to points
+    double unitsPerBeat = 0;  // the staff scene's pixels per beat
+    double staffWidth = 0;    // points, left hand column to head column
+    double titleHeight = 0;   // the title block's height on the first page
+    double footHeight = 0;    // below a staff's start: the starting position and labels
+    int bars = 0;             // in the score (the last may be short)
+    int barsPerStaff = 0;     // on the pages after the first (and on it when set)
+    int stavesPerPage = 0;
+    std::vector<PrintedPage> pages;
+};
+
+// The layout of `score` on pages as `options` say. Always at least one page; a score of no
+// bars gets one empty staff.
+PageLayout layOutPages(const core::Score& score, const PrintOptions& options);
+
+// The bars of a score: its length in beats over the beats per bar, rounded up.
+int barCount(const core::Score& score);
+
+// The title printed: the options', else the score's, else the source file's name.
+QString printedTitle(const core::Score& score, const PrintOptions& options);
+
+} // namespace kg::widgets
