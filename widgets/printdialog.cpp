@@ -63,6 +63,12 @@ PrintOptionsDialog::PrintOptionsDialog(const core::Score& score, const PrintOpti
     m_barsPerStaff->setSpecialValueText(tr("as many as fit"));
     m_barsPerStaff->setValue(options.barsPerStaff);
     form->addRow(tr("Bars per staff"), m_barsPerStaff);
+    m_stavesPerPage = new QSpinBox;
+    m_stavesPerPage->setObjectName(QStringLiteral("stavesPerPage"));
+    m_stavesPerPage->setRange(0, 16);
+    m_stavesPerPage->setSpecialValueText(tr("as many as fit"));
+    m_stavesPerPage->setValue(options.stavesPerPage);
+    form->addRow(tr("Staves per page"), m_stavesPerPage);
     m_key = new QCheckBox(tr("A key page of the symbols used"));
     m_key->setObjectName(QStringLiteral("key"));
     m_key->setChecked(options.key);
@@ -86,6 +92,7 @@ PrintOptionsDialog::PrintOptionsDialog(const core::Score& score, const PrintOpti
     connect(m_landscape, &QCheckBox::toggled, this, &PrintOptionsDialog::updateSummary);
     connect(m_scale, &QDoubleSpinBox::valueChanged, this, &PrintOptionsDialog::updateSummary);
     connect(m_barsPerStaff, &QSpinBox::valueChanged, this, &PrintOptionsDialog::updateSummary);
+    connect(m_stavesPerPage, &QSpinBox::valueChanged, this, &PrintOptionsDialog::updateSummary);
     connect(m_key, &QCheckBox::toggled, this, &PrintOptionsDialog::updateSummary);
     updateSummary();
 }
@@ -97,6 +104,7 @@ PrintOptions PrintOptionsDialog::options() const {
     options.landscape = m_landscape->isChecked();
     options.scale = m_scale->value();
     options.barsPerStaff = m_barsPerStaff->value();
+    options.stavesPerPage = m_stavesPerPage->value();
     options.key = m_key->isChecked();
     return options;
 }

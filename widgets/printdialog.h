@@ -36,6 +36,7 @@ private:
     QCheckBox* m_landscape = nullptr;
     QDoubleSpinBox* m_scale = nullptr;
     QSpinBox* m_barsPerStaff = nullptr;
+    QSpinBox* m_stavesPerPage = nullptr;
     QCheckBox* m_key = nullptr;
     QSpinBox* m_dpi = nullptr;
     QLabel* m_summary = nullptr;

@@ -52,6 +52,12 @@ PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
     layout.titleHeight = kTitleHeight;
     layout.bars = barCount(score);
     double perUnit = kPointsPerUnit * std::clamp(options.scale, 0.1, 10.0);
+    const double staffUnits = StaffScene::staffRight() - StaffScene::staffLeft();
+    const double usableWidth = layout.page.width() - 2 * kMargin;
+    if (options.stavesPerPage > 0) // set staves a page: the staff shrinks until they fit across
+        perUnit = std::min(perUnit, usableWidth / (options.stavesPerPage *
+                                                       (kBarNumberBand + kStaffGap + staffUnits) -
+                                                   kStaffGap));
     double perBeat = kScreenUnitsPerBeat;
     const int beatsPerBar = std::max(1, score.settings.beatsPerBar);
     // The height the first page leaves for the bars of a staff (the smallest of all pages).
@@ -71,12 +77,14 @@ PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
     }
     layout.pointsPerUnit = perUnit;
     layout.unitsPerBeat = perBeat;
-    layout.staffWidth = (StaffScene::staffRight() - StaffScene::staffLeft()) * perUnit;
+    layout.staffWidth = staffUnits * perUnit;
     layout.footHeight = kFoot * perUnit;
     const double pitch = (kBarNumberBand + kStaffGap) * perUnit + layout.staffWidth;
-    const double usableWidth = layout.page.width() - 2 * kMargin;
-    layout.stavesPerPage = std::max(
-        1, static_cast<int>(std::floor((usableWidth + kStaffGap * perUnit) / pitch + 1e-9)));
+    layout.stavesPerPage =
+        options.stavesPerPage > 0
+            ? options.stavesPerPage
+            : std::max(1, static_cast<int>(
+                              std::floor((usableWidth + kStaffGap * perUnit) / pitch + 1e-9)));
     const double barHeight = beatsPerBar * perBeat * perUnit;
     const int firstBars =
         options.barsPerStaff > 0 ? options.barsPerStaff : barsThatFit(timeHeight(true), barHeight);

@@ -18,10 +18,11 @@ namespace kg::widgets {
 struct PrintOptions {
     QPageSize::PageSizeId paper = QPageSize::A4;
     bool landscape = false;
-    double scale = 1.0;   // 1: a beat 10 mm tall, the staff 81 mm wide
-    int barsPerStaff = 0; // 0: as many whole bars as the page holds; else exactly these
-    QString title;        // empty: the score's title, else the source file's name
-    bool key = false;     // a last page with the symbols the score uses
+    double scale = 1.0;    // 1: a beat 10 mm tall, the staff 81 mm wide
+    int barsPerStaff = 0;  // 0: as many whole bars as the page holds; else exactly these
+    int stavesPerPage = 0; // 0: as many as fit across; else these, the staff shrunk to fit
+    QString title;         // empty: the score's title, else the source file's name
+    bool key = false;      // a last page with the symbols the score uses
     QDate date = QDate::currentDate();
 };
 

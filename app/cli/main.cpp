@@ -27,7 +27,8 @@ Commands:
                                     the score back to motion, as BVH
   roundtrip FILE.bvh                notate, synthesize unedited, print the largest difference
   render SCORE.lnd -o OUT.pdf|svg|png [--paper P] [--landscape] [--scale S]
-         [--bars-per-staff N] [--title T] [--key] [--dpi N] [--staff]
+         [--bars-per-staff N] [--staves-per-page N] [--title T] [--key] [--dpi N]
+         [--staff]
                                     the score's pages (or its staff), drawn without a window
                                     (not in builds without Qt)
   suite-export SCORE.lnd -o OUT.json [--name NAME]

@@ -35,6 +35,7 @@ kg::widgets::PrintOptions printOptions(const kg::cli::RenderRequest& request) {
     options.landscape = request.landscape;
     options.scale = request.scale;
     options.barsPerStaff = request.barsPerStaff;
+    options.stavesPerPage = request.stavesPerPage;
     options.title = QString::fromStdString(request.title);
     options.key = request.key;
     if (const char* date = std::getenv("KG_PRINT_DATE")) // reproducible pages for tests

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <iostream>
+#include <tuple>
 
 namespace kg::cli {
 
@@ -17,6 +18,7 @@ OUT-2.svg, ... (the files written are listed). Needs no display.
   --landscape                     turn the paper (more staves a page, fewer bars a staff)
   --scale S                       the size of the staff (1: a beat 10 mm tall)
   --bars-per-staff N              exactly N bars a staff, the time axis fitted to the page
+  --staves-per-page N             exactly N staves across a page, the staff shrunk to fit
   --title T                       the title printed (else the score's, else its file's name)
   --key                           a last page with every symbol the score uses, in words
   --dpi N                         the resolution of PNG pages (150)
@@ -48,8 +50,9 @@ bool knownPaper(const std::string& paper) {
 } // namespace
 
 RenderStart parseRenderRequest(const std::vector<std::string>& argv) {
-    const OptionSpec spec{{"-o", "--paper", "--scale", "--bars-per-staff", "--title", "--dpi"},
-                          {"--landscape", "--key", "--staff"}};
+    const OptionSpec spec{
+        {"-o", "--paper", "--scale", "--bars-per-staff", "--staves-per-page", "--title", "--dpi"},
+        {"--landscape", "--key", "--staff"}};
     Start start = startCommand(argv, spec, "render", kRenderHelp, 1, true);
     if (!start.args)
         return {std::nullopt, start.exitCode};
@@ -68,23 +71,19 @@ RenderStart parseRenderRequest(const std::vector<std::string>& argv) {
             return {std::nullopt, kUsage};
         request.scale = *scale;
     }
-    if (auto text = args.value("--bars-per-staff")) {
-        std::optional<long long> bars = parseCount(*text, "--bars-per-staff", 1);
-        if (!bars || *bars > 64) {
-            if (bars)
-                std::cerr << "kinetograph-cli render: --bars-per-staff takes at most 64\n";
+    for (auto [option, low, high, into] :
+         {std::tuple{"--bars-per-staff", 1, 64, &request.barsPerStaff},
+          std::tuple{"--staves-per-page", 1, 16, &request.stavesPerPage},
+          std::tuple{"--dpi", 30, 1200, &request.dpi}}) {
+        const std::optional<std::string> text = args.value(option);
+        if (!text)
+            continue;
+        const std::optional<long long> count = parseCount(*text, option, low);
+        if (count && *count > high)
+            std::cerr << "kinetograph-cli render: " << option << " takes at most " << high << "\n";
+        if (!count || *count > high)
             return {std::nullopt, kUsage};
-        }
-        request.barsPerStaff = static_cast<int>(*bars);
-    }
-    if (auto text = args.value("--dpi")) {
-        std::optional<long long> dpi = parseCount(*text, "--dpi", 30);
-        if (!dpi || *dpi > 1200) {
-            if (dpi)
-                std::cerr << "kinetograph-cli render: --dpi takes at most 1200\n";
-            return {std::nullopt, kUsage};
-        }
-        request.dpi = static_cast<int>(*dpi);
+        *into = static_cast<int>(*count);
     }
     return {request, kDone};
 }

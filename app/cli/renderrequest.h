@@ -15,11 +15,12 @@ struct RenderRequest {
     std::string paper = "A4"; // A4, A3, A5, Letter or Legal
     bool landscape = false;
     double scale = 1.0;
-    int barsPerStaff = 0; // 0: as many as fit
-    std::string title;    // empty: the score's
-    int dpi = 150;        // PNG pages
-    bool key = false;     // a key page of the symbols used
-    bool staff = false;   // the one long staff as on screen, not pages
+    int barsPerStaff = 0;  // 0: as many as fit
+    int stavesPerPage = 0; // 0: as many as fit
+    std::string title;     // empty: the score's
+    int dpi = 150;         // PNG pages
+    bool key = false;      // a key page of the symbols used
+    bool staff = false;    // the one long staff as on screen, not pages
 };
 
 extern const char* const kRenderHelp;

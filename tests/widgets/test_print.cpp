@@ -86,9 +86,9 @@ TEST_CASE("pages hold whole bars, every bar once, staves inside the paper", "[pr
         for (QPageSize::PageSizeId paper : {QPageSize::A4, QPageSize::Letter, QPageSize::A3})
             for (bool landscape : {false, true})
                 for (double scale : {0.5, 1.0, 2.0})
-                    for (int set : {0, 1, 3, 8}) {
+                    for (auto [set, across] : {std::pair{0, 0}, {1, 0}, {3, 4}, {8, 0}, {0, 1}}) {
                         INFO(name << " paper " << paper << " landscape " << landscape << " scale "
-                                  << scale << " bars per staff " << set);
+                                  << scale << " bars per staff " << set << " staves " << across);
                         const kg::widgets::PageLayout layout =
                             kg::widgets::layOutPages(score, {.paper = paper,
                                                              .landscape = landscape,
@@ -99,6 +99,8 @@ TEST_CASE("pages hold whole bars, every bar once, staves inside the paper", "[pr
                         for (std::size_t p = 0; p < layout.pages.size(); ++p) {
                             const kg::widgets::PrintedPage& page = layout.pages[p];
                             CHECK(page.staves.size() <= std::size_t(layout.stavesPerPage));
+                            if (p + 1 < layout.pages.size() && !layout.pages[p + 1].key)
+                                CHECK(page.staves.size() == std::size_t(layout.stavesPerPage));
                             for (const kg::widgets::PrintedStaff& staff : page.staves) {
                                 CHECK(staff.firstBar == next); // in order, none twice or left out
                                 CHECK(staff.startTick == staff.firstBar * bar); // whole bars

@@ -83,7 +83,7 @@ TEST_CASE("render lays the score out on pages as PDF, SVG or PNG (or says it is 
         const std::string base = kg::test::tempPath("");
         const std::string out = base + extension;
         kg::test::CliRun run = runCli("render " + quote(score) + " -o " + quote(out) +
-                                      " --scale 2 --title 'A title' --dpi 40");
+                                      " --scale 2 --title 'A title' --dpi 40 --staves-per-page 1");
         CHECK(run.exitCode == 0);
         std::vector<std::string> files;
         if (std::string(extension) == ".pdf")
@@ -117,8 +117,9 @@ TEST_CASE("render lays the score out on pages as PDF, SVG or PNG (or says it is 
     CHECK(unknown.exitCode == 2);
     CHECK(unknown.err.find("unknown format: use .pdf, .svg or .png") != std::string::npos);
     // Wrong options are usage errors (1) before anything is drawn; a broken score is bad input.
-    for (const char* wrong : {"--paper B7", "--scale 0", "--scale x", "--bars-per-staff 0",
-                              "--bars-per-staff 65", "--dpi 5", "--title"}) {
+    for (const char* wrong :
+         {"--paper B7", "--scale 0", "--scale x", "--bars-per-staff 0", "--bars-per-staff 65",
+          "--staves-per-page 17", "--dpi 5", "--title"}) {
         INFO(wrong);
         kg::test::CliRun refused = runCli("render " + quote(score) + " -o " +
                                           quote(kg::test::tempPath(".pdf")) + " " + wrong);
