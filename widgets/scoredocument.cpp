@@ -251,23 +251,13 @@ int ScoreDocument::beginGesture() {
 bool ScoreDocument::gestureEdit(int gesture, std::vector<core::Edit> edits, const QString& text) {
     if (gesture != m_gesture)
         return false;
-    // A step undoes the last one and applies the new: the views hear of it once, per column.
+    // A step undoes the last one and applies the new: synthesized once over both (undoing it
+    // alone would solve the frames back only to solve them again) and announced once, per column.
     m_pending.emplace();
     const bool done = replaceGestureStep(std::move(edits), text);
-    std::map<core::ColumnKey, std::pair<std::int64_t, std::int64_t>> spans;
-    for (const core::EditSpan& span : *m_pending) {
-        auto [it, fresh] = spans.try_emplace(span.column, span.begin, span.end);
-        it->second = {std::min(it->second.first, span.begin),
-                      std::max(it->second.second, span.end)};
-    }
+    const std::vector<core::EditSpan> spans = std::move(*m_pending);
     m_pending.reset();
-    for (const auto& [column, span] : spans)
-        emit changed({.what = ChangeEvent::What::Edit,
-                      .column = column,
-                      .begin = span.first,
-                      .end = span.second});
-    if (!spans.empty())
-        emit changed({.what = ChangeEvent::What::Motion});
+    announce(synthesizeSpans(spans));
     return done;
 }
 
@@ -300,34 +290,45 @@ core::Result<std::vector<core::Edit>> ScoreDocument::apply(const std::vector<cor
         inverses.push_back(std::move(inverse).value());
         spans.push_back(span);
     }
+    if (m_pending) { // inside a gesture step: synthesized and announced once at its end
+        m_pending->insert(m_pending->end(), spans.begin(), spans.end());
+        return inverses;
+    }
+    announce(synthesizeSpans(spans));
+    return inverses;
+}
+
+std::vector<core::EditSpan>
+ScoreDocument::synthesizeSpans(const std::vector<core::EditSpan>& spans) {
     // One synthesizer update per column over the union of its spans: a drag step is several
-    // edits of one column, and each update re-plans the whole column.
+    // edits of one column (and the undo of the step before it), and each update re-plans the
+    // whole column.
     std::map<core::ColumnKey, core::EditSpan> byColumn;
     for (const core::EditSpan& span : spans) {
         auto [it, fresh] = byColumn.try_emplace(span.column, span);
         it->second.begin = std::min(it->second.begin, span.begin);
         it->second.end = std::max(it->second.end, span.end);
     }
-    spans.clear();
     // The support columns first: they re-plan the weight and the legs' columns, so that the
     // updates of the legs' own columns after them solve with every plan final.
+    std::vector<core::EditSpan> done;
     for (bool supports : {true, false})
         for (const auto& [column, span] : byColumn)
             if ((column.part == core::BodyPart::Support) == supports) {
                 resynthesize(span);
-                spans.push_back(span);
+                done.push_back(span);
             }
-    if (m_pending) { // inside a gesture step: announced once at its end
-        m_pending->insert(m_pending->end(), spans.begin(), spans.end());
-        return inverses;
-    }
+    return done;
+}
+
+void ScoreDocument::announce(const std::vector<core::EditSpan>& spans) {
     for (const core::EditSpan& span : spans)
         emit changed({.what = ChangeEvent::What::Edit,
                       .column = span.column,
                       .begin = span.begin,
                       .end = span.end});
-    emit changed({.what = ChangeEvent::What::Motion});
-    return inverses;
+    if (!spans.empty())
+        emit changed({.what = ChangeEvent::What::Motion});
 }
 
 bool ScoreDocument::isEdited(const core::ColumnKey& column, const core::Symbol& symbol) const {

@@ -106,6 +106,10 @@ private:
     void noteJournal(const core::Status& written);
     void takeBack(const std::vector<core::Edit>& inverses); // undoes trial edits, last first
     void resynthesize(const core::EditSpan& span);
+    // Updates the synthesis over the spans (merged per column, the support columns first) and
+    // gives the merged spans; announce() tells the views of them.
+    std::vector<core::EditSpan> synthesizeSpans(const std::vector<core::EditSpan>& spans);
+    void announce(const std::vector<core::EditSpan>& spans);
     bool replaceGestureStep(std::vector<core::Edit> edits, const QString& text);
 
     MotionDocument& m_motion;

@@ -85,7 +85,7 @@ std::string writeBvhText(const Clip& clip) {
            "\nFrame Time: " + clip.frameTimeText + "\n";
     const std::size_t channels = clip.channelCount();
     for (std::size_t f = 0; f < clip.frameCount; ++f) {
-        const double* row = clip.frame(f);
+        const double* row = clip.frames.data() + f * channels;
         for (std::size_t c = 0; c < channels; ++c) {
             if (c > 0)
                 out += ' ';

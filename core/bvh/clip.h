@@ -64,6 +64,7 @@ struct Clip {
     std::size_t endSiteCount() const;
     // The name shown for a node: its own, or "<parent>_End" for an End Site.
     std::string displayName(int node) const;
+    // Counts the channels each call: loops over frames keep the stride (channelCount()) instead.
     const double* frame(std::size_t index) const { return frames.data() + index * channelCount(); }
 };
 

@@ -67,6 +67,7 @@ FrameLabeller::FrameLabeller(const Clip& clip, const Skeleton& skeleton, Resolve
 Status FrameLabeller::run(const std::function<bool(double)>& progress, FrameObserver* observer) {
     constexpr std::size_t kLanes = BatchForwardKinematics::kLanes;
     const std::size_t frames = m_clip->frameCount;
+    const std::size_t stride = m_clip->channelCount(); // once: it counts every node's channels
     for (std::size_t batch = 0; batch < frames; batch += kLanes) {
         if (progress && batch % 4096 == 0 &&
             !progress(static_cast<double>(batch) / static_cast<double>(frames)))
@@ -74,7 +75,7 @@ Status FrameLabeller::run(const std::function<bool(double)>& progress, FrameObse
         const std::size_t lanes = std::min(kLanes, frames - batch);
         const double* rows[kLanes];
         for (std::size_t lane = 0; lane < lanes; ++lane)
-            rows[lane] = m_clip->frame(batch + lane);
+            rows[lane] = m_clip->frames.data() + (batch + lane) * stride;
         m_kinematics.run(std::span<const double* const>(rows, lanes));
         for (std::size_t lane = 0; lane < lanes; ++lane) {
             measureFrame(batch + lane, static_cast<int>(lane));

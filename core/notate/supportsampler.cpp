@@ -104,10 +104,12 @@ void SupportSampler::observe(std::size_t f, const BatchForwardKinematics& k, int
         lowest[side].push_back(static_cast<float>(bestHeight));
         m_lowestIndex[f % 3][side] = best;
         const glm::dvec3 hip = at(leg.hip), knee = at(leg.knee), ankle = at(leg.ankle);
-        kneeCosine[side].push_back(
-            static_cast<float>(glm::dot(glm::normalize(knee - hip), glm::normalize(ankle - knee))));
+        const glm::dvec3 thigh = knee - hip, shin = ankle - knee, foot = at(leg.toe) - ankle;
+        // One square root each, not one per vector normalised (a tenth of this pass).
+        kneeCosine[side].push_back(static_cast<float>(
+            glm::dot(thigh, shin) / std::sqrt(glm::dot(thigh, thigh) * glm::dot(shin, shin))));
         footRise[side].push_back(
-            static_cast<float>(glm::dot(glm::normalize(at(leg.toe) - ankle), m_room.up)));
+            static_cast<float>(glm::dot(foot, m_room.up) / std::sqrt(glm::dot(foot, foot))));
     }
     pelvis.push_back(glm::vec3(at(m_pelvis)));
     // The raw facing from the hips as the notator takes it (the last one where they give none).
@@ -150,11 +152,12 @@ void SupportSampler::sampleAll(const Clip& clip, const Skeleton& skeleton) {
     const std::vector<int> wanted = joints();
     BatchForwardKinematics kinematics(skeleton, wanted);
     constexpr std::size_t kLanes = BatchForwardKinematics::kLanes;
+    const std::size_t stride = clip.channelCount(); // once: it counts every node's channels
     for (std::size_t batch = 0; batch < clip.frameCount; batch += kLanes) {
         const std::size_t lanes = std::min(kLanes, clip.frameCount - batch);
         const double* rows[kLanes];
         for (std::size_t lane = 0; lane < lanes; ++lane)
-            rows[lane] = clip.frame(batch + lane);
+            rows[lane] = clip.frames.data() + (batch + lane) * stride;
         kinematics.run(std::span<const double* const>(rows, lanes));
         for (std::size_t lane = 0; lane < lanes; ++lane)
             observe(batch + lane, kinematics, static_cast<int>(lane));

@@ -281,7 +281,7 @@ void Synthesizer::solveRange(std::int64_t first, std::int64_t end) {
     const std::size_t stride = m_in.source->channelCount();
     for (std::int64_t f = std::max<std::int64_t>(first, 0);
          f < std::min<std::int64_t>(end, m_in.source->frameCount); ++f) {
-        std::copy_n(m_in.source->frame(static_cast<size_t>(f)), stride,
+        std::copy_n(m_in.source->frames.data() + static_cast<size_t>(f) * stride, stride,
                     m_frames.data() + static_cast<size_t>(f) * stride);
         solveFrame(f);
     }
@@ -353,8 +353,9 @@ void Synthesizer::solveFrame(std::int64_t frame) {
         shiftBody(frame);
         return;
     }
-    const double* row = m_in.source->frame(f);
-    localTransforms(s, {row, m_in.source->channelCount()}, m_local, m_translation);
+    // The compiled skeleton's channel count: the clip's counts its nodes on every call.
+    const double* row = m_in.source->frames.data() + f * s.channelCount;
+    localTransforms(s, {row, s.channelCount}, m_local, m_translation);
     std::fill(m_modified.begin(), m_modified.end(), 0);
     solveFrom(0);
     const RoomAxes room(m_in.sourceNotation->mapping.up);
@@ -393,7 +394,7 @@ void Synthesizer::solveFrame(std::int64_t frame) {
 void Synthesizer::writeChannels(std::int64_t frame) {
     const Skeleton& s = *m_in.skeleton;
     const auto f = static_cast<std::size_t>(frame);
-    const double* row = m_in.source->frame(f);
+    const double* row = m_in.source->frames.data() + f * s.channelCount;
     double* out = m_frames.data() + f * s.channelCount;
     for (std::size_t n = 0; n < s.size(); ++n) {
         if (!m_modified[n])

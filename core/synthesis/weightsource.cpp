@@ -36,10 +36,11 @@ void trackFeet(WeightSource& out, const Clip& clip, const Skeleton& skeleton) {
         for (auto* v : {&track.hip, &track.ankle, &track.toe})
             v->reserve(clip.frameCount);
     for (std::size_t f = 0; f < clip.frameCount; ++f) {
-        const ForwardKinematicsJob job{.skeleton = &skeleton,
-                                       .channels = {clip.frame(f), clip.channelCount()},
-                                       .positions = positions,
-                                       .rotations = rotations};
+        const ForwardKinematicsJob job{
+            .skeleton = &skeleton,
+            .channels = {clip.frames.data() + f * skeleton.channelCount, skeleton.channelCount},
+            .positions = positions,
+            .rotations = rotations};
         (void)job.run(); // the skeleton was compiled from this clip
         for (int side = 0; side < 2; ++side) {
             const SupportLeg& leg = out.sampled.leg(side);

@@ -7,6 +7,7 @@
 #include "testsupport.h"
 
 #include "bvh/bvhreader.h"
+#include "synthesis/synthesissetup.h"
 #include "widgets/staffscene.h"
 #include "widgets/staffview.h"
 #include "widgets/symbolpalette.h"
@@ -305,4 +306,45 @@ TEST_CASE("the support columns edit as the others, and an edit that leaves no we
     CHECK(e.score() == before);
     CHECK(e.window.statusBar()->currentMessage().contains(
         QStringLiteral("frees it, but the right foot is not on the floor")));
+}
+
+TEST_CASE("after drags of gestures and steps the motion is a whole synthesis of the score",
+          "[gui][editing][supports]") {
+    // A drag step is synthesized once over the undo of the step before it and the new one
+    // (widgets/scoredocument.cpp): what the drag leaves must be what synthesizing the score it
+    // leaves from nothing gives, bit for bit.
+    Editor e;
+    const ColumnKey leftSupport{Side::Left, BodyPart::Support};
+    const ScoreColumn& supports = *e.original.column(leftSupport);
+    const Symbol* step = nullptr;
+    for (const Symbol& s : supports.symbols)
+        if (s.value.isDirection() && s.start > 0 && !step)
+            step = &s;
+    REQUIRE(step);
+    const Symbol arm = symbolStartingAt(e.original, 840);
+    const std::vector<std::pair<ColumnKey, std::uint64_t>> dragged{{kLeftArm, arm.id},
+                                                                   {leftSupport, step->id}};
+    for (const auto& [column, id] : dragged) {
+        INFO(columnKeyText(column));
+        const QRectF rect = e.window.staff()->symbolRect({column, id});
+        REQUIRE_FALSE(rect.isEmpty());
+        const QPoint from = e.at(rect.center());
+        QTest::mousePress(e.viewport, Qt::LeftButton, {}, from);
+        for (int dy : {-12, -24, -36, -24, -12, 12, 24, -12}) // up, back, below, up again
+            QTest::mouseMove(e.viewport, from + QPoint(0, dy));
+        QTest::mouseRelease(e.viewport, Qt::LeftButton, {}, from + QPoint(0, -12));
+        const Symbol* before = findSymbol(*e.original.column(column), id);
+        const Symbol* after = findSymbol(*e.score().column(column), id);
+        REQUIRE(after);
+        CHECK(after->start == before->start + 120); // a quarter of a beat up, where it ended
+        auto whole = kg::core::startSynthesizer(
+            {.source = &e.window.document().clip(),
+             .skeleton = &e.window.document().skeleton(),
+             .sourceNotation = &e.window.scoreDocument().sourceScore(),
+             .conversion = &kg::core::ConversionTemplate::standard()},
+            e.score());
+        REQUIRE(whole);
+        CHECK(framesThatDiffer(e.frames(), (*whole)->frames(),
+                               e.window.document().clip().channelCount()) == 0);
+    }
 }
