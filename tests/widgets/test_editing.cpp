@@ -337,12 +337,12 @@ TEST_CASE("after drags of gestures and steps the motion is a whole synthesis of 
         const Symbol* after = findSymbol(*e.score().column(column), id);
         REQUIRE(after);
         CHECK(after->start == before->start + 120); // a quarter of a beat up, where it ended
-        auto whole = kg::core::startSynthesizer(
-            {.source = &e.window.document().clip(),
-             .skeleton = &e.window.document().skeleton(),
-             .sourceNotation = &e.window.scoreDocument().sourceScore(),
-             .conversion = &kg::core::ConversionTemplate::standard()},
-            e.score());
+        auto whole =
+            kg::core::startSynthesizer({.source = &e.window.document().clip(),
+                                        .skeleton = &e.window.document().skeleton(),
+                                        .sourceNotation = &e.window.scoreDocument().sourceScore(),
+                                        .conversion = &kg::core::ConversionTemplate::standard()},
+                                       e.score());
         REQUIRE(whole);
         CHECK(framesThatDiffer(e.frames(), (*whole)->frames(),
                                e.window.document().clip().channelCount()) == 0);
