@@ -43,54 +43,52 @@ QString printedTitle(const core::Score& score, const PrintOptions& options) {
     return QFileInfo(QString::fromStdString(score.source.path)).completeBaseName();
 }
 
-PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
-    PageLayout layout;
-    layout.page = QPageSize(options.paper).size(QPageSize::Point);
-    if (options.landscape)
-        layout.page.transpose();
-    layout.margin = kMargin;
-    layout.titleHeight = kTitleHeight;
-    layout.bars = barCount(score);
-    double perUnit = kPointsPerUnit * std::clamp(options.scale, 0.1, 10.0);
-    const double staffUnits = StaffScene::staffRight() - StaffScene::staffLeft();
-    const double usableWidth = layout.page.width() - 2 * kMargin;
+namespace {
+
+// The staff's width in its scene's units: the left hand's column to the head's.
+double staffUnits() {
+    return StaffScene::staffRight() - StaffScene::staffLeft();
+}
+
+// The height a page leaves for the bars of a staff: the first page's is the smallest.
+double timeHeight(const QSizeF& page, double perUnit, bool firstPage) {
+    return page.height() - 2 * kMargin - (kFoot + kHeadRoom) * perUnit -
+           (firstPage ? kTitleHeight : 0);
+}
+
+// How big the staff is drawn: points per staff unit, staff units per beat.
+struct StaffScale {
+    double perUnit;
+    double perBeat;
+};
+
+StaffScale staffScale(const QSizeF& page, int beatsPerBar, const PrintOptions& options) {
+    StaffScale scale{kPointsPerUnit * std::clamp(options.scale, 0.1, 10.0), kScreenUnitsPerBeat};
+    const double usableWidth = page.width() - 2 * kMargin;
     if (options.stavesPerPage > 0) // set staves a page: the staff shrinks until they fit across
-        perUnit = std::min(perUnit, usableWidth / (options.stavesPerPage *
-                                                       (kBarNumberBand + kStaffGap + staffUnits) -
-                                                   kStaffGap));
-    double perBeat = kScreenUnitsPerBeat;
-    const int beatsPerBar = std::max(1, score.settings.beatsPerBar);
-    // The height the first page leaves for the bars of a staff (the smallest of all pages).
-    auto timeHeight = [&](bool firstPage) {
-        return layout.page.height() - 2 * kMargin - (kFoot + kHeadRoom) * perUnit -
-               (firstPage ? kTitleHeight : 0);
-    };
+        scale.perUnit = std::min(
+            scale.perUnit,
+            usableWidth /
+                (options.stavesPerPage * (kBarNumberBand + kStaffGap + staffUnits()) - kStaffGap));
     if (options.barsPerStaff > 0) {
         // Set bars per staff: the time axis stretches or shrinks so that they fill the staff.
-        perBeat = timeHeight(true) / (options.barsPerStaff * beatsPerBar * perUnit);
-        if (perBeat < 6) { // the staff's closest zoom; below it the whole staff shrinks
-            perBeat = 6;
-            perUnit = (layout.page.height() - 2 * kMargin - kTitleHeight) /
-                      (options.barsPerStaff * beatsPerBar * perBeat + kFoot + kHeadRoom);
+        const int beats = options.barsPerStaff * beatsPerBar;
+        scale.perBeat = timeHeight(page, scale.perUnit, true) / (beats * scale.perUnit);
+        if (scale.perBeat < 6) { // the staff's closest zoom; below it the whole staff shrinks
+            scale.perBeat = 6;
+            scale.perUnit = (page.height() - 2 * kMargin - kTitleHeight) /
+                            (beats * scale.perBeat + kFoot + kHeadRoom);
         }
-        perBeat = std::min(perBeat, 600.0);
+        scale.perBeat = std::min(scale.perBeat, 600.0);
     }
-    layout.pointsPerUnit = perUnit;
-    layout.unitsPerBeat = perBeat;
-    layout.staffWidth = staffUnits * perUnit;
-    layout.footHeight = kFoot * perUnit;
+    return scale;
+}
+
+// The staves of `layout`'s pages: `firstBars` bars a staff on the first page, the layout's bars
+// per staff after it; centred across each page, their first bars on one line.
+void placeStaves(PageLayout& layout, const core::Score& score, int firstBars) {
+    const double perUnit = layout.pointsPerUnit;
     const double pitch = (kBarNumberBand + kStaffGap) * perUnit + layout.staffWidth;
-    layout.stavesPerPage =
-        options.stavesPerPage > 0
-            ? options.stavesPerPage
-            : std::max(1, static_cast<int>(
-                              std::floor((usableWidth + kStaffGap * perUnit) / pitch + 1e-9)));
-    const double barHeight = beatsPerBar * perBeat * perUnit;
-    const int firstBars =
-        options.barsPerStaff > 0 ? options.barsPerStaff : barsThatFit(timeHeight(true), barHeight);
-    layout.barsPerStaff =
-        options.barsPerStaff > 0 ? options.barsPerStaff : barsThatFit(timeHeight(false), barHeight);
-    // The staves of a page stand centred across it, their first bars on one line.
     const double groupWidth = layout.stavesPerPage * pitch - kStaffGap * perUnit;
     const double firstLeft = (layout.page.width() - groupWidth) / 2 + kBarNumberBand * perUnit;
     const double startY = layout.page.height() - kMargin - layout.footHeight;
@@ -113,6 +111,37 @@ PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
         }
         layout.pages.push_back(std::move(page));
     } while (nextBar < layout.bars);
+}
+
+} // namespace
+
+PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
+    PageLayout layout;
+    layout.page = QPageSize(options.paper).size(QPageSize::Point);
+    if (options.landscape)
+        layout.page.transpose();
+    layout.margin = kMargin;
+    layout.titleHeight = kTitleHeight;
+    layout.bars = barCount(score);
+    const int beatsPerBar = std::max(1, score.settings.beatsPerBar);
+    const StaffScale scale = staffScale(layout.page, beatsPerBar, options);
+    layout.pointsPerUnit = scale.perUnit;
+    layout.unitsPerBeat = scale.perBeat;
+    layout.staffWidth = staffUnits() * scale.perUnit;
+    layout.footHeight = kFoot * scale.perUnit;
+    const double pitch = (kBarNumberBand + kStaffGap) * scale.perUnit + layout.staffWidth;
+    const double across = layout.page.width() - 2 * kMargin + kStaffGap * scale.perUnit;
+    layout.stavesPerPage = options.stavesPerPage > 0
+                               ? options.stavesPerPage
+                               : std::max(1, static_cast<int>(std::floor(across / pitch + 1e-9)));
+    const double barHeight = beatsPerBar * scale.perBeat * scale.perUnit;
+    auto bars = [&](bool firstPage) {
+        return options.barsPerStaff > 0
+                   ? options.barsPerStaff
+                   : barsThatFit(timeHeight(layout.page, scale.perUnit, firstPage), barHeight);
+    };
+    layout.barsPerStaff = bars(false);
+    placeStaves(layout, score, bars(true));
     if (options.key)
         layout.pages.push_back(PrintedPage{.staves = {}, .key = true});
     return layout;

@@ -79,6 +79,7 @@ void ScorePrinter::paintPage(QPainter& painter, int index) const {
     for (const PrintedStaff& staff : page.staves) {
         paintStaff(painter, staff);
         paintStaffText(painter, staff);
+        paintLabels(painter, staff);
     }
     paintPageNumber(painter, index);
     painter.restore();
@@ -152,14 +153,18 @@ void ScorePrinter::paintStaffText(QPainter& painter, const PrintedStaff& staff) 
             QRectF(staff.left - band, y - 14 * perUnit - 2, band - 4 * perUnit, 14 * perUnit + 2),
             Qt::AlignRight | Qt::AlignBottom, QString::number(b + 1));
     }
-    // The time signature left of the staff's start: beats per bar over the beat, a quarter.
-    // Below the bar numbers' line, beside the starting position.
+    // The time signature left of the staff's start, below the bar numbers' line: beats per bar
+    // over the beat, taken as a quarter.
     painter.setFont(pageFont(painter, 11 * perUnit, true));
     const QRectF meter(staff.left - band, staff.startY + 3 * perUnit, band - 4 * perUnit,
                        30 * perUnit);
     painter.drawText(meter, Qt::AlignRight | Qt::AlignTop,
                      QStringLiteral("%1\n4").arg(m_score.settings.beatsPerBar));
-    // Each column's label under it.
+}
+
+void ScorePrinter::paintLabels(QPainter& painter, const PrintedStaff& staff) const {
+    // Each column's label under it; one "support" across both support columns.
+    const double perUnit = m_layout.pointsPerUnit;
     painter.setFont(pageFont(painter, 7.5 * perUnit));
     const double labelTop = staff.startY + (StaffScene::kStartHeight + 12) * perUnit;
     const double w = StaffScene::kColumnWidth * 1.3 * perUnit;

@@ -38,7 +38,8 @@ private:
     void paintRunningHead(QPainter& painter) const;
     void paintPageNumber(QPainter& painter, int index) const;
     void paintStaff(QPainter& painter, const PrintedStaff& staff) const;
-    void paintStaffText(QPainter& painter, const PrintedStaff& staff) const;
+    void paintStaffText(QPainter& painter, const PrintedStaff& staff) const; // numbers, meter
+    void paintLabels(QPainter& painter, const PrintedStaff& staff) const;
     void paintKey(QPainter& painter) const;
 
     const core::Score& m_score;
