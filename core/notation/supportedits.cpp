@@ -86,6 +86,50 @@ Status freeLeg(const Score& score, Side side, const TickSpan& span, std::vector<
     return Done{};
 }
 
+// The value the symbol `edit` writes will have; nullopt as writtenSpan.
+std::optional<SymbolValue> writtenValue(const Score& score, const Edit& edit) {
+    if (const auto* e = std::get_if<InsertEdit>(&edit))
+        return e->symbol.value;
+    if (const auto* e = std::get_if<SetValueEdit>(&edit))
+        return e->value;
+    const auto [key, id] = std::visit(
+        [](const auto& e) -> std::pair<ColumnKey, std::uint64_t> {
+            if constexpr (requires { e.id; })
+                return {e.column, e.id};
+            else
+                return {e.column, 0};
+        },
+        edit);
+    const ScoreColumn* column = score.column(key);
+    const Symbol* symbol = column ? findSymbol(*column, id) : nullptr;
+    return symbol ? std::optional(symbol->value) : std::nullopt;
+}
+
+// A step lasts until the next touch-down of either foot (docs/supports.md section 2), so a step
+// of one foot that lasts past the other foot's next step, or that lands inside the other foot's
+// step, could not be notated back as written: refused, saying where it must end.
+Status checkStepsEndAtTouchDowns(const Score& score, Side side, const TickSpan& span) {
+    const Side other = side == Side::Left ? Side::Right : Side::Left;
+    const ScoreColumn* column = score.column({other, BodyPart::Support});
+    for (const Symbol& s : column ? column->symbols : std::vector<Symbol>{}) {
+        if (!s.value.isDirection())
+            continue;
+        const std::string step = "a step of the " + legName(side) + " foot from beat " +
+                                 beatText(span.begin) + " to " + beatText(span.end);
+        if (span.begin < s.start && s.start < span.end)
+            return refuse(step + " would last past the " + legName(other) +
+                          " foot's step at beat " + beatText(s.start) +
+                          ": a step ends where the other foot steps (end it at beat " +
+                          beatText(s.start) + ")");
+        if (s.start < span.begin && span.begin < s.end())
+            return refuse(step + " would land inside the " + legName(other) +
+                          " foot's step from beat " + beatText(s.start) + " to " +
+                          beatText(s.end()) + ", which would then end at beat " +
+                          beatText(span.begin) + " (shorten that step first)");
+    }
+    return Done{};
+}
+
 } // namespace
 
 Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& edit) {
@@ -97,6 +141,10 @@ Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& edi
             if (Status s = freeLeg(score, key.side, *span, out); !s)
                 return s.error();
         } else if (key.part == BodyPart::Support) {
+            const std::optional<SymbolValue> value = writtenValue(score, edit);
+            if (key.side != Side::Centre && value && value->isDirection())
+                if (Status s = checkStepsEndAtTouchDowns(score, key.side, *span); !s)
+                    return s.error();
             // The leg (both, for a sign across both) now carries weight: its gestures there go.
             for (const ScoreColumn& column : score.columns)
                 if (isLegGesture(column.key) &&

@@ -13,7 +13,9 @@ namespace kg::core {
 // The edits that carry out `edit` on `score` with the weight kept consistent: the cuts of the
 // supports (or gestures) it displaces, then `edit` itself. `{edit}` when nothing is displaced.
 // Fails (ErrorCode::Invalid) when a gesture would free a leg while the other foot is off the
-// floor, or across a turn on both feet; nothing is applied here.
+// floor, or across a turn on both feet, and when a step would last past the other foot's next
+// step or land inside it (a step ends at the next touch-down of either foot, so it could not be
+// notated back); nothing is applied here.
 Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& edit);
 
 // Applies `edit` as editsKeepingWeight expands it; the inverses in the order to undo them (last

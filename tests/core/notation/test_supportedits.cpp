@@ -108,3 +108,71 @@ TEST_CASE("a support written over a leg's gestures empties them", "[supports][ed
     CHECK_FALSE(symbolAt(*score.column(kLeftThigh), swing.start));
     CHECK(symbolAt(*score.column(kLeftSupport), swing.start)->value == SymbolValue::hold());
 }
+
+namespace {
+
+// A step (a direction symbol) of one foot that lasts past a step of the other or lands inside
+// one: what the notation never writes.
+bool stepsOverlap(const Score& score) {
+    const ScoreColumn* left = score.column({Side::Left, BodyPart::Support});
+    const ScoreColumn* right = score.column({Side::Right, BodyPart::Support});
+    if (!left || !right)
+        return false;
+    for (const Symbol& a : left->symbols)
+        for (const Symbol& b : right->symbols)
+            if (a.value.isDirection() && b.value.isDirection() && a.start != b.start &&
+                a.start < b.end() && b.start < a.end())
+                return true;
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("a step never lasts past the other foot's next step: the edit is refused",
+          "[supports][edit]") {
+    // Notated captures never hold such a pair (a step ends at the next touch-down of either
+    // foot), so the rule refuses no edit of a score as notated.
+    for (const char* file :
+         {"bvh/pymo_av8walk_xyz_120fps.bvh", "bvh/bandai2_walk_elderly_004_allpos.bvh",
+          "bvh/cmu31_01_01_hops_zyx.bvh", "bvh/mocapbank_19j_zxy_crlf.bvh"}) {
+        INFO(file);
+        const std::string path = kg::test::sharedPath(file);
+        if (path.empty())
+            return;
+        CHECK_FALSE(stepsOverlap(notated(path)));
+    }
+    const std::string walk = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
+    if (walk.empty())
+        return;
+    Score score = notated(walk);
+    const Score before = score;
+    // The left foot's first step after the start, and the right foot's next one.
+    const ColumnKey rightSupport{Side::Right, BodyPart::Support};
+    const Symbol* step = nullptr;
+    for (const Symbol& s : score.column(kLeftSupport)->symbols)
+        if (!step && s.start > 0 && s.value.isDirection())
+            step = &s;
+    REQUIRE(step);
+    const Symbol* next = nullptr;
+    for (const Symbol& s : score.column(rightSupport)->symbols)
+        if (!next && s.start >= step->end() && s.value.isDirection())
+            next = &s;
+    REQUIRE(next);
+    REQUIRE(next->start == step->end()); // a walk: the right foot lands as the left step ends
+    // Stretched over the right foot's step: refused, saying where it must end.
+    Result<std::vector<Edit>> stretched = applyKeepingWeight(
+        score, ResizeEdit{kLeftSupport, step->id, step->start, step->duration + 120});
+    REQUIRE_FALSE(stretched.ok());
+    CHECK(stretched.error().message.find("would last past the right foot's step at beat") !=
+          std::string::npos);
+    CHECK(score == before);
+    // Moved to land inside it: refused too.
+    Result<std::vector<Edit>> moved =
+        applyKeepingWeight(score, MoveEdit{kLeftSupport, step->id, next->start + 60 - step->start});
+    REQUIRE_FALSE(moved.ok());
+    CHECK(score == before);
+    // Shortened, or both feet landing together: written as they will notate back.
+    CHECK(applyKeepingWeight(score,
+                             ResizeEdit{kLeftSupport, step->id, step->start, step->duration - 120})
+              .ok());
+}
