@@ -4,6 +4,8 @@
 
 #include <QFileInfo>
 
+#include <map>
+
 #include <algorithm>
 #include <cmath>
 
@@ -115,6 +117,27 @@ void placeStaves(PageLayout& layout, const core::Score& score, int firstBars) {
 
 } // namespace
 
+std::vector<KeyEntry> keyEntries(const core::Score& score) {
+    std::map<std::pair<bool, std::string>, KeyEntry> found;
+    for (const core::ScoreColumn& column : score.columns)
+        for (const core::Symbol& s : column.symbols) {
+            const bool support = column.key.part == core::BodyPart::Support;
+            const core::ColumnKey shown =
+                support ? core::ColumnKey{core::Side::Right, core::BodyPart::Support}
+                        : core::ColumnKey{core::Side::Right, core::BodyPart::UpperArm};
+            found.try_emplace({!support, core::valueText(s.value)}, KeyEntry{shown, s.value});
+        }
+    std::vector<KeyEntry> out;
+    for (const auto& [sortKey, entry] : found)
+        out.push_back(entry);
+    return out;
+}
+
+int keyEntriesPerPage(const QSizeF& page) {
+    const double rows = (page.height() - 2 * kMargin - kKeyHeading) / kKeyRowHeight;
+    return kKeyColumns * std::max(1, static_cast<int>(rows));
+}
+
 PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
     PageLayout layout;
     layout.page = QPageSize(options.paper).size(QPageSize::Point);
@@ -142,8 +165,16 @@ PageLayout layOutPages(const core::Score& score, const PrintOptions& options) {
     };
     layout.barsPerStaff = bars(false);
     placeStaves(layout, score, bars(true));
-    if (options.key)
-        layout.pages.push_back(PrintedPage{.staves = {}, .key = true});
+    if (options.key) { // as many pages as the entries need (a score's turns may be many)
+        const std::size_t entries = keyEntries(score).size();
+        const auto perPage = static_cast<std::size_t>(keyEntriesPerPage(layout.page));
+        std::size_t first = 0;
+        do {
+            const std::size_t end = std::min(entries, first + perPage);
+            layout.pages.push_back({.staves = {}, .key = true, .keyFirst = first, .keyEnd = end});
+            first = end;
+        } while (first < entries);
+    }
     return layout;
 }
 

@@ -11,6 +11,7 @@
 #include <QRectF>
 #include <QString>
 
+#include <cstddef>
 #include <vector>
 
 namespace kg::widgets {
@@ -22,7 +23,7 @@ struct PrintOptions {
     int barsPerStaff = 0;  // 0: as many whole bars as the page holds; else exactly these
     int stavesPerPage = 0; // 0: as many as fit across; else these, the staff shrunk to fit
     QString title;         // empty: the score's title, else the source file's name
-    bool key = false;      // a last page with the symbols the score uses
+    bool key = false;      // last pages with the symbols the score uses
     QDate date = QDate::currentDate();
 };
 
@@ -37,9 +38,25 @@ struct PrintedStaff {
 };
 
 struct PrintedPage {
-    std::vector<PrintedStaff> staves; // none on the key page
+    std::vector<PrintedStaff> staves; // none on a key page
     bool key = false;
+    std::size_t keyFirst = 0, keyEnd = 0; // a key page's entries of keyEntries()
 };
+
+// An entry of the key: a value as it reads in a column of that kind (a support column's step
+// reads otherwise than a gesture of the same shape).
+struct KeyEntry {
+    core::ColumnKey column;
+    core::SymbolValue value;
+};
+// The distinct symbols of the score, support signs apart from gestures, in a fixed order.
+std::vector<KeyEntry> keyEntries(const core::Score& score);
+// A key page: its heading's height and a row's, in points; three entries a row.
+inline constexpr double kKeyHeading = 30;
+inline constexpr double kKeyRowHeight = 30;
+inline constexpr int kKeyColumns = 3;
+// Entries a key page holds.
+int keyEntriesPerPage(const QSizeF& page);
 
 struct PageLayout {
     QSizeF page;              // points, as oriented

@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace kg::widgets {
 namespace {
@@ -34,24 +33,6 @@ QFont pageFont(const QPainter& painter, double points, bool bold = false) {
 QString rateText(double frameTime) {
     return frameTime > 0 ? QStringLiteral("%1 fps").arg(1.0 / frameTime, 0, 'g', 4)
                          : QStringLiteral("no frame rate");
-}
-
-// The distinct symbols of the score for its key: support signs apart from gestures (a step
-// reads otherwise than a gesture of the same shape), each described as in that column.
-std::vector<std::pair<core::ColumnKey, core::SymbolValue>> symbolsUsed(const core::Score& score) {
-    std::map<std::pair<bool, std::string>, std::pair<core::ColumnKey, core::SymbolValue>> found;
-    for (const core::ScoreColumn& column : score.columns)
-        for (const core::Symbol& s : column.symbols) {
-            const bool support = column.key.part == core::BodyPart::Support;
-            const core::ColumnKey shown =
-                support ? core::ColumnKey{core::Side::Right, core::BodyPart::Support}
-                        : core::ColumnKey{core::Side::Right, core::BodyPart::UpperArm};
-            found.try_emplace({!support, core::valueText(s.value)}, shown, s.value);
-        }
-    std::vector<std::pair<core::ColumnKey, core::SymbolValue>> out;
-    for (const auto& [key, entry] : found)
-        out.push_back(entry);
-    return out;
 }
 
 } // namespace
@@ -75,7 +56,7 @@ void ScorePrinter::paintPage(QPainter& painter, int index) const {
     else
         paintRunningHead(painter);
     if (page.key)
-        paintKey(painter);
+        paintKey(painter, page);
     for (const PrintedStaff& staff : page.staves) {
         paintStaff(painter, staff);
         paintStaffText(painter, staff);
@@ -186,28 +167,27 @@ void ScorePrinter::paintLabels(QPainter& painter, const PrintedStaff& staff) con
     }
 }
 
-void ScorePrinter::paintKey(QPainter& painter) const {
+void ScorePrinter::paintKey(QPainter& painter, const PrintedPage& page) const {
     const double m = m_layout.margin;
     painter.setPen(kInk);
     painter.setFont(pageFont(painter, 14, true));
     painter.drawText(QRectF(m, m, m_layout.page.width() - 2 * m, 20), Qt::AlignLeft,
                      QStringLiteral("Key: the symbols of this score"));
-    const auto used = symbolsUsed(m_score);
-    const int columns = 3;
-    const double cellWidth = (m_layout.page.width() - 2 * m) / columns, rowHeight = 30;
+    const std::vector<KeyEntry> entries = keyEntries(m_score);
+    const double cellWidth = (m_layout.page.width() - 2 * m) / kKeyColumns;
     painter.setFont(pageFont(painter, 9));
-    for (std::size_t i = 0; i < used.size(); ++i) {
-        const double x = m + static_cast<double>(i % columns) * cellWidth;
-        const double y = m + 30 + static_cast<double>(i / columns) * rowHeight;
-        if (y + rowHeight > m_layout.page.height() - m)
-            break; // every direction, level and sign fits: 27 gestures and the supports' few
-        const auto& [column, value] = used[i];
-        paintSymbol(painter, QRectF(x, y + 2, 12, 24), value, false, kInk);
+    for (std::size_t i = page.keyFirst; i < page.keyEnd && i < entries.size(); ++i) {
+        const std::size_t at = i - page.keyFirst;
+        const double x = m + static_cast<double>(at % kKeyColumns) * cellWidth;
+        const double y = m + kKeyHeading + static_cast<double>(at / kKeyColumns) * kKeyRowHeight;
+        const KeyEntry& entry = entries[i];
+        paintSymbol(painter, QRectF(x, y + 2, 12, 24), entry.value, false, kInk);
         painter.setPen(kInk);
-        const QString text = symbolDescription(column, value); // "step ...", "hold", "turn ..."
-        painter.drawText(
-            QRectF(x + 18, y, cellWidth - 20, rowHeight), Qt::AlignVCenter,
-            column.part == core::BodyPart::Support ? text : QStringLiteral("gesture ") + text);
+        const QString text = symbolDescription(entry.column, entry.value); // "step ...", "hold"
+        painter.drawText(QRectF(x + 18, y, cellWidth - 20, kKeyRowHeight), Qt::AlignVCenter,
+                         entry.column.part == core::BodyPart::Support
+                             ? text
+                             : QStringLiteral("gesture ") + text);
     }
 }
 

@@ -40,7 +40,7 @@ private:
     void paintStaff(QPainter& painter, const PrintedStaff& staff) const;
     void paintStaffText(QPainter& painter, const PrintedStaff& staff) const; // numbers, meter
     void paintLabels(QPainter& painter, const PrintedStaff& staff) const;
-    void paintKey(QPainter& painter) const;
+    void paintKey(QPainter& painter, const PrintedPage& page) const;
 
     const core::Score& m_score;
     PrintOptions m_options;

@@ -246,3 +246,45 @@ TEST_CASE("pages that cannot be written say which file, and write nothing else",
         CHECK(failed.error().file.rfind("/nonexistent-folder/pages", 0) == 0);
     }
 }
+
+TEST_CASE("a key longer than a page goes on over more pages, every symbol once", "[print]") {
+    // The sample with 128 turns across both support columns, every amount both ways: more
+    // entries than a key page holds.
+    kg::core::Score score = sampleScore();
+    kg::core::ScoreColumn* both =
+        score.column({kg::core::Side::Centre, kg::core::BodyPart::Support});
+    REQUIRE(both);
+    both->symbols.clear();
+    for (int i = 0; i < 128; ++i)
+        both->symbols.push_back({.id = score.nextId++,
+                                 .start = i * 60,
+                                 .duration = 60,
+                                 .value = kg::core::SymbolValue::turn(1 + i % 64, i < 64)});
+    REQUIRE(score.endTick() >= 128 * 60);
+    const std::vector<kg::widgets::KeyEntry> entries = kg::widgets::keyEntries(score);
+    REQUIRE(entries.size() > std::size_t(kg::widgets::keyEntriesPerPage(QSizeF(595, 842))));
+    const kg::widgets::PageLayout layout =
+        kg::widgets::layOutPages(score, {.key = true, .date = QDate(2026, 12, 18)});
+    std::size_t next = 0;
+    int keyPages = 0;
+    for (const kg::widgets::PrintedPage& page : layout.pages)
+        if (page.key) {
+            CHECK(page.keyFirst == next);
+            CHECK(page.keyEnd > page.keyFirst);
+            next = page.keyEnd;
+            ++keyPages;
+        }
+    CHECK(next == entries.size());
+    CHECK(keyPages >= 2);
+    // On paper: the first turn's entry and the last one's, each once.
+    const std::string pdf = kg::test::tempPath(".pdf");
+    REQUIRE(kg::widgets::exportPages(score, {.key = true}, QString::fromStdString(pdf)));
+    const std::string text = kg::test::pdfText(pdf);
+    for (const char* entry : {"turn clockwise 1/8", "turn counter-clockwise 8"}) {
+        INFO(entry);
+        const std::size_t at = text.find(entry);
+        CHECK(at != std::string::npos);
+        CHECK(text.find(std::string(entry) + " ", at + 1) == std::string::npos);
+    }
+    std::filesystem::remove(pdf);
+}
