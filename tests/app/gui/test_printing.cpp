@@ -23,6 +23,8 @@
 #include <QTest>
 #include <QTimer>
 
+#include <cstdlib>
+
 using kg::app::MainWindow;
 
 namespace {
@@ -97,6 +99,12 @@ TEST_CASE("Page Setup, Export Pages, Print Preview and a printer give the same p
     whenShown<QPrintPreviewDialog>([&previewed](QPrintPreviewDialog* dialog) {
         auto* widget = dialog->findChild<QPrintPreviewWidget*>();
         previewed = widget ? widget->pageCount() : -2;
+        if (const char* folder = std::getenv("KG_SCREENSHOT_DIR")) { // docs/screenshots
+            dialog->resize(1000, 760);
+            QTest::qWait(300);
+            dialog->grab().save(QString::fromLocal8Bit(folder) +
+                                QStringLiteral("/print-preview.png"));
+        }
         dialog->reject();
     });
     printAction(window, "printPreviewAction")->trigger();
