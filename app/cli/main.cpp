@@ -22,7 +22,8 @@ Commands:
          [--subdivision N] [--torso-frame] -o SCORE.lnd
                                     notate the motion as a score
   symbols SCORE.lnd                 the score's symbols, one per line
-  edit SCORE.lnd -o OUT.lnd OP...   apply --set, --move, --resize, --insert, --delete
+  edit SCORE.lnd -o OUT.lnd OP...   apply --set, --move, --resize, --insert, --delete,
+                                    --title
   synthesize SCORE.lnd -o OUT.bvh [--source FILE.bvh] [--template FILE] [--force]
                                     the score back to motion, as BVH
   roundtrip FILE.bvh                notate, synthesize unedited, print the largest difference

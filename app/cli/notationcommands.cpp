@@ -67,6 +67,7 @@ Applies the operations in order and writes the result (nothing is written if one
   --insert COL@BEAT:BEATS=VALUE
                                   a new symbol from BEAT, BEATS long
   --delete COL@BEAT               remove the symbol covering BEAT
+  --title TEXT                    the score's printed title (docs/printing.md; "" for none)
 BEAT is a decimal number of beats from the start; COL a column key such as L.upper_arm;
 VALUE is DIR/LEVEL, or in the support columns also hold, turn/cw/N or turn/ccw/N.
 )";
@@ -311,7 +312,8 @@ core::Result<core::Edit> buildEdit(const core::Score& score, const Operation& op
 
 int runEdit(const Arguments& argv) {
     std::optional<Args> args = parseArgs(
-        argv, {{"-o", "--set", "--move", "--resize", "--insert", "--delete"}, {}}, "edit");
+        argv, {{"-o", "--set", "--move", "--resize", "--insert", "--delete", "--title"}, {}},
+        "edit");
     if (!args)
         return kUsage;
     if (args->help) {
@@ -320,8 +322,9 @@ int runEdit(const Arguments& argv) {
     }
     std::optional<std::string> output = args->value("-o");
     std::vector<Operation> operations;
+    const std::optional<std::string> title = args->value("--title");
     for (const auto& [option, text] : args->ordered) {
-        if (option == "-o")
+        if (option == "-o" || option == "--title")
             continue;
         std::optional<Operation> op = splitOperation(option, text);
         if (!op) {
@@ -331,7 +334,7 @@ int runEdit(const Arguments& argv) {
         }
         operations.push_back(*op);
     }
-    if (args->positionals.size() != 1 || !output || operations.empty()) {
+    if (args->positionals.size() != 1 || !output || (operations.empty() && !title)) {
         std::cerr << kEditHelp;
         return kUsage;
     }
@@ -348,6 +351,8 @@ int runEdit(const Arguments& argv) {
             return kBadInput;
         }
     }
+    if (title)
+        score->title = *title;
     if (core::Status s = core::saveScoreFile(*score, *output); failed(s))
         return kBadInput;
     return kDone;

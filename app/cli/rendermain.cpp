@@ -38,8 +38,11 @@ kg::widgets::PrintOptions printOptions(const kg::cli::RenderRequest& request) {
     options.stavesPerPage = request.stavesPerPage;
     options.title = QString::fromStdString(request.title);
     options.key = request.key;
-    if (const char* date = std::getenv("KG_PRINT_DATE")) // reproducible pages for tests
-        options.date = QDate::fromString(QString::fromLocal8Bit(date), Qt::ISODate);
+    if (const char* date = std::getenv("KG_PRINT_DATE")) { // reproducible pages for tests
+        const QDate given = QDate::fromString(QString::fromLocal8Bit(date), Qt::ISODate);
+        if (given.isValid())
+            options.date = given;
+    }
     return options;
 }
 

@@ -124,6 +124,15 @@ TEST_CASE("edit applies operations in order and writes nothing when one fails", 
           1);
     CHECK(runCli("edit " + quote(score) + " -o " + quote(out)).exitCode == 1);
     CHECK(runCli("symbols " + quote(kg::test::dataPath("bvh/bad/empty.bvh"))).exitCode == 2);
+    // The printed title alone, or with the edits: the symbols stay as they were.
+    REQUIRE(
+        runCli("edit " + quote(score) + " -o " + quote(out) + " --title 'Étude à deux'").exitCode ==
+        0);
+    kg::core::Score titled = kg::core::loadScoreFile(out).value();
+    CHECK(titled.title == "Étude à deux");
+    titled.title.clear();
+    CHECK(titled == before);
+    std::filesystem::remove(out);
     std::filesystem::remove(score);
 }
 
