@@ -26,66 +26,39 @@ const QList<QPair<QString, QPageSize::PageSizeId>>& papers() {
 
 } // namespace
 
+namespace {
+
+QCheckBox* checkBox(const QString& text, const char* name, bool checked) {
+    auto* box = new QCheckBox(text);
+    box->setObjectName(QString::fromLatin1(name));
+    box->setChecked(checked);
+    return box;
+}
+
+// A count from 1 to `maximum`, or 0 shown as "as many as fit".
+QSpinBox* countBox(const char* name, int maximum, int value) {
+    auto* box = new QSpinBox;
+    box->setObjectName(QString::fromLatin1(name));
+    box->setRange(0, maximum);
+    box->setSpecialValueText(QObject::tr("as many as fit"));
+    box->setValue(value);
+    return box;
+}
+
+} // namespace
+
 PrintOptionsDialog::PrintOptionsDialog(const core::Score& score, const PrintOptions& options,
                                        int dpi, QWidget* parent)
     : QDialog(parent), m_score(score), m_base(options) {
     setObjectName(QStringLiteral("printOptionsDialog"));
     setWindowTitle(tr("Page Setup"));
-    auto* form = new QFormLayout;
-    m_title = new QLineEdit(options.title.isEmpty() ? QString::fromStdString(score.title)
-                                                    : options.title);
-    m_title->setObjectName(QStringLiteral("title"));
-    m_title->setPlaceholderText(
-        QFileInfo(QString::fromStdString(score.source.path)).completeBaseName());
-    form->addRow(tr("Title"), m_title);
-    m_paper = new QComboBox;
-    m_paper->setObjectName(QStringLiteral("paper"));
-    for (const auto& [name, id] : papers()) {
-        m_paper->addItem(name, static_cast<int>(id));
-        if (id == options.paper)
-            m_paper->setCurrentIndex(m_paper->count() - 1);
-    }
-    form->addRow(tr("Paper"), m_paper);
-    m_landscape = new QCheckBox(tr("Landscape"));
-    m_landscape->setObjectName(QStringLiteral("landscape"));
-    m_landscape->setChecked(options.landscape);
-    form->addRow(QString(), m_landscape);
-    m_scale = new QDoubleSpinBox;
-    m_scale->setObjectName(QStringLiteral("scale"));
-    m_scale->setRange(0.2, 5);
-    m_scale->setSingleStep(0.1);
-    m_scale->setValue(options.scale);
-    m_scale->setToolTip(tr("1: a beat 10 mm tall"));
-    form->addRow(tr("Scale"), m_scale);
-    m_barsPerStaff = new QSpinBox;
-    m_barsPerStaff->setObjectName(QStringLiteral("barsPerStaff"));
-    m_barsPerStaff->setRange(0, 64);
-    m_barsPerStaff->setSpecialValueText(tr("as many as fit"));
-    m_barsPerStaff->setValue(options.barsPerStaff);
-    form->addRow(tr("Bars per staff"), m_barsPerStaff);
-    m_stavesPerPage = new QSpinBox;
-    m_stavesPerPage->setObjectName(QStringLiteral("stavesPerPage"));
-    m_stavesPerPage->setRange(0, 16);
-    m_stavesPerPage->setSpecialValueText(tr("as many as fit"));
-    m_stavesPerPage->setValue(options.stavesPerPage);
-    form->addRow(tr("Staves per page"), m_stavesPerPage);
-    m_key = new QCheckBox(tr("A key page of the symbols used"));
-    m_key->setObjectName(QStringLiteral("key"));
-    m_key->setChecked(options.key);
-    form->addRow(QString(), m_key);
-    m_dpi = new QSpinBox;
-    m_dpi->setObjectName(QStringLiteral("dpi"));
-    m_dpi->setRange(30, 1200);
-    m_dpi->setValue(dpi);
-    m_dpi->setSuffix(tr(" dpi"));
-    form->addRow(tr("PNG pages"), m_dpi);
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("summary"));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto* layout = new QVBoxLayout(this);
-    layout->addLayout(form);
+    layout->addLayout(createForm(options, dpi));
     layout->addWidget(m_summary);
     layout->addWidget(buttons);
     connect(m_paper, &QComboBox::currentIndexChanged, this, &PrintOptionsDialog::updateSummary);
@@ -95,6 +68,46 @@ PrintOptionsDialog::PrintOptionsDialog(const core::Score& score, const PrintOpti
     connect(m_stavesPerPage, &QSpinBox::valueChanged, this, &PrintOptionsDialog::updateSummary);
     connect(m_key, &QCheckBox::toggled, this, &PrintOptionsDialog::updateSummary);
     updateSummary();
+}
+
+QFormLayout* PrintOptionsDialog::createForm(const PrintOptions& options, int dpi) {
+    auto* form = new QFormLayout;
+    m_title = new QLineEdit(options.title.isEmpty() ? QString::fromStdString(m_score.title)
+                                                    : options.title);
+    m_title->setObjectName(QStringLiteral("title"));
+    m_title->setPlaceholderText(
+        QFileInfo(QString::fromStdString(m_score.source.path)).completeBaseName());
+    form->addRow(tr("Title"), m_title);
+    m_paper = new QComboBox;
+    m_paper->setObjectName(QStringLiteral("paper"));
+    for (const auto& [name, id] : papers()) {
+        m_paper->addItem(name, static_cast<int>(id));
+        if (id == options.paper)
+            m_paper->setCurrentIndex(m_paper->count() - 1);
+    }
+    form->addRow(tr("Paper"), m_paper);
+    m_landscape = checkBox(tr("Landscape"), "landscape", options.landscape);
+    form->addRow(QString(), m_landscape);
+    m_scale = new QDoubleSpinBox;
+    m_scale->setObjectName(QStringLiteral("scale"));
+    m_scale->setRange(0.2, 5);
+    m_scale->setSingleStep(0.1);
+    m_scale->setValue(options.scale);
+    m_scale->setToolTip(tr("1: a beat 10 mm tall"));
+    form->addRow(tr("Scale"), m_scale);
+    m_barsPerStaff = countBox("barsPerStaff", 64, options.barsPerStaff);
+    form->addRow(tr("Bars per staff"), m_barsPerStaff);
+    m_stavesPerPage = countBox("stavesPerPage", 16, options.stavesPerPage);
+    form->addRow(tr("Staves per page"), m_stavesPerPage);
+    m_key = checkBox(tr("Key pages of the symbols used"), "key", options.key);
+    form->addRow(QString(), m_key);
+    m_dpi = new QSpinBox;
+    m_dpi->setObjectName(QStringLiteral("dpi"));
+    m_dpi->setRange(30, 1200);
+    m_dpi->setValue(dpi);
+    m_dpi->setSuffix(tr(" dpi"));
+    form->addRow(tr("PNG pages"), m_dpi);
+    return form;
 }
 
 PrintOptions PrintOptionsDialog::options() const {

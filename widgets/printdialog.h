@@ -10,6 +10,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
@@ -27,6 +28,7 @@ public:
     int dpi() const;
 
 private:
+    QFormLayout* createForm(const PrintOptions& options, int dpi); // the options, a row each
     void updateSummary();
 
     const core::Score& m_score;
