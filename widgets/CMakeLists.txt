@@ -1,6 +1,8 @@
 # Qt widgets: the document, the skeleton preview and the transport.
 add_library(kgwidgets STATIC
   motiondocument.cpp
+  staffgrid.cpp
+  backgroundwork.cpp
   scoredocument.cpp
   editcommand.cpp
   skeletonpreview.cpp

@@ -13,20 +13,35 @@ namespace kg::widgets {
 MotionDocument::MotionDocument(QObject* parent) : QObject(parent) {}
 
 core::Status MotionDocument::openBvh(const QString& path) {
-    // Read the bytes once: the reader parses them and the score records their hash.
-    core::Result<std::string> bytes = core::readWholeFile(path.toStdString());
-    if (!bytes)
-        return bytes.error();
-    return adopt(core::readMotionText(*bytes, path.toStdString()), path, core::contentHash(*bytes));
+    core::Result<LoadedMotion> loaded = load(path);
+    if (!loaded)
+        return loaded.error();
+    adopt(std::move(loaded).value());
+    return core::Done{};
 }
 
 core::Status MotionDocument::openBvhText(const QByteArray& text, const QString& name) {
     const std::string_view bytes(text.constData(), static_cast<size_t>(text.size()));
-    return adopt(core::readMotionText(bytes, name.toStdString()), name, core::contentHash(bytes));
+    core::Result<LoadedMotion> loaded =
+        compile(core::readMotionText(bytes, name.toStdString()), name, core::contentHash(bytes));
+    if (!loaded)
+        return loaded.error();
+    adopt(std::move(loaded).value());
+    return core::Done{};
 }
 
-core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString& path,
-                                   std::string hash) {
+core::Result<LoadedMotion> MotionDocument::load(const QString& path,
+                                                const std::function<bool(double)>& progress) {
+    // Read the bytes once: the reader parses them and the score records their hash.
+    core::Result<std::string> bytes = core::readWholeFile(path.toStdString());
+    if (!bytes)
+        return bytes.error();
+    return compile(core::readMotionText(*bytes, path.toStdString(), {.progress = progress}), path,
+                   core::contentHash(*bytes));
+}
+
+core::Result<LoadedMotion> MotionDocument::compile(core::Result<core::Clip> clip,
+                                                   const QString& path, std::string hash) {
     if (!clip)
         return clip.error();
     core::Result<core::Skeleton> skeleton = core::compileSkeleton(*clip);
@@ -35,16 +50,21 @@ core::Status MotionDocument::adopt(core::Result<core::Clip> clip, const QString&
         error.file = path.toStdString();
         return error;
     }
-    // Only now, with everything read, replace what was open.
-    m_clip = std::move(clip).value();
-    m_skeleton = std::move(skeleton).value();
-    m_path = path;
-    m_hash = std::move(hash);
+    return LoadedMotion{.clip = std::move(clip).value(),
+                        .skeleton = std::move(skeleton).value(),
+                        .path = path,
+                        .hash = std::move(hash)};
+}
+
+void MotionDocument::adopt(LoadedMotion loaded) {
+    m_clip = std::move(loaded.clip);
+    m_skeleton = std::move(loaded.skeleton);
+    m_path = loaded.path;
+    m_hash = std::move(loaded.hash);
     m_hasClip = true;
     m_positions.assign(m_skeleton.size(), glm::dvec3(0.0));
     m_rotations.assign(m_skeleton.size(), glm::dmat3(1.0));
     emit changed({.what = ChangeEvent::What::Clip});
-    return core::Done{};
 }
 
 void MotionDocument::setPositionRule(core::PositionRule rule) {

@@ -10,11 +10,20 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <glm/mat3x3.hpp>
 #include <string>
 #include <vector>
 
 namespace kg::widgets {
+
+// A motion read and checked, not open yet (MotionDocument::load).
+struct LoadedMotion {
+    core::Clip clip;
+    core::Skeleton skeleton;
+    QString path;
+    std::string hash; // of the file's bytes
+};
 
 class MotionDocument : public QObject {
     Q_OBJECT
@@ -25,6 +34,12 @@ public:
     core::Status openBvh(const QString& path);
     // Reads BVH text (e.g. the bundled sample from a resource); `name` is shown as its path.
     core::Status openBvhText(const QByteArray& text, const QString& name);
+    // What openBvh reads, without touching the open document: safe on any thread (an editor
+    // reads a long capture off its window's thread). `progress` as BvhReadOptions::progress.
+    static core::Result<LoadedMotion> load(const QString& path,
+                                           const std::function<bool(double)>& progress = {});
+    // Replaces what is open with `loaded`.
+    void adopt(LoadedMotion loaded);
 
     bool hasClip() const { return m_hasClip; }
     const core::Clip& clip() const { return m_clip; }
@@ -50,7 +65,8 @@ signals:
     void changed(const kg::widgets::ChangeEvent& event);
 
 private:
-    core::Status adopt(core::Result<core::Clip> clip, const QString& path, std::string hash);
+    static core::Result<LoadedMotion> compile(core::Result<core::Clip> clip, const QString& path,
+                                              std::string hash);
     const std::vector<glm::dvec3>& positionsIn(const double* frames, int frame);
 
     core::Clip m_clip;

@@ -31,13 +31,11 @@ ScoreDocument::~ScoreDocument() {
     removeJournal(); // a clean end: nothing to recover
 }
 
-void ScoreDocument::restartJournal() {
+void ScoreDocument::restartJournal(const std::string& headerLine) {
     if (m_journalPath.isEmpty() || !m_synth)
         return;
     removeJournal();
-    noteJournal(m_journal.open(
-        journalFileFor().toStdString(),
-        {m_path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())}, m_score));
+    noteJournal(m_journal.open(journalFileFor().toStdString(), headerLine));
     placeJournal();
 }
 
@@ -100,61 +98,101 @@ void ScoreDocument::removeJournal() {
 core::Status ScoreDocument::notate(const core::JointMapping& mapping,
                                    const core::NotationSettings& settings,
                                    const Progress& progress) {
+    core::Result<PreparedScore> prepared = prepareNotation(mapping, settings, progress);
+    if (!prepared)
+        return prepared.error();
+    install(std::move(prepared).value());
+    return core::Done{};
+}
+
+core::Status ScoreDocument::adopt(core::Score edited, const QString& path,
+                                  const Progress& progress) {
+    core::Result<PreparedScore> prepared = prepareAdoption(std::move(edited), path, progress);
+    if (!prepared)
+        return prepared.error();
+    install(std::move(prepared).value());
+    return core::Done{};
+}
+
+namespace {
+// Notation takes most of setting a score up; the synthesizer's first pass the rest.
+constexpr double kNotationShare = 0.8;
+
+ScoreDocument::Progress notationPart(const ScoreDocument::Progress& progress) {
+    if (!progress)
+        return {};
+    return [progress](double share) { return progress(share * kNotationShare); };
+}
+} // namespace
+
+core::Result<ScoreDocument::PreparedScore>
+ScoreDocument::prepareNotation(const core::JointMapping& mapping,
+                               const core::NotationSettings& settings,
+                               const Progress& progress) const {
     const core::NotatorJob job{
         .clip = &m_motion.clip(),
         .skeleton = &m_motion.skeleton(),
         .mapping = &mapping,
         .settings = settings,
         .source = {.path = m_motion.path().toStdString(), .hash = m_motion.contentHash()},
-        .progress = progress};
+        .progress = notationPart(progress)};
     core::Result<core::Score> source = job.run();
     if (!source)
         return source.error();
     core::Score edited = *source;
-    if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
-        return s;
-    m_path.clear();
-    restartJournal();
-    return core::Done{};
+    return prepare(std::move(source).value(), std::move(edited), {}, progress);
 }
 
-core::Status ScoreDocument::adopt(core::Score edited, const QString& path,
-                                  const Progress& progress) {
+core::Result<ScoreDocument::PreparedScore>
+ScoreDocument::prepareAdoption(core::Score edited, const QString& path,
+                               const Progress& progress) const {
     core::Result<core::Score> source =
-        core::notateReference(m_motion.clip(), m_motion.skeleton(), edited, progress);
+        core::notateReference(m_motion.clip(), m_motion.skeleton(), edited, notationPart(progress));
     if (!source)
         return source.error();
-    if (core::Status s = start(std::move(source).value(), std::move(edited)); !s)
-        return s;
-    m_path = path;
-    restartJournal();
-    return core::Done{};
+    return prepare(std::move(source).value(), std::move(edited), path, progress);
 }
 
-core::Status ScoreDocument::start(core::Score source, core::Score edited) {
-    // Build the new synthesizer on the new scores before anything that is open is replaced.
-    auto previousSource = std::move(m_source);
-    auto previousScore = std::move(m_score);
-    m_source = std::move(source);
-    m_score = std::move(edited);
+core::Result<ScoreDocument::PreparedScore> ScoreDocument::prepare(core::Score source,
+                                                                  core::Score edited,
+                                                                  const QString& path,
+                                                                  const Progress& progress) const {
+    // The source on the heap: the synthesizer keeps its address, which must survive install().
+    PreparedScore prepared{.source = std::make_unique<core::Score>(std::move(source)),
+                           .edited = std::move(edited),
+                           .path = path};
+    if (progress && !progress(kNotationShare))
+        return core::Error{.code = core::ErrorCode::Invalid, .message = "cancelled"};
     auto synth = core::startSynthesizer({.source = &m_motion.clip(),
                                          .skeleton = &m_motion.skeleton(),
-                                         .sourceNotation = &m_source,
+                                         .sourceNotation = prepared.source.get(),
                                          .conversion = &m_conversion},
-                                        m_score);
-    if (!synth) {
-        m_source = std::move(previousSource);
-        m_score = std::move(previousScore);
+                                        prepared.edited);
+    if (!synth)
         return synth.error();
-    }
-    m_synth = std::move(synth).value();
+    prepared.synth = std::move(synth).value();
+    if (!m_journalPath.isEmpty())
+        prepared.journalHeader = core::EditJournal::headerLine(
+            {path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())},
+            prepared.edited);
+    if (progress)
+        (void)progress(1.0); // all done: too late to cancel
+    return prepared;
+}
+
+void ScoreDocument::install(PreparedScore prepared) {
+    m_synth = std::move(prepared.synth);
+    m_source = std::move(prepared.source);
+    indexSource();
+    m_score = std::move(prepared.edited);
     m_titleChanged = false;
     m_pushing = true; // clearing is no undo
     m_undo.clear();
     m_pushing = false;
+    m_path = prepared.path;
     emit changed({.what = ChangeEvent::What::Score});
     emit changed({.what = ChangeEvent::What::Motion});
-    return core::Done{};
+    restartJournal(prepared.journalHeader);
 }
 
 void ScoreDocument::clear() {
@@ -163,7 +201,8 @@ void ScoreDocument::clear() {
     m_undo.clear();
     m_pushing = false;
     removeJournal();
-    m_source = {};
+    m_source.reset();
+    indexSource();
     m_score = {};
     m_path.clear();
     emit changed({.what = ChangeEvent::What::Score});
@@ -331,9 +370,23 @@ void ScoreDocument::announce(const std::vector<core::EditSpan>& spans) {
         emit changed({.what = ChangeEvent::What::Motion});
 }
 
+void ScoreDocument::indexSource() {
+    m_sourceSymbols.clear();
+    if (!m_source)
+        return;
+    for (const core::ScoreColumn& column : m_source->columns) {
+        auto& byId = m_sourceSymbols[column.key];
+        byId.reserve(column.symbols.size());
+        for (const core::Symbol& s : column.symbols)
+            byId.emplace(s.id, &s);
+    }
+}
+
 bool ScoreDocument::isEdited(const core::ColumnKey& column, const core::Symbol& symbol) const {
-    const core::ScoreColumn* source = m_source.column(column);
-    const core::Symbol* original = source ? core::findSymbol(*source, symbol.id) : nullptr;
+    const core::Symbol* original = nullptr;
+    if (auto source = m_sourceSymbols.find(column); source != m_sourceSymbols.end())
+        if (auto found = source->second.find(symbol.id); found != source->second.end())
+            original = found->second;
     return !original || original->start != symbol.start || original->duration != symbol.duration ||
            !(original->value == symbol.value);
 }

@@ -7,6 +7,7 @@
 #include "notation/scoreedit.h"
 #include "synthesis/conversiontemplate.h"
 #include "synthesis/synthesissetup.h"
+#include "widgets/backgroundwork.h"
 #include "widgets/changeevent.h"
 
 #include <QObject>
@@ -14,8 +15,10 @@
 #include <QUndoStack>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 
 namespace kg::widgets {
 
@@ -24,7 +27,7 @@ class MotionDocument;
 class ScoreDocument : public QObject {
     Q_OBJECT
 public:
-    using Progress = std::function<bool(double)>; // share done; false cancels
+    using Progress = widgets::Progress; // share done; false cancels
 
     explicit ScoreDocument(MotionDocument& motion, QObject* parent = nullptr);
     ~ScoreDocument() override;
@@ -35,6 +38,22 @@ public:
     // Takes a score made from the open clip (e.g. read from a file) as the edited score; the
     // source is re-notated with its mapping and settings as the reference.
     core::Status adopt(core::Score edited, const QString& path, const Progress& progress = {});
+    // What notate() and adopt() do in two halves, for long captures: the scores and the
+    // synthesizer set up without changing anything (safe on another thread while this one only
+    // reads the document), then installed as the open score. Cancelling fails with "cancelled".
+    struct PreparedScore {
+        std::unique_ptr<core::Score> source; // where the synthesizer reads it
+        core::Score edited;
+        std::unique_ptr<core::Synthesizer> synth;
+        QString path;              // where the score was read from; empty for a fresh notation
+        std::string journalHeader; // the edit journal's first line, when there is a journal
+    };
+    core::Result<PreparedScore> prepareNotation(const core::JointMapping& mapping,
+                                                const core::NotationSettings& settings,
+                                                const Progress& progress = {}) const;
+    core::Result<PreparedScore> prepareAdoption(core::Score edited, const QString& path,
+                                                const Progress& progress = {}) const;
+    void install(PreparedScore prepared);
     // The template synthesis follows; the motion is synthesized again.
     core::Status setConversion(const core::ConversionTemplate& conversion, const QString& name);
     // Forgets the score (a new clip without a score yet).
@@ -52,7 +71,7 @@ public:
 
     bool hasScore() const { return m_synth != nullptr; }
     const core::Score& score() const { return m_score; }
-    const core::Score& sourceScore() const { return m_source; }
+    const core::Score& sourceScore() const { return m_source ? *m_source : m_score; }
     QUndoStack& undoStack() { return m_undo; }
     // Where the score was read from or saved to last; empty when never saved.
     QString path() const { return m_path; }
@@ -98,14 +117,16 @@ signals:
     void changed(const kg::widgets::ChangeEvent& event);
 
 private:
-    core::Status start(core::Score source, core::Score edited);
-    void restartJournal();
+    core::Result<PreparedScore> prepare(core::Score source, core::Score edited, const QString& path,
+                                        const Progress& progress) const;
+    void restartJournal(const std::string& headerLine);
     QString journalFileFor() const; // where the journal of the score at m_path belongs
     void placeJournal();            // moves it there, and notes where it is
     void removeJournal();
     void noteJournal(const core::Status& written);
     void takeBack(const std::vector<core::Edit>& inverses); // undoes trial edits, last first
     void resynthesize(const core::EditSpan& span);
+    void indexSource(); // m_sourceSymbols of m_source
     // Updates the synthesis over the spans (merged per column, the support columns first) and
     // gives the merged spans; announce() tells the views of them.
     std::vector<core::EditSpan> synthesizeSpans(const std::vector<core::EditSpan>& spans);
@@ -113,7 +134,11 @@ private:
     bool replaceGestureStep(std::vector<core::Edit> edits, const QString& text);
 
     MotionDocument& m_motion;
-    core::Score m_source;
+    std::unique_ptr<core::Score> m_source; // with m_synth, which reads it
+    // The source's symbols by column and id: the staff asks isEdited() of every symbol of a
+    // column it redraws, and a column of an hour holds thousands.
+    std::map<core::ColumnKey, std::unordered_map<std::uint64_t, const core::Symbol*>>
+        m_sourceSymbols;
     core::Score m_score;
     core::ConversionTemplate m_conversion = core::ConversionTemplate::standard();
     std::unique_ptr<core::Synthesizer> m_synth;

@@ -2,6 +2,7 @@
 
 #include "widgets/scoredocument.h"
 #include "widgets/staffedittool.h"
+#include "widgets/staffgrid.h"
 #include "widgets/symbolitem.h"
 #include "widgets/symbolpainter.h"
 #include "widgets/symboltext.h"
@@ -12,10 +13,12 @@
 #include <QGraphicsSceneMouseEvent>
 #include <QKeyEvent>
 #include <QPainter>
+#include <QTimer>
 #include <QToolTip>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace kg::widgets {
@@ -24,8 +27,9 @@ const QString StaffScene::kValueMimeType = QStringLiteral("application/x-kinetog
 namespace {
 
 const QColor kStaffLine(40, 40, 40);
-const QColor kBarLine(120, 120, 120);
 constexpr double kLabelHeight = 40.0;
+constexpr std::size_t kSymbolsPerTurn = 4000; // some 7 ms of items
+constexpr std::size_t kAllSymbols = std::numeric_limits<std::size_t>::max();
 
 QString beats(std::int64_t ticks) {
     return QString::number(static_cast<double>(ticks) / static_cast<double>(core::kTicksPerBeat),
@@ -147,6 +151,7 @@ void StaffScene::rebuild() {
     clear();
     m_restoringSelection = false;
     m_columnItems.clear();
+    m_unbuilt.clear();
     m_playheadItem = nullptr;
     if (!m_score)
         return;
@@ -156,7 +161,8 @@ void StaffScene::rebuild() {
     const double top = yOfTick(m_score->endTick());
     addStaffLines(m_left, top);
     for (const core::ScoreColumn& column : m_score->columns)
-        addColumn(column);
+        m_unbuilt.push_back(column.key);
+    buildColumns(m_printing ? kAllSymbols : kSymbolsPerTurn);
     setSceneRect(QRectF(m_left - 60, top - 40, m_right - m_left + 100,
                         -top + kStartHeight + kLabelHeight + 60));
     if (m_printing)
@@ -168,6 +174,49 @@ void StaffScene::rebuild() {
     m_playheadItem->setZValue(10);
 }
 
+void StaffScene::buildColumns(std::size_t symbols) {
+    // Columns until `symbols` symbols are made; the rest in the next turns of the event loop,
+    // so that a score of an hour (some 40,000 symbols) does not stop the window for 100 ms.
+    std::size_t made = 0;
+    while (m_score && !m_unbuilt.empty() && made < symbols) {
+        const core::ColumnKey key = m_unbuilt.front();
+        m_unbuilt.erase(m_unbuilt.begin());
+        if (const core::ScoreColumn* column = m_score->column(key)) {
+            addColumn(*column);
+            made += column->symbols.size();
+        }
+    }
+    if (m_score && !m_unbuilt.empty() && !m_buildPosted) {
+        m_buildPosted = true;
+        QTimer::singleShot(0, this, [this] {
+            m_buildPosted = false;
+            buildColumns(kSymbolsPerTurn);
+        });
+    }
+}
+
+void StaffScene::finishBuilding() const {
+    // Whatever looks at the items (a query, an edit, the user's input) sees them all.
+    if (!m_unbuilt.empty())
+        const_cast<StaffScene*>(this)->buildColumns(kAllSymbols);
+}
+
+bool StaffScene::event(QEvent* event) {
+    switch (event->type()) {
+    case QEvent::GraphicsSceneMousePress:
+    case QEvent::GraphicsSceneMouseDoubleClick:
+    case QEvent::GraphicsSceneContextMenu:
+    case QEvent::GraphicsSceneDragEnter:
+    case QEvent::GraphicsSceneHelp:
+    case QEvent::KeyPress:
+        finishBuilding();
+        break;
+    default:
+        break;
+    }
+    return QGraphicsScene::event(event);
+}
+
 void StaffScene::addStaffLines(double left, double top) {
     QPen staff(kStaffLine, 1.5);
     const double outer = 4 * kColumnWidth; // between the leg columns and the upper body's
@@ -177,26 +226,16 @@ void StaffScene::addStaffLines(double left, double top) {
     addLine(-outer, 0, outer, 0, QPen(kStaffLine, 1.2));
     addLine(-outer, 4, outer, 4, QPen(kStaffLine, 2.5));
     addLine(-outer, kStartHeight + 8, outer, kStartHeight + 8, QPen(kStaffLine, 1.2));
-    const core::NotationSettings& s = m_score->settings;
-    const std::int64_t bar = core::kTicksPerBeat * s.beatsPerBar;
-    QFont small;
-    small.setPointSizeF(8);
-    for (std::int64_t t = core::kTicksPerBeat; t < m_score->endTick(); t += core::kTicksPerBeat) {
-        const double y = yOfTick(t);
-        if (t % bar == 0) {
-            addLine(-outer, y, outer, y, QPen(kBarLine, 1));
-            if (m_printing)
-                continue;
-            QGraphicsTextItem* number = addText(QString::number(t / bar + 1), small);
-            number->setPos(left - 34, y - 10);
-        } else {
-            addLine(-4, y, 4, y, QPen(kStaffLine, 1)); // a beat tick on the centre line
-        }
-    }
+    const BeatGrid grid{.beatPixels = m_pixelsPerBeat,
+                        .beats = (m_score->endTick() - 1) / core::kTicksPerBeat,
+                        .beatsPerBar = std::max(1, m_score->settings.beatsPerBar),
+                        .halfWidth = outer};
+    addItem(new BeatLines(grid));
     if (m_printing)
         return;
-    QGraphicsTextItem* first = addText(QStringLiteral("1"), small);
-    first->setPos(left - 34, -10);
+    QFont small;
+    small.setPointSizeF(8);
+    addItem(new BarNumbers(grid, left - 30, small));
 }
 
 void StaffScene::addColumn(const core::ScoreColumn& column) {
@@ -270,6 +309,7 @@ void StaffScene::addColumnSymbols(const core::ScoreColumn& column) {
 }
 
 void StaffScene::refreshColumn(const core::ColumnKey& key) {
+    finishBuilding();
     const core::ScoreColumn* column = m_score ? m_score->column(key) : nullptr;
     if (!column)
         return;
@@ -315,6 +355,7 @@ std::vector<core::SymbolRef> StaffScene::selection() const {
 }
 
 void StaffScene::select(const std::vector<core::SymbolRef>& refs) {
+    finishBuilding();
     m_selected = {refs.begin(), refs.end()};
     m_restoringSelection = true;
     for (const auto& [key, items] : m_columnItems)
@@ -346,6 +387,7 @@ std::optional<core::ColumnKey> StaffScene::columnAtX(double x) const {
 }
 
 QRectF StaffScene::symbolRect(const core::SymbolRef& ref) const {
+    finishBuilding();
     auto it = m_columnItems.find(ref.column);
     if (it != m_columnItems.end())
         for (QGraphicsItem* item : it->second)
@@ -356,6 +398,7 @@ QRectF StaffScene::symbolRect(const core::SymbolRef& ref) const {
 }
 
 SymbolItem* StaffScene::symbolItemAt(const QPointF& scenePos) const {
+    finishBuilding();
     for (QGraphicsItem* item : items(scenePos))
         if (item->type() == SymbolItem::Type && (item->flags() & QGraphicsItem::ItemIsSelectable))
             return static_cast<SymbolItem*>(item);

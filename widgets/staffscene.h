@@ -104,12 +104,15 @@ protected:
     void dragMoveEvent(QGraphicsSceneDragDropEvent* event) override;
     void dropEvent(QGraphicsSceneDragDropEvent* event) override;
     void helpEvent(QGraphicsSceneHelpEvent* event) override;
+    bool event(QEvent* event) override;
 
 private:
     void withTool(void (StaffEditTool::*command)()); // runs a command of the tool, if any
     void rebuild();
     void addStaffLines(double left, double top);
     void addColumn(const core::ScoreColumn& column);
+    void buildColumns(std::size_t symbols); // from m_unbuilt, at least `symbols` of them
+    void finishBuilding() const;            // every column of m_unbuilt now
     void addColumnSymbols(const core::ScoreColumn& column);
     SymbolItem* newSymbolItem(const core::ScoreColumn& column, const core::Symbol& symbol,
                               bool edited);
@@ -125,6 +128,8 @@ private:
     double m_left = 0, m_right = 0;
     std::map<core::ColumnKey, std::vector<QGraphicsItem*>> m_columnItems;
     std::set<core::SymbolRef> m_selected;
+    std::vector<core::ColumnKey> m_unbuilt; // columns whose items are still to make
+    bool m_buildPosted = false;             // the next turn's buildColumns is asked for
     bool m_restoringSelection = false;
     StaffEditTool* m_tool = nullptr; // a child of the scene
 };

@@ -39,12 +39,8 @@ bool isScoreFile(const QString& path) {
 } // namespace
 
 bool MainWindow::openBvh(const QString& path) {
-    core::Status opened = m_document.openBvh(path);
-    if (!opened) {
-        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
-                  QString::fromStdString(opened.error().format()));
+    if (!readMotion(path))
         return false;
-    }
     rememberFile(path);
     notateSuggested();
     return true;
@@ -89,9 +85,10 @@ bool MainWindow::openScore(const QString& path) {
     }
     if (!openSourceOf(*loaded, path))
         return false;
-    if (core::Status adopted = m_scoreDocument.adopt(std::move(loaded).value(), path,
-                                                     progressFor(tr("Notating the source...")));
-        !adopted) {
+    const auto adopt = [&](const widgets::Progress& progress) {
+        return m_scoreDocument.prepareAdoption(std::move(loaded).value(), path, progress);
+    };
+    if (core::Status adopted = setUpScore(tr("Notating the source..."), adopt); !adopted) {
         showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()),
                   QString::fromStdString(adopted.error().message));
         notateSuggested();
@@ -122,12 +119,7 @@ bool MainWindow::openSourceOf(const core::Score& score, const QString& scorePath
                         : QString::fromStdString(bytes.error().format()));
         return false;
     }
-    if (core::Status opened = m_document.openBvh(source); !opened) {
-        showError(tr("Cannot open %1").arg(QFileInfo(source).fileName()),
-                  QString::fromStdString(opened.error().format()));
-        return false;
-    }
-    return true;
+    return readMotion(source);
 }
 
 QString MainWindow::journalDirectory() {

@@ -18,7 +18,6 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -193,27 +192,6 @@ void MainWindow::updateTitle() {
         title += QStringLiteral(" [%1]").arg(QFileInfo(m_scoreDocument.path()).fileName());
     setWindowTitle(tr("%1[*] - Kinetograph").arg(title));
     setWindowModified(m_scoreDocument.isModified());
-}
-
-widgets::ScoreDocument::Progress MainWindow::progressFor(const QString& what) {
-    // Shown only when the work lasts longer than half a second; Cancel stops it.
-    auto dialog = std::make_shared<QProgressDialog>(what, tr("Cancel"), 0, 1000, this);
-    dialog->setObjectName(QStringLiteral("progressDialog"));
-    dialog->setWindowModality(Qt::WindowModal);
-    dialog->setMinimumDuration(500);
-    dialog->setValue(0);
-    return [dialog](double share) {
-        dialog->setValue(static_cast<int>(share * 1000));
-        QApplication::processEvents();
-        return !dialog->wasCanceled();
-    };
-}
-
-void MainWindow::notateClip(const core::JointMapping& mapping,
-                            const core::NotationSettings& settings) {
-    core::Status done = m_scoreDocument.notate(mapping, settings, progressFor(tr("Notating...")));
-    if (!done)
-        showError(tr("Cannot notate the motion"), QString::fromStdString(done.error().message));
 }
 
 void MainWindow::showSupports(int frame, const std::vector<glm::dvec3>& pose) {

@@ -4,6 +4,7 @@
 // the logic lives in widgets/ and core/. Menus are in mainmenus.cpp, files in mainfiles.cpp.
 
 #include "retrieval/librarysearch.h"
+#include "widgets/backgroundwork.h"
 #include "widgets/motiondocument.h"
 #include "widgets/printlayout.h"
 #include "widgets/scoredocument.h"
@@ -144,7 +145,13 @@ private:
     bool openSampleMotion(); // the sample's clip, not notated yet
     void updateRecentMenu();
     void updateTitle();
-    widgets::ScoreDocument::Progress progressFor(const QString& what);
+    // Long work, off the window's thread (mainwork.cpp): reading a motion (false with the error
+    // shown, or cancelled), and setting a score up and installing it (its error unless cancelled).
+    bool readMotion(const QString& path);
+    using ScorePreparation = std::function<core::Result<widgets::ScoreDocument::PreparedScore>(
+        const widgets::Progress&)>;
+    core::Status setUpScore(const QString& what, const ScorePreparation& prepare);
+    void runLong(const QString& what, const std::function<void(const widgets::Progress&)>& work);
     float groundHeight();
     // The feet the score says support at `frame`, marked on the floor under `pose`.
     void showSupports(int frame, const std::vector<glm::dvec3>& pose);
@@ -165,6 +172,7 @@ private:
     QMenu* m_recentMenu = nullptr;
     QMessageBox* m_errorDialog = nullptr;
     bool m_askMappingWhenUnsure = true;
+    bool m_busy = false; // long work is running (runLong): nothing else long may start
     widgets::PrintOptions m_printOptions; // the title empty: the score's own
     QString m_libraryPath;
     widgets::FindPanel* m_findPanel = nullptr;

@@ -168,7 +168,8 @@ Status parseFrameLine(std::string_view line, std::size_t frame, int lineNumber,
 
 } // namespace
 
-Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
+Status parseMotion(LineReader& lines, const std::string& file, Clip& clip,
+                   const std::function<bool(double)>& progress) {
     if (Status s = readFrameCount(lines, file, clip); !s)
         return s;
     if (Status s = readFrameTime(lines, file, clip); !s)
@@ -188,6 +189,12 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip) {
         // is a blank line, and counting them keeps a hostile frame count from being believed.
         if (trim(line).empty() && channels > 0)
             continue;
+        if (progress && frame % 4096 == 0 &&
+            !progress(static_cast<double>(frame) / static_cast<double>(clip.frameCount)))
+            return Error{.code = ErrorCode::Invalid,
+                         .message = "cancelled",
+                         .file = file,
+                         .line = lines.lineNumber()};
         std::size_t at = clip.frames.size();
         clip.frames.resize(at + channels);
         if (Status s = parseFrameLine(line, frame, lines.lineNumber(), file,

@@ -5,6 +5,7 @@
 #include "bvh/linereader.h"
 #include "util/result.h"
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,7 @@ bool startsWithIgnoringCase(std::string_view text, std::string_view prefix);
 Status parseHierarchy(LineReader& lines, const std::string& file, Clip& clip);
 
 // Reads "Frames:", "Frame Time:" and the frame lines that follow MOTION.
-Status parseMotion(LineReader& lines, const std::string& file, Clip& clip);
+Status parseMotion(LineReader& lines, const std::string& file, Clip& clip,
+                   const std::function<bool(double)>& progress = {});
 
 } // namespace kg::core::bvhparse

@@ -91,7 +91,7 @@ Result<Clip> readFrom(LineReader& lines, const std::string& file, const BvhReadO
     Clip clip;
     if (Status s = bvhparse::parseHierarchy(lines, file, clip); !s)
         return s.error();
-    if (Status s = bvhparse::parseMotion(lines, file, clip); !s)
+    if (Status s = bvhparse::parseMotion(lines, file, clip, options.progress); !s)
         return s.error();
     finish(clip, options);
     return clip;

@@ -4,6 +4,7 @@
 #include "bvh/clip.h"
 #include "util/result.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -13,6 +14,9 @@ namespace kg::core {
 struct BvhReadOptions {
     // nullopt: detect the rule (docs/rules.md section 1); otherwise apply the one given.
     std::optional<PositionRule> positionRule;
+    // Called now and then while the frames are read, with the share read (0 to 1); returning
+    // false stops the reading, which then fails with "cancelled" (an editor's Cancel).
+    std::function<bool(double)> progress;
 };
 
 // Reads a BVH file, streaming it (memory stays near the size of the frames as doubles).

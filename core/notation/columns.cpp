@@ -1,5 +1,6 @@
 #include "notation/columns.h"
 
+#include <algorithm>
 #include <array>
 
 namespace kg::core {
@@ -23,10 +24,37 @@ bool sideAllowed(BodyPart part, Side side) {
     return isSided(part) != (side == Side::Centre);
 }
 
+constexpr std::size_t kSides = 3;
+
+std::size_t keyIndex(const ColumnKey& key) {
+    return static_cast<std::size_t>(key.side) * kPartNames.size() +
+           static_cast<std::size_t>(key.part);
+}
+
+// Every side and part's place in the order of their key texts, worked out once: maps keyed by
+// column are searched in every redraw, and making the texts each time cost a third of it.
+const std::array<int, kSides * kPartNames.size()>& textRanks() {
+    static const auto ranks = [] {
+        std::array<ColumnKey, kSides * kPartNames.size()> keys;
+        for (std::size_t side = 0; side < kSides; ++side)
+            for (std::size_t part = 0; part < kPartNames.size(); ++part)
+                keys[side * kPartNames.size() + part] = {static_cast<Side>(side),
+                                                         static_cast<BodyPart>(part)};
+        std::sort(keys.begin(), keys.end(), [](const ColumnKey& a, const ColumnKey& b) {
+            return columnKeyText(a) < columnKeyText(b);
+        });
+        std::array<int, kSides * kPartNames.size()> rank{};
+        for (std::size_t i = 0; i < keys.size(); ++i)
+            rank[keyIndex(keys[i])] = static_cast<int>(i);
+        return rank;
+    }();
+    return ranks;
+}
+
 } // namespace
 
 bool operator<(const ColumnKey& a, const ColumnKey& b) {
-    return columnKeyText(a) < columnKeyText(b);
+    return textRanks()[keyIndex(a)] < textRanks()[keyIndex(b)];
 }
 
 std::string_view bodyPartName(BodyPart part) {

@@ -92,16 +92,24 @@ EditJournal::~EditJournal() {
 }
 
 Status EditJournal::open(const std::string& path, const JournalHeader& header, const Score& base) {
-    if (m_fd >= 0)
-        ::close(m_fd);
-    m_fd = -1;
-    // The header is written atomically, so a journal is never found without its base.
+    return open(path, headerLine(header, base));
+}
+
+std::string EditJournal::headerLine(const JournalHeader& header, const Score& base) {
     const nlohmann::json first{{"format", "kinetograph-journal"},
                                {"version", 1},
                                {"score_path", header.scorePath},
                                {"pid", header.pid},
                                {"base", scoreToJson(base)}};
-    if (Status s = writeFileAtomically(path, first.dump() + "\n"); !s)
+    return first.dump() + "\n";
+}
+
+Status EditJournal::open(const std::string& path, const std::string& headerLine) {
+    if (m_fd >= 0)
+        ::close(m_fd);
+    m_fd = -1;
+    // The header is written atomically, so a journal is never found without its base.
+    if (Status s = writeFileAtomically(path, headerLine); !s)
         return s;
     m_fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     if (m_fd < 0)

@@ -32,6 +32,10 @@ public:
 
     // Starts a journal at `path` (replacing one there) from `base`.
     Status open(const std::string& path, const JournalHeader& header, const Score& base);
+    // The same in two halves: the journal's first line (the whole base score: made off the
+    // editor's thread for a long capture), then the journal started with it.
+    static std::string headerLine(const JournalHeader& header, const Score& base);
+    Status open(const std::string& path, const std::string& headerLine);
     Status appendDo(const std::vector<Edit>& edits);
     Status appendIndex(int index);
     Status appendTitle(const std::string& title);

@@ -180,8 +180,8 @@ int benchScroll() {
 }
 
 // Opening a long capture (KG_BENCH_MINUTES, default an hour: 432,000 frames at 120 fps): how
-// long, the longest time the window's event loop did not run (a 5 ms timer's gaps), and the peak
-// memory against the frames as doubles.
+// long, the longest time the window's event loop did not run (a 5 ms timer's gaps, to a second
+// after the open returned), and the peak memory against the frames as doubles.
 int benchOpen() {
     const std::string path = tiledClip(minutes(60));
     kg::app::MainWindow window;
@@ -200,9 +200,11 @@ int benchOpen() {
     tick.start();
     if (!window.openBvh(QString::fromStdString(path)))
         return 1;
+    const double seconds = static_cast<double>(total.nsecsElapsed()) / 1e9;
+    // The staff makes the rest of its items in the next turns: the gaps of a second more.
+    QTest::qWait(1000);
     gaps.push_back(static_cast<double>(sinceTick.nsecsElapsed()) / 1e6); // the last stretch
     tick.stop();
-    const double seconds = static_cast<double>(total.nsecsElapsed()) / 1e9;
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     const double peak = static_cast<double>(usage.ru_maxrss) * 1024.0;

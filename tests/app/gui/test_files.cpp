@@ -7,12 +7,14 @@
 #include "testsupport.h"
 
 #include "bvh/bvhreader.h"
+#include "bvh/bvhwriter.h"
 #include "mapping/mappingsuggest.h"
 #include "notation/lndfile.h"
 #include "widgets/mappingdialog.h"
 #include "widgets/settingsdialog.h"
 #include "widgets/skeletonpreview.h"
 #include "widgets/staffscene.h"
+#include "widgets/symbolitem.h"
 
 #include <QAction>
 #include <QApplication>
@@ -328,4 +330,41 @@ TEST_CASE("opening never changes a file, and exporting over the source BVH asks 
     });
     CHECK(window.exportBvh(QString::fromStdString(bvh)));
     CHECK(kg::test::slurp(bvh) != bvhBytes);
+}
+
+TEST_CASE("a long capture opens with the window answering, and its staff is whole once it is "
+          "looked at",
+          "[gui][files]") {
+    // The sample tiled to ten minutes (72,000 frames): long enough that reading, notating and
+    // setting synthesis up take a good part of a second.
+    Clip clip = readBvhFile(std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh")
+                    .value();
+    const std::vector<double> once = clip.frames;
+    for (int i = 1; i < 60; ++i)
+        clip.frames.insert(clip.frames.end(), once.begin(), once.end());
+    clip.frameCount *= 60;
+    const std::string path = kg::test::tempPath("ten-minutes.bvh");
+    REQUIRE(writeBvhFile(clip, path).ok());
+    MainWindow window;
+    window.show();
+    int ticks = 0;
+    QTimer tick;
+    QObject::connect(&tick, &QTimer::timeout, [&] { ++ticks; });
+    tick.start(5);
+    REQUIRE(window.openBvh(QString::fromStdString(path)));
+    CHECK(ticks > 0); // the event loop ran while the file was read and notated
+    CHECK(window.document().frameCount() == 72000);
+    REQUIRE(window.scoreDocument().hasScore());
+    // Every symbol has its item at once when asked for, though the staff makes them over a few
+    // turns of the event loop.
+    const Score& score = window.score();
+    REQUIRE(score.symbolCount() > 4000); // more than the staff makes in one turn
+    const ScoreColumn& last = score.columns.back();
+    REQUIRE_FALSE(last.symbols.empty());
+    CHECK_FALSE(window.staff()->symbolRect({last.key, last.symbols.back().id}).isNull());
+    int symbolItems = 0;
+    for (QGraphicsItem* item : window.staff()->items())
+        symbolItems += item->type() == kg::widgets::SymbolItem::Type &&
+                       (item->flags() & QGraphicsItem::ItemIsSelectable);
+    CHECK(symbolItems == static_cast<int>(score.symbolCount()));
 }

@@ -106,6 +106,7 @@ TEST_CASE("killed at 20 random moments of a run, the next start recovers every e
     QDir().mkpath(journals + QStringLiteral("/scores"));
     setenv("KG_JOURNAL_DIR", journals.toLocal8Bit().constData(), 1);
     constexpr int kSteps = 120;
+    constexpr int kSaveEvery = 15;
     // The reference: the whole run (the child's edits are the same every time), its hashes.
     Printed reference;
     {
@@ -126,7 +127,7 @@ TEST_CASE("killed at 20 random moments of a run, the next start recovers every e
         const QString saved = journals + QStringLiteral("/scores/take%1.lnd").arg(round);
         QStringList arguments{QString::number(kSteps)};
         if (saving)
-            arguments << saved << QStringLiteral("15");
+            arguments << saved << QString::number(kSaveEvery);
         std::unique_ptr<QProcess> child(startChild(arguments));
         REQUIRE(child->waitForStarted());
         // Kill it while it edits: once it has printed a random number of steps, after a random
@@ -160,9 +161,14 @@ TEST_CASE("killed at 20 random moments of a run, the next start recovers every e
         if (saving) { // the file the user saved is one of its saves, whole
             const auto bytes = kg::core::readWholeFile(saved.toStdString());
             REQUIRE(bytes.ok());
-            CHECK(std::find(printed.saved.begin(), printed.saved.end(),
-                            QString::fromStdString(kg::core::contentHash(*bytes))) !=
-                  printed.saved.end());
+            const QString hash = QString::fromStdString(kg::core::contentHash(*bytes));
+            // A save the kill caught after its file was in place but before it was printed:
+            // the file is the score of the step just printed (a save writes the score's text).
+            const bool savingLast =
+                last % kSaveEvery == 0 && hash == printed.steps[static_cast<std::size_t>(last)];
+            CHECK((std::find(printed.saved.begin(), printed.saved.end(), hash) !=
+                       printed.saved.end() ||
+                   savingLast));
             CHECK(kg::core::loadScoreText(*bytes, saved.toStdString()).ok());
         }
         QDir(journals).removeRecursively();

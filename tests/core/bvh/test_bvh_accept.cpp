@@ -5,6 +5,7 @@
 #include "bvh/bvhreader.h"
 #include "bvh/bvhwriter.h"
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace kg::core;
@@ -151,4 +152,26 @@ TEST_CASE("the position rule can be set by the caller", "[bvh][accept]") {
                                         "the OFFSET (replace rule, chosen by the user)");
     Clip equal = mustRead(replaceAll(text, "0 0.000001 0", "0 10 0"));
     CHECK(equal.positionRule == PositionRule::Replace);
+}
+
+TEST_CASE("reading reports how far it is, and stops when told to", "[bvh][accept]") {
+    // The sample: 600 frames, so a report at frame 0, 4096, ... sees at least the start.
+    const std::string path =
+        std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
+    std::vector<double> shares;
+    Result<Clip> read = readBvhFile(path, {.progress = [&](double share) {
+                                        shares.push_back(share);
+                                        return true;
+                                    }});
+    REQUIRE(read.ok());
+    REQUIRE_FALSE(shares.empty());
+    CHECK(shares.front() == 0.0);
+    CHECK(std::is_sorted(shares.begin(), shares.end()));
+    CHECK(shares.back() < 1.0);
+    // Told to stop: a refusal that says so, naming the file and the line it stopped at.
+    Result<Clip> stopped = readBvhFile(path, {.progress = [](double) { return false; }});
+    REQUIRE_FALSE(stopped.ok());
+    CHECK(stopped.error().message == "cancelled");
+    CHECK(stopped.error().file == path);
+    CHECK(stopped.error().line > 0);
 }

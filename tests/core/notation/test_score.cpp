@@ -275,3 +275,15 @@ TEST_CASE("holds and turns go only into support columns", "[score][supports]") {
     CHECK(bad.error().format() == "bad.lnd: /columns/0/symbols/0/value: \"turn/cw/2\" is a support "
                                   "sign, allowed only in support columns");
 }
+
+TEST_CASE("columns order by their key text, as the CLI and the files list them", "[score]") {
+    std::vector<ColumnKey> keys;
+    for (Side side : {Side::Left, Side::Right, Side::Centre})
+        for (int part = 0; part <= static_cast<int>(BodyPart::Head); ++part)
+            keys.push_back({side, static_cast<BodyPart>(part)});
+    for (const ColumnKey& a : keys)
+        for (const ColumnKey& b : keys) {
+            INFO(columnKeyText(a) << " and " << columnKeyText(b));
+            CHECK((a < b) == (columnKeyText(a) < columnKeyText(b)));
+        }
+}
