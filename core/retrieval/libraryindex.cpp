@@ -198,54 +198,106 @@ NotatedFile notateForLibrary(const std::string& path, const std::string& bytes,
     return file;
 }
 
-Result<IndexReport> addToLibrary(LibraryDb& library, const IndexOptions& options) {
-    const auto started = std::chrono::steady_clock::now();
-    Result<std::vector<std::string>> files = findMotionFiles(options.paths);
-    if (!files)
-        return files.error();
+namespace {
+
+// What an add works through, found before any file is read: the files, the folders given (whose
+// stored files that are gone are forgotten), each file's folder mapping and stored hash.
+struct IndexPlan {
+    std::vector<std::string> files;
     std::vector<fs::path> roots;
-    for (const std::string& given : options.paths) {
-        std::error_code ec;
-        const fs::path root = fs::absolute(given, ec).lexically_normal();
-        roots.push_back(fs::is_directory(root, ec) ? root : root.parent_path());
-    }
-    FolderMappings folders(roots);
     std::vector<FolderMapping> mappings;
     std::vector<std::optional<std::string>> stored;
-    IndexProgress progress{.filesTotal = files->size()};
-    for (const std::string& path : *files) {
-        mappings.push_back(folders.forFile(path));
+    std::uintmax_t bytes = 0;
+};
+
+Result<IndexPlan> planIndex(LibraryDb& library, const std::vector<std::string>& paths) {
+    Result<std::vector<std::string>> files = findMotionFiles(paths);
+    if (!files)
+        return files.error();
+    IndexPlan plan{.files = std::move(files).value()};
+    for (const std::string& given : paths) {
+        std::error_code ec;
+        const fs::path root = fs::absolute(given, ec).lexically_normal();
+        plan.roots.push_back(fs::is_directory(root, ec) ? root : root.parent_path());
+    }
+    FolderMappings folders(plan.roots);
+    for (const std::string& path : plan.files) {
+        plan.mappings.push_back(folders.forFile(path));
         Result<std::optional<std::string>> hash = library.storedHash(path);
         if (!hash)
             return hash.error();
-        stored.push_back(*hash);
+        plan.stored.push_back(*hash);
         std::error_code ec;
-        progress.bytesTotal += fs::file_size(path, ec);
+        plan.bytes += fs::file_size(path, ec);
     }
+    return plan;
+}
+
+// A worker's part: file `i` of the plan read, hashed and (unless unchanged) notated.
+NotatedFile indexFile(const IndexPlan& plan, std::size_t i) {
+    const std::string& path = plan.files[i];
+    Result<std::string> bytes = readWholeFile(path);
+    if (!bytes)
+        return {path, "", std::nullopt, bytes.error().format(), 0};
+    const std::string hash = contentHash(*bytes);
+    if (plan.stored[i] && *plan.stored[i] == hash)
+        return {path, hash, std::nullopt, {}, bytes->size()};
+    const FolderMapping& folder = plan.mappings[i];
+    if (folder && !*folder)
+        return {path, hash, std::nullopt, "its folder's mapping: " + folder->error().format(),
+                bytes->size()};
+    return notateForLibrary(path, *bytes, hash,
+                            folder ? std::optional<JointMapping>(**folder) : std::nullopt);
+}
+
+// The writer's part: one file's outcome stored (its own transaction) and counted.
+Status storeIndexed(LibraryDb& library, const NotatedFile& file, IndexReport& report,
+                    IndexProgress& progress) {
+    progress.bytesDone += file.bytes;
+    ++progress.filesDone;
+    if (file.score) {
+        ++report.notated;
+        report.frames += file.score->frames;
+        progress.framesDone += file.score->frames;
+        return library.storeScore(file.path, file.hash, *file.score);
+    }
+    if (!file.skippedBecause.empty()) {
+        report.skipped.push_back({file.path, file.hash, file.skippedBecause});
+        return library.storeSkipped(file.path, file.hash, file.skippedBecause);
+    }
+    ++report.unchanged;
+    return Done{};
+}
+
+Status forgetGone(LibraryDb& library, const std::vector<fs::path>& roots, IndexReport& report) {
+    Result<std::vector<std::string>> gone = gonePaths(library, roots);
+    if (!gone)
+        return gone.error();
+    for (const std::string& path : *gone) {
+        if (Status forgotten = library.forget(path); !forgotten)
+            return forgotten;
+        ++report.forgotten;
+    }
+    return Done{};
+}
+
+double secondsSince(std::chrono::steady_clock::time_point started) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+} // namespace
+
+Result<IndexReport> addToLibrary(LibraryDb& library, const IndexOptions& options) {
+    const auto started = std::chrono::steady_clock::now();
+    Result<IndexPlan> plan = planIndex(library, options.paths);
+    if (!plan)
+        return plan.error();
+    // Workers read and notate; this thread alone writes, one file per transaction.
     ResultQueue results;
     std::atomic<std::size_t> next{0};
     auto work = [&] {
-        for (std::size_t i = next++; i < files->size(); i = next++) {
-            const std::string& path = (*files)[i];
-            Result<std::string> bytes = readWholeFile(path);
-            if (!bytes) {
-                results.push({path, "", std::nullopt, bytes.error().format(), 0});
-                continue;
-            }
-            const std::string hash = contentHash(*bytes);
-            if (stored[i] && *stored[i] == hash) {
-                results.push({path, hash, std::nullopt, {}, bytes->size()});
-                continue;
-            }
-            const FolderMapping& folder = mappings[i];
-            if (folder && !*folder) {
-                results.push({path, hash, std::nullopt,
-                              "its folder's mapping: " + folder->error().format(), bytes->size()});
-                continue;
-            }
-            results.push(notateForLibrary(
-                path, *bytes, hash, folder ? std::optional<JointMapping>(**folder) : std::nullopt));
-        }
+        for (std::size_t i = next++; i < plan->files.size(); i = next++)
+            results.push(indexFile(*plan, i));
     };
     const unsigned threads = std::clamp<unsigned>(
         options.threads ? options.threads : std::thread::hardware_concurrency(), 1, 256);
@@ -253,29 +305,15 @@ Result<IndexReport> addToLibrary(LibraryDb& library, const IndexOptions& options
     for (unsigned t = 0; t < threads; ++t)
         pool.emplace_back(work);
     IndexReport report;
+    IndexProgress progress{.filesTotal = plan->files.size(), .bytesTotal = plan->bytes};
     std::optional<Error> failed;
-    for (std::size_t done = 0; done < files->size(); ++done) {
-        NotatedFile file = results.pop();
-        progress.bytesDone += file.bytes;
-        ++progress.filesDone;
+    for (std::size_t done = 0; done < plan->files.size(); ++done) {
+        const NotatedFile file = results.pop();
         if (failed)
             continue; // drain the queue so that the workers can finish
-        Status status = Done{};
-        if (file.score) {
-            status = library.storeScore(file.path, file.hash, *file.score);
-            ++report.notated;
-            report.frames += file.score->frames;
-            progress.framesDone += file.score->frames;
-        } else if (!file.skippedBecause.empty()) {
-            status = library.storeSkipped(file.path, file.hash, file.skippedBecause);
-            report.skipped.push_back({file.path, file.hash, file.skippedBecause});
-        } else {
-            ++report.unchanged;
-        }
-        if (!status)
-            failed = status.error();
-        progress.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (Status stored = storeIndexed(library, file, report, progress); !stored)
+            failed = stored.error();
+        progress.seconds = secondsSince(started);
         if (options.progress)
             options.progress(progress);
     }
@@ -283,16 +321,9 @@ Result<IndexReport> addToLibrary(LibraryDb& library, const IndexOptions& options
         thread.join();
     if (failed)
         return *failed;
-    Result<std::vector<std::string>> gone = gonePaths(library, roots);
-    if (!gone)
-        return gone.error();
-    for (const std::string& path : *gone) {
-        if (Status forgotten = library.forget(path); !forgotten)
-            return forgotten.error();
-        ++report.forgotten;
-    }
-    report.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (Status forgotten = forgetGone(library, plan->roots, report); !forgotten)
+        return forgotten.error();
+    report.seconds = secondsSince(started);
     return report;
 }
 
