@@ -254,22 +254,26 @@ void StaffScene::addColumn(const core::ScoreColumn& column) {
             .arg(columnLabel(column.key).replace(QLatin1Char('\n'), QStringLiteral("<br>"))));
 }
 
+QRectF StaffScene::itemRect(const core::ColumnKey& key, const core::Symbol& s) const {
+    const double centre = columnCentre(key);
+    const double w = symbolWidth(key);
+    const double y0 = yOfTick(s.end()), y1 = yOfTick(s.start);
+    return {centre - w / 2, y0 + 1, w, std::max(2.0, y1 - y0 - 2)};
+}
+
 SymbolItem* StaffScene::newSymbolItem(const core::ScoreColumn& column, const core::Symbol& s,
                                       bool edited) {
-    const double centre = columnCentre(column.key);
-    const double w = symbolWidth(column.key);
-    const double y0 = yOfTick(s.end()), y1 = yOfTick(s.start);
     const core::SymbolRef ref{column.key, s.id};
-    auto* item = new SymbolItem(QRectF(centre - w / 2, y0 + 1, w, std::max(2.0, y1 - y0 - 2)), ref,
-                                s, column.key.side == core::Side::Left, edited);
+    auto* item = new SymbolItem(itemRect(column.key, s), ref, s,
+                                column.key.side == core::Side::Left, edited);
     addItem(item);
     item->setSelected(m_selected.count(ref) > 0);
     return item;
 }
 
 void StaffScene::addColumnSymbols(const core::ScoreColumn& column) {
-    // Items that still show their symbol as it is are kept: an edit touches a few symbols,
-    // and replacing a whole column of items costs milliseconds per drag step.
+    // Every symbol keeps its item (moved or reshaped when its symbol changed): an edit touches
+    // a few symbols, and replacing items costs the scene a pass over all of them.
     std::vector<QGraphicsItem*>& items = m_columnItems[column.key];
     std::unordered_map<std::uint64_t, SymbolItem*> kept;
     m_restoringSelection = true;
@@ -285,12 +289,14 @@ void StaffScene::addColumnSymbols(const core::ScoreColumn& column) {
     for (const core::Symbol& s : column.symbols) {
         const bool edited = m_document && m_document->isEdited(column.key, s);
         auto it = kept.find(s.id);
-        if (it != kept.end() && it->second->shows(s, edited)) {
-            shown.push_back(it->second);
-            kept.erase(it);
-        } else {
+        if (it == kept.end()) {
             shown.push_back(newSymbolItem(column, s, edited));
+            continue;
         }
+        if (!it->second->shows(s, edited))
+            it->second->reshow(itemRect(column.key, s), s, edited);
+        shown.push_back(it->second);
+        kept.erase(it);
     }
     for (auto& [id, item] : kept)
         delete item;

@@ -114,6 +114,7 @@ private:
     void buildColumns(std::size_t symbols); // from m_unbuilt, at least `symbols` of them
     void finishBuilding() const;            // every column of m_unbuilt now
     void addColumnSymbols(const core::ScoreColumn& column);
+    QRectF itemRect(const core::ColumnKey& key, const core::Symbol& symbol) const;
     SymbolItem* newSymbolItem(const core::ScoreColumn& column, const core::Symbol& symbol,
                               bool edited);
     void refreshColumn(const core::ColumnKey& key);

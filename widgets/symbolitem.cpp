@@ -22,6 +22,14 @@ SymbolItem::SymbolItem(const QRectF& rect, const core::SymbolRef& ref, const cor
     setAcceptHoverEvents(true);
 }
 
+void SymbolItem::reshow(const QRectF& rect, const core::Symbol& symbol, bool edited) {
+    prepareGeometryChange();
+    m_rect = rect;
+    m_symbol = symbol;
+    m_edited = edited;
+    update();
+}
+
 QRectF SymbolItem::boundingRect() const {
     return m_rect.adjusted(-3, -3, 3, 3);
 }

@@ -30,6 +30,10 @@ public:
                symbol.duration == m_symbol.duration && symbol.value == m_symbol.value;
     }
     const QRectF& rect() const { return m_rect; }
+    // Shows `symbol` (of the same id) at `rect` from now on: an edit moves or reshapes the item
+    // it has, for replacing it (a removal and an addition) costs the scene a pass over all its
+    // items.
+    void reshow(const QRectF& rect, const core::Symbol& symbol, bool edited);
     // Near the top (the end, later in time) or the bottom (the start) edge, or the body.
     Grip gripAt(const QPointF& scenePos) const;
 

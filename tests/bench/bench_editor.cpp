@@ -116,7 +116,11 @@ int benchDrag(const kg::core::ColumnKey& arm) {
         waitForSwap(window.preview());
         ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
     }
-    QTest::mouseRelease(viewport, Qt::LeftButton, {}, press);
+    // Released a beat up: the drag leaves one undo step (released where it started, it would
+    // leave none, and the first "undo" below would wait for a repaint that never comes).
+    QTest::mouseMove(viewport, press + QPoint(0, -48));
+    waitForSwap(window.preview());
+    QTest::mouseRelease(viewport, Qt::LeftButton, {}, press + QPoint(0, -48));
     // Undo of the drag (one step) and redo, each to the preview repainted.
     std::vector<double> undo;
     for (int i = 0; i < 20; ++i) {
