@@ -5,6 +5,7 @@
 #include <QCursor>
 #include <QGraphicsSceneHoverEvent>
 #include <QPainter>
+#include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
 
@@ -18,7 +19,8 @@ const QColor kEditedWash(255, 196, 120, 120);
 SymbolItem::SymbolItem(const QRectF& rect, const core::SymbolRef& ref, const core::Symbol& symbol,
                        bool leftColumn, bool edited)
     : m_rect(rect), m_ref(ref), m_symbol(symbol), m_left(leftColumn), m_edited(edited) {
-    setFlag(ItemIsSelectable);
+    // exposedRect: a long symbol paints only the part in view.
+    setFlags(ItemIsSelectable | ItemUsesExtendedStyleOption);
     setAcceptHoverEvents(true);
 }
 
@@ -34,11 +36,12 @@ QRectF SymbolItem::boundingRect() const {
     return m_rect.adjusted(-3, -3, 3, 3);
 }
 
-void SymbolItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+void SymbolItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*) {
     if (m_edited)
         painter->fillRect(m_rect.adjusted(-3, -1, 3, 1), kEditedWash);
     const bool selected = isSelected();
-    paintSymbol(*painter, m_rect, m_symbol.value, m_left, selected ? kSelected : kInk);
+    paintSymbol(*painter, m_rect, m_symbol.value, m_left, selected ? kSelected : kInk,
+                option->exposedRect);
     if (selected) {
         QPen frame(kSelected, 1.5, Qt::DashLine);
         frame.setCosmetic(true);

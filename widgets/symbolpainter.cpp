@@ -100,10 +100,30 @@ void paintTurn(QPainter& painter, const QRectF& rect, const core::SymbolValue& v
     }
 }
 
+// The high level's strokes: 45-degree lines rising to the right, `step` apart along the bottom,
+// each drawn only where it crosses the band of `rect` within `visible` (with a margin for the
+// pen): a symbol held for minutes is thousands of pixels tall, and a scroll step shows 40 of
+// them. The lines are the same wherever they are cut, so a partial repaint matches a whole one.
+void paintStrokes(QPainter& painter, const QRectF& rect, double step, const QRectF& visible) {
+    const double margin = 4;
+    const double y0 = visible.isNull() ? rect.top() : std::max(rect.top(), visible.top() - margin);
+    const double y1 =
+        visible.isNull() ? rect.bottom() : std::min(rect.bottom(), visible.bottom() + margin);
+    if (y0 > y1)
+        return;
+    // The line from (x, bottom) to (x + height, top) is at x + (bottom - y) at height y.
+    const double first = rect.left() - rect.height();
+    const double from = rect.left() - (rect.bottom() - y0),
+                 to = rect.right() - (rect.bottom() - y1);
+    const double k0 = std::max(0.0, std::floor((from - first) / step));
+    for (double x = first + k0 * step; x < rect.right() && x <= to; x += step)
+        painter.drawLine(QPointF(x + rect.bottom() - y1, y1), QPointF(x + rect.bottom() - y0, y0));
+}
+
 } // namespace
 
 void paintSymbol(QPainter& painter, const QRectF& rect, const core::SymbolValue& value,
-                 bool leftColumn, const QColor& ink) {
+                 bool leftColumn, const QColor& ink, const QRectF& visible) {
     if (!value.isDirection()) {
         painter.save();
         painter.setRenderHint(QPainter::Antialiasing, true);
@@ -138,9 +158,7 @@ void paintSymbol(QPainter& painter, const QRectF& rect, const core::SymbolValue&
             clip.addPolygon(outline);
             painter.setClipPath(clip, Qt::IntersectClip);
             painter.setPen(QPen(ink, std::max(0.8, stroke * 0.7)));
-            const double step = std::max(3.0, rect.width() / 4.0);
-            for (double x = rect.left() - rect.height(); x < rect.right(); x += step)
-                painter.drawLine(QPointF(x, rect.bottom()), QPointF(x + rect.height(), rect.top()));
+            paintStrokes(painter, rect, std::max(3.0, rect.width() / 4.0), visible);
         }
     }
     painter.restore();

@@ -23,9 +23,9 @@ QPolygonF symbolOutline(const QRectF& rect, core::Direction direction, bool left
 // Draws the symbol: a direction symbol's outline and its level's shading (low solid, middle a
 // centred dot, high 45-degree strokes rising to the right, clipped to the outline); a hold's
 // small open circle at the rect's bottom (the hold's start: time runs upward); a turn sign with
-// its pin. `ink` is the pen colour.
+// its pin. `ink` is the pen colour. `visible` (null: all of it) is the part that needs painting.
 void paintSymbol(QPainter& painter, const QRectF& rect, const core::SymbolValue& value,
-                 bool leftColumn, const QColor& ink);
+                 bool leftColumn, const QColor& ink, const QRectF& visible = {});
 
 // The signs of the weight the palette offers and the legend shows, in that order: the hold,
 // turns clockwise of 1/8, 1/4, 1/2 and 1 whole turn, then the same counter-clockwise.

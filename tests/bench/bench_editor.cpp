@@ -86,6 +86,9 @@ struct OpenWindow {
         (void)QTest::qWaitForWindowExposed(&window);
         if (!window.openBvh(QString::fromStdString(path)))
             std::exit(1);
+        // The staff makes its items over the next turns of the event loop (an hour: about ten,
+        // 30 ms in all, measured by `open`): the figures below are of the editor once it is open.
+        QTest::qWait(1000);
     }
 };
 
@@ -177,6 +180,8 @@ int benchScroll() {
         bar->setValue(bar->value() - 40);
         QApplication::processEvents(); // paints the exposed strip and puts it on the screen
         ms.push_back(static_cast<double>(timer.nsecsElapsed()) / 1e6);
+        if (std::getenv("KG_BENCH_SLOW") && ms.back() > 10)
+            std::printf("slow step %d at %d: %.1f ms\n", i, bar->value(), ms.back());
     }
     std::printf("score: %zu symbols\n", w.window.score().symbolCount());
     report("scroll: one step, staff repainted", ms);
