@@ -68,9 +68,9 @@ std::optional<core::Symbol> startingSymbol(const core::Score& score,
 StaffScene::StaffScene(QObject* parent) : QGraphicsScene(parent) {
     setBackgroundBrush(Qt::white);
     // The index's depth set, not chosen by Qt from the item count (deeper as it grows): the staff
-    // is tall and thin, and a symbol held for minutes then sits in thousands of cells, each
-    // visited when an edit moves or reshapes it. 10 levels halved a drag step's handling on the
-    // hour and kept scrolling as fast (docs/benchmarks.md).
+    // is tall and thin, and a symbol held for minutes then sits in many cells, each visited
+    // when an edit moves or reshapes it. 10 levels took a drag step's handling on the hour from
+    // 5.2 to 3.7 ms and kept scrolling as fast (docs/benchmarks.md).
     setBspTreeDepth(10);
     connect(this, &QGraphicsScene::selectionChanged, this, &StaffScene::syncSelection);
 }
