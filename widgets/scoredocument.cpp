@@ -162,7 +162,7 @@ core::Result<ScoreDocument::PreparedScore> ScoreDocument::prepare(core::Score so
                            .edited = std::move(edited),
                            .path = path};
     if (progress && !progress(kNotationShare))
-        return core::Error{.code = core::ErrorCode::Invalid, .message = "cancelled"};
+        return core::cancelledError();
     auto synth = core::startSynthesizer({.source = &m_motion.clip(),
                                          .skeleton = &m_motion.skeleton(),
                                          .sourceNotation = prepared.source.get(),

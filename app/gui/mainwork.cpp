@@ -12,10 +12,6 @@
 namespace kg::app {
 namespace {
 constexpr int kMessageMs = 5000;
-
-bool isCancelled(const core::Error& error) {
-    return error.message == "cancelled";
-}
 } // namespace
 
 void MainWindow::runLong(const QString& what,
@@ -34,7 +30,7 @@ bool MainWindow::readMotion(const QString& path) {
         loaded = widgets::MotionDocument::load(path, progress);
     });
     if (!*loaded) {
-        if (isCancelled(loaded->error()))
+        if (core::isCancelled(loaded->error()))
             statusBar()->showMessage(tr("Opening %1 cancelled").arg(name), kMessageMs);
         else
             showError(tr("Cannot open %1").arg(name),
@@ -51,7 +47,7 @@ core::Status MainWindow::setUpScore(const QString& what, const ScorePreparation&
     std::optional<core::Result<widgets::ScoreDocument::PreparedScore>> prepared;
     runLong(what, [&](const widgets::Progress& progress) { prepared = prepare(progress); });
     if (!*prepared) {
-        if (isCancelled(prepared->error()))
+        if (core::isCancelled(prepared->error()))
             statusBar()->showMessage(tr("Notation cancelled"), kMessageMs);
         return prepared->error();
     }
@@ -65,7 +61,7 @@ void MainWindow::notateClip(const core::JointMapping& mapping,
         return m_scoreDocument.prepareNotation(mapping, settings, progress);
     };
     core::Status done = setUpScore(tr("Notating..."), notate);
-    if (!done && !isCancelled(done.error()))
+    if (!done && !core::isCancelled(done.error()))
         showError(tr("Cannot notate the motion"), QString::fromStdString(done.error().message));
 }
 

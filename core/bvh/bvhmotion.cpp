@@ -191,10 +191,7 @@ Status parseMotion(LineReader& lines, const std::string& file, Clip& clip,
             continue;
         if (progress && frame % 4096 == 0 &&
             !progress(static_cast<double>(frame) / static_cast<double>(clip.frameCount)))
-            return Error{.code = ErrorCode::Invalid,
-                         .message = "cancelled",
-                         .file = file,
-                         .line = lines.lineNumber()};
+            return cancelledError(file, lines.lineNumber());
         std::size_t at = clip.frames.size();
         clip.frames.resize(at + channels);
         if (Status s = parseFrameLine(line, frame, lines.lineNumber(), file,

@@ -71,7 +71,7 @@ Status FrameLabeller::run(const std::function<bool(double)>& progress, FrameObse
     for (std::size_t batch = 0; batch < frames; batch += kLanes) {
         if (progress && batch % 4096 == 0 &&
             !progress(static_cast<double>(batch) / static_cast<double>(frames)))
-            return invalid("cancelled");
+            return cancelledError();
         const std::size_t lanes = std::min(kLanes, frames - batch);
         const double* rows[kLanes];
         for (std::size_t lane = 0; lane < lanes; ++lane)

@@ -2,6 +2,14 @@
 
 namespace kg::core {
 
+Error cancelledError(const std::string& file, int line) {
+    return {.code = ErrorCode::Invalid, .message = "cancelled", .file = file, .line = line};
+}
+
+bool isCancelled(const Error& error) {
+    return error.code == ErrorCode::Invalid && error.message == "cancelled";
+}
+
 Error syntaxError(const std::string& file, int line, int column, std::string message) {
     return Error{.code = ErrorCode::Syntax,
                  .message = std::move(message),

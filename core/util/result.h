@@ -26,6 +26,10 @@ struct Error {
 // A syntax error at a place in a file (line and column 1-based), as every reader reports one.
 Error syntaxError(const std::string& file, int line, int column, std::string message);
 
+// Work stopped because its progress callback said so (the user's Cancel), and how to tell.
+Error cancelledError(const std::string& file = {}, int line = 0);
+bool isCancelled(const Error& error);
+
 // Either a value or the Error that prevented it (an expected-style result; std::expected is
 // not usable with clang 14 and libstdc++ 12).
 template <class T> class Result {

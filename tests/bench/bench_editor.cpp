@@ -12,9 +12,8 @@
 //                             process start to the first painted window with the sample
 
 #include "mainwindow.h"
+#include "tiledsample.h"
 
-#include "bvh/bvhreader.h"
-#include "bvh/bvhwriter.h"
 #include "util/atomicfile.h"
 #include "widgets/skeletonpreview.h"
 #include "widgets/staffscene.h"
@@ -38,8 +37,6 @@
 
 namespace {
 
-using kg::core::Clip;
-
 void report(const char* what, std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     auto at = [&](double q) {
@@ -51,17 +48,11 @@ void report(const char* what, std::vector<double> ms) {
 
 // The sample tiled to `minutes` at 120 fps, written to a temporary file.
 std::string tiledClip(int minutes) {
-    const std::string sample =
-        std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh";
-    Clip clip = kg::core::readBvhFile(sample).value();
-    const std::vector<double> once = clip.frames;
-    for (int i = 1; i < 6 * minutes; ++i)
-        clip.frames.insert(clip.frames.end(), once.begin(), once.end());
-    clip.frameCount *= static_cast<std::size_t>(6 * minutes);
     const std::string path = (std::filesystem::temp_directory_path() /
                               ("kg-bench-" + std::to_string(minutes) + "min.bvh"))
                                  .string();
-    (void)kg::core::writeBvhFile(clip, path);
+    if (!kg::test::writeTiledSample(6 * minutes, path))
+        std::exit(1);
     return path;
 }
 

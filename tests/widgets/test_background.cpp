@@ -2,6 +2,7 @@
 // turning, the progress dialog comes up and its Cancel reaches the work, and a failure of the
 // work comes back to the caller.
 
+#include "eventloopticks.h"
 #include "widgets/backgroundwork.h"
 
 #include <catch2/catch.hpp>
@@ -24,10 +25,7 @@ TEST_CASE("long work runs while the window answers, and Cancel on its progress d
           "[background]") {
     QMainWindow window;
     window.show();
-    int ticks = 0;
-    QTimer tick;
-    QObject::connect(&tick, &QTimer::timeout, [&] { ++ticks; });
-    tick.start(5);
+    kg::test::EventLoopTicks ticks;
     // The user presses Cancel once the dialog is up.
     bool dialogSeen = false;
     QTimer user;
@@ -56,7 +54,7 @@ TEST_CASE("long work runs while the window answers, and Cancel on its progress d
     });
     CHECK(dialogSeen);
     CHECK(stopped);
-    CHECK(ticks > 20); // the window's timers ran all along (over half a second)
+    CHECK(ticks.count > 20); // the window's timers ran all along (over half a second)
     CHECK(window.findChild<QProgressDialog*>(QStringLiteral("progressDialog")) == nullptr);
 }
 

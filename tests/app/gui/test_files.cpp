@@ -2,9 +2,11 @@
 // opens by itself when a suggestion is not sure), notation settings re-notate, Export BVH from
 // the menu writes a file that reads back, a saved score opens again as it was.
 
+#include "eventloopticks.h"
 #include "glskip.h"
 #include "mainwindow.h"
 #include "testsupport.h"
+#include "tiledsample.h"
 
 #include "bvh/bvhreader.h"
 #include "bvh/bvhwriter.h"
@@ -337,22 +339,13 @@ TEST_CASE("a long capture opens with the window answering, and its staff is whol
           "[gui][files]") {
     // The sample tiled to ten minutes (72,000 frames): long enough that reading, notating and
     // setting synthesis up take a good part of a second.
-    Clip clip = readBvhFile(std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh")
-                    .value();
-    const std::vector<double> once = clip.frames;
-    for (int i = 1; i < 60; ++i)
-        clip.frames.insert(clip.frames.end(), once.begin(), once.end());
-    clip.frameCount *= 60;
     const std::string path = kg::test::tempPath("ten-minutes.bvh");
-    REQUIRE(writeBvhFile(clip, path).ok());
+    REQUIRE(kg::test::writeTiledSample(60, path));
     MainWindow window;
     window.show();
-    int ticks = 0;
-    QTimer tick;
-    QObject::connect(&tick, &QTimer::timeout, [&] { ++ticks; });
-    tick.start(5);
+    kg::test::EventLoopTicks ticks;
     REQUIRE(window.openBvh(QString::fromStdString(path)));
-    CHECK(ticks > 0); // the event loop ran while the file was read and notated
+    CHECK(ticks.count > 0); // the event loop ran while the file was read and notated
     CHECK(window.document().frameCount() == 72000);
     REQUIRE(window.scoreDocument().hasScore());
     // Every symbol has its item at once when asked for, though the staff makes them over a few

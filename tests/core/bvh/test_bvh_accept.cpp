@@ -172,6 +172,7 @@ TEST_CASE("reading reports how far it is, and stops when told to", "[bvh][accept
     Result<Clip> stopped = readBvhFile(path, {.progress = [](double) { return false; }});
     REQUIRE_FALSE(stopped.ok());
     CHECK(stopped.error().message == "cancelled");
+    CHECK(isCancelled(stopped.error()));
     CHECK(stopped.error().file == path);
     CHECK(stopped.error().line > 0);
 }
