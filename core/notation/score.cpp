@@ -45,8 +45,7 @@ Score withSourceSymbols(Score notated, const Score& source) {
         const ScoreColumn* original = source.column(column.key);
         for (Symbol& s : column.symbols) {
             const Symbol* same = original ? symbolAt(*original, s.start) : nullptr;
-            if (same && same->start == s.start && same->duration == s.duration &&
-                same->value == s.value) {
+            if (same && sameWriting(*same, s)) {
                 s = *same;
             } else {
                 s.id = nextId++;

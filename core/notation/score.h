@@ -77,6 +77,12 @@ struct Score {
     std::size_t symbolCount() const;
 };
 
+// Whether two symbols say the same (start, duration and value), wherever they came from: a
+// symbol of an edited score that says what the source notation's does is unchanged.
+inline bool sameWriting(const Symbol& a, const Symbol& b) {
+    return a.start == b.start && a.duration == b.duration && a.value == b.value;
+}
+
 // The symbol of `column` covering `tick` (start <= tick < end); null where there is none.
 const Symbol* symbolAt(const ScoreColumn& column, std::int64_t tick);
 const Symbol* findSymbol(const ScoreColumn& column, std::uint64_t id);

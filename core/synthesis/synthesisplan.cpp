@@ -17,10 +17,6 @@ namespace {
 // symbol: well inside a 45-degree sector even with the 5-degree hysteresis.
 constexpr double kLifeDegrees = 10.0;
 
-bool sameSymbol(const Symbol& a, const Symbol& b) {
-    return a.start == b.start && a.duration == b.duration && a.value == b.value;
-}
-
 // Whether `d` (performer frame, unit) lies in the sector of `value` with more than `margin`
 // degrees to each of its boundaries, so that hysteresis cannot keep an earlier label there.
 bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSettings& settings,
@@ -316,7 +312,7 @@ private:
         auto same =
             std::lower_bound(m_sourceSymbols.begin(), m_sourceSymbols.end(), s.start,
                              [](const Symbol& o, std::int64_t start) { return o.start < start; });
-        const bool unchanged = same != m_sourceSymbols.end() && sameSymbol(*same, s);
+        const bool unchanged = same != m_sourceSymbols.end() && sameWriting(*same, s);
         std::optional<glm::dvec3> templ = m_conversion.direction(m_source.key, s.value);
         if (unchanged || !templ || end <= first) {
             add({PlanPiece::Kind::Source, first, end, s.value, glm::dmat3(1.0), {0, 0, 1}});

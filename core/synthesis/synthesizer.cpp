@@ -2,6 +2,7 @@
 
 #include "kinematics/eulerangles.h"
 #include "kinematics/forwardkinematics.h"
+#include "kinematics/localtransform.h"
 #include "kinematics/posesolve.h"
 #include "kinematics/rotation.h"
 #include "kinematics/twobone.h"
@@ -440,10 +441,33 @@ void Synthesizer::shiftBody(std::int64_t frame) {
     const std::size_t stride = m_in.skeleton->channelCount;
     const SkeletonNode& mover = m_in.skeleton->nodes[static_cast<std::size_t>(m_weight->mover)];
     const double* row = m_in.source->frames.data() + f * stride;
+    const BodyTurn turn = m_weightPlan.turnAt(frame);
+    // Turned: about the vertical, after the shift (weightplan.h); the mover is the body's
+    // first rotated node, and no solve turns it, so its source rotation is the one to turn.
+    const glm::dvec3 move =
+        turn.identity() ? shift : turnMover(turn, shift, row, m_frames.data() + f * stride);
     for (int k = 0; k < 3; ++k) {
         const auto c = static_cast<std::size_t>(mover.positionChannel[static_cast<std::size_t>(k)]);
-        m_frames[f * stride + c] = row[c] + shift[k];
+        m_frames[f * stride + c] = row[c] + move[k];
     }
+}
+
+glm::dvec3 Synthesizer::turnMover(const BodyTurn& turn, const glm::dvec3& shift, const double* row,
+                                  double* out) const {
+    const Skeleton& s = *m_in.skeleton;
+    const SkeletonNode& mover = s.nodes[static_cast<std::size_t>(m_weight->mover)];
+    const bool add = s.positionRule == PositionRule::Add;
+    glm::dvec3 at(0.0); // the mover's world position: nothing above it rotates
+    for (int n = m_weight->mover; n >= 0; n = s.nodes[static_cast<std::size_t>(n)].parent)
+        at += localTranslation(s.nodes[static_cast<std::size_t>(n)], add, row);
+    Angles reference{};
+    for (std::size_t k = 0; k < 3; ++k)
+        reference[k] = row[mover.rotationChannel[k]];
+    const glm::dmat3 turned = glm::mat3_cast(turn.rotation) * localRotation(mover, row);
+    const Angles angles = eulerFromMatrix(turned, mover.rotationAxis, reference);
+    for (std::size_t k = 0; k < 3; ++k)
+        out[mover.rotationChannel[k]] = angles[k];
+    return turn.apply(at + shift) - at;
 }
 
 void Synthesizer::placeFeet(std::int64_t frame) {
@@ -499,7 +523,7 @@ void Synthesizer::placeFoot(int side, std::int64_t frame) {
     glm::dvec3 target = pos(leg.ankle) - m_weightPlan.shiftAt(frame) + aim.shift;
     glm::dquat rotation = glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]);
     if (aim.plant >= 0) {
-        const Plant& plant = m_weightPlan.plants[static_cast<std::size_t>(aim.plant)];
+        const Plant plant = m_weightPlan.plantAt(aim.plant, frame);
         // Near a plant the foot eases into (or out of) it: at rest when it touches down.
         target = aim.weight == 1.0 ? plant.ankle : target + (plant.ankle - target) * aim.weight;
         rotation = glm::slerp(rotation, plant.rotation, aim.weight);

@@ -71,6 +71,9 @@ private:
     // [first, end) outside which it changed only the body's offset.
     std::vector<std::pair<std::int64_t, std::int64_t>> replanWeight(const Score& edited);
     void shiftBody(std::int64_t frame); // the mover's position channels, source + shift
+    // The mover's rotation channels in `out` turned by `turn`; returns its position's change.
+    glm::dvec3 turnMover(const BodyTurn& turn, const glm::dvec3& shift, const double* row,
+                         double* out) const;
     void placeFeet(std::int64_t frame); // after the gestures: the body moved, the legs solved
     void placeFoot(int side, std::int64_t frame);
     bool legMoved(const std::vector<std::optional<glm::dvec3>>& wanted, int side) const;

@@ -3,6 +3,7 @@
 #include "notate/performerframe.h"
 #include "notation/columns.h"
 #include "notation/supportspans.h"
+#include "synthesis/turnplan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,10 +61,6 @@ glm::dvec3 travelOf(Direction d, const PerformerBasis& b) {
     return glm::dvec3(0.0);
 }
 
-bool sameSymbol(const Symbol& a, const Symbol& b) {
-    return a.start == b.start && a.duration == b.duration && a.value == b.value;
-}
-
 bool sameSupports(const Score& a, const Score& b) {
     for (const ColumnKey& key : supportColumns()) {
         const ScoreColumn* x = a.column(key);
@@ -73,7 +70,7 @@ bool sameSupports(const Score& a, const Score& b) {
         if (x->symbols.size() != y->symbols.size())
             return false;
         for (std::size_t i = 0; i < x->symbols.size(); ++i)
-            if (!sameSymbol(x->symbols[i], y->symbols[i]))
+            if (!sameWriting(x->symbols[i], y->symbols[i]))
                 return false;
     }
     return true;
@@ -89,6 +86,7 @@ struct StepSpan {
 
 struct Run {
     std::int64_t first = 0, end = 0;
+    bool plantedLate = false; // goes with the body at first, planted from a later frame on
     bool planted = false;
     glm::dvec3 startShift{0.0}, endShift{0.0}; // of the ankle from the source's at its ends
     std::int32_t plant = -1;
@@ -113,17 +111,21 @@ public:
             m_plan.feet[static_cast<std::size_t>(side)].assign(n, FootAim{});
             m_runs[static_cast<std::size_t>(side)].clear();
         }
+        m_plan.first = m_lo;
         findContacts();
         findSteps();
         planTravel();
         planJumps();
         for (int side = 0; side < 2; ++side)
             planFoot(side);
+        if (m_src.moverTurns)
+            planBodyTurns();
+        for (int side = 0; side < 2; ++side)
+            fixInRoom(side);
         planLevels();
         planReach();
         for (int side = 0; side < 2; ++side)
             liftFreedFoot(side);
-        m_plan.first = m_lo;
         m_plan.rootShift.resize(n);
         for (std::size_t f = 0; f < n; ++f)
             m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
@@ -143,10 +145,10 @@ private:
             const std::vector<Symbol>& x = a ? a->symbols : none;
             const std::vector<Symbol>& y = b ? b->symbols : none;
             std::size_t head = 0, tail = 0;
-            while (head < x.size() && head < y.size() && sameSymbol(x[head], y[head]))
+            while (head < x.size() && head < y.size() && sameWriting(x[head], y[head]))
                 ++head;
             while (tail + head < x.size() && tail + head < y.size() &&
-                   sameSymbol(x[x.size() - 1 - tail], y[y.size() - 1 - tail]))
+                   sameWriting(x[x.size() - 1 - tail], y[y.size() - 1 - tail]))
                 ++tail;
             for (const std::vector<Symbol>* v : {&x, &y})
                 for (std::size_t i = head; i + tail < v->size(); ++i) {
@@ -226,7 +228,7 @@ private:
                 const bool kept = before && [&] {
                     auto it =
                         std::ranges::lower_bound(before->symbols, s.start, {}, &Symbol::start);
-                    return it != before->symbols.end() && sameSymbol(*it, s);
+                    return it != before->symbols.end() && sameWriting(*it, s);
                 }();
                 StepSpan step{.side = side,
                               .first = std::min(m_frames - 1, firstFrameAt(s.start, m_settings)),
@@ -457,6 +459,7 @@ private:
             const std::int64_t end = after ? after->first : m_hi;
             for (std::int64_t f = first; f < end; ++f) {
                 FootAim& aim = aims[w(f)];
+                aim = FootAim{};
                 const double u =
                     static_cast<double>(f - first + 1) / static_cast<double>(end - first + 1);
                 if (before && after)
@@ -473,7 +476,7 @@ private:
                 const double down = -glm::dot(aim.shift, m_up);
                 if (low < plantFloor(side) && down > 0.0)
                     aim.shift += m_up * std::min(down, plantFloor(side) - low);
-                if (after && after->planted && u > 0.5)
+                if (after && after->planted && !after->plantedLate && u > 0.5)
                     aim = {
                         .shift = aim.shift, .plant = after->plant, .weight = smooth(2.0 * u - 1.0)};
                 else if (before && before->planted && u < 0.5)
@@ -484,11 +487,101 @@ private:
         }
     }
 
+    // An edited turn turns the body about its support (turnplan.h), as the rest of the plan
+    // puts the feet and the pelvis.
+    void planBodyTurns() {
+        TurnPlan turns = planTurns(
+            {.source = &m_src,
+             .sourceNotation = &m_source,
+             .edited = &m_edited,
+             .first = m_lo,
+             .end = m_hi,
+             .pivot = [this](Side column, std::int64_t f) { return turnPivot(column, f); },
+             .onFloor =
+                 [this](std::int64_t f) {
+                     return static_cast<std::uint8_t>((m_floor[0][w(f)] ? 1 : 0) |
+                                                      (m_floor[1][w(f)] ? 2 : 0));
+                 }});
+        m_plan.turns = std::move(turns.turns);
+        m_pivots = std::move(turns.pivots);
+        if (!m_plan.turns.empty())
+            m_plan.turnAfter = m_plan.turns.back();
+    }
+
+    // A foot on the floor while the body turns on the other one stays where it stands in the
+    // room, planted there: going with the body, it would be dragged round the pivot.
+    void fixInRoom(int side) {
+        if (m_plan.turns.empty())
+            return;
+        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        bool changed = false;
+        for (Run& run : m_runs[static_cast<std::size_t>(side)]) {
+            const std::int64_t from = turnsAgainst(run, side == 0 ? 1 : 2);
+            if (from >= run.end)
+                continue;
+            if (run.planted) {
+                m_plan.plants[static_cast<std::size_t>(run.plant)].turnFrame = run.first;
+            } else {
+                // Where it stands as the turn begins, as the source foot stood then.
+                run.planted = run.plantedLate = true;
+                run.plant = static_cast<std::int32_t>(m_plan.plants.size());
+                m_plan.plants.push_back(
+                    Plant{.ankle = ankle(side, from) + aims[w(from)].shift,
+                          .rotation = glm::dquat(track(side).rotation[at(from)]),
+                          .poseFrame = static_cast<std::int64_t>(at(from)),
+                          .turnFrame = from});
+            }
+            run.endShift = m_plan.plantAt(run.plant, run.end - 1).ankle - ankle(side, run.end - 1);
+            for (std::int64_t f = run.plantedLate ? from : run.first; f < run.end; ++f)
+                aims[w(f)] = FootAim{.plant = run.plant, .weight = 1.0};
+            changed = true;
+        }
+        if (changed)
+            swingBetweenRuns(side);
+    }
+
+    // The frame before the first of the run at which a turn that does not pivot on the foot
+    // (bit 1 left, 2 right) turns the body; the run's end if none does.
+    std::int64_t turnsAgainst(const Run& run, std::uint8_t foot) const {
+        for (std::int64_t f = run.first + 1; f < run.end; ++f)
+            if (m_pivots[w(f)] != 0 && (m_pivots[w(f)] & foot) == 0)
+                return f - 1;
+        return run.end;
+    }
+
+    // Where a turn in the column stands at frame f: the middle of the foot on the floor (of both
+    // feet across both columns), under the pelvis in the air.
+    TurnPivot turnPivot(Side column, std::int64_t f) const {
+        // The column's foot; where it is off the floor, the foot that is on it.
+        const bool own = column == Side::Centre || m_floor[column == Side::Left ? 0 : 1][w(f)];
+        const bool left = (column != Side::Right || !own) && m_floor[0][w(f)];
+        const bool right = (column != Side::Left || !own) && m_floor[1][w(f)];
+        if (left && right)
+            return {0.5 * (footMiddle(0, f) + footMiddle(1, f)), 3};
+        if (left || right)
+            return {footMiddle(left ? 0 : 1, f), static_cast<std::uint8_t>(left ? 1 : 2)};
+        return {0.5 * (movedHip(0, f) + movedHip(1, f)), 0};
+    }
+
+    // The middle of the foot (between ankle and tip) where the plan puts it at frame f.
+    glm::dvec3 footMiddle(int side, std::int64_t f) const {
+        const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
+        const FootTrack& t = track(side);
+        if (aim.plant >= 0 && aim.weight == 1.0) {
+            const Plant& plant = m_plan.plants[static_cast<std::size_t>(aim.plant)];
+            const auto r = static_cast<std::size_t>(plant.poseFrame);
+            const glm::dvec3 tip = glm::dvec3(t.toe[r]) - glm::dvec3(t.ankle[r]);
+            const glm::dquat turned = plant.rotation * glm::inverse(glm::dquat(t.rotation[r]));
+            return plant.ankle + 0.5 * (turned * tip);
+        }
+        return 0.5 * (ankle(side, f) + glm::dvec3(t.toe[at(f)])) + aim.shift;
+    }
+
     // Where the foot's ankle is aimed at frame f while on the floor.
     glm::dvec3 standingAnkle(int side, std::int64_t f) const {
         const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
         if (aim.plant >= 0 && aim.weight == 1.0)
-            return m_plan.plants[static_cast<std::size_t>(aim.plant)].ankle;
+            return m_plan.plantAt(aim.plant, f).ankle;
         return ankle(side, f) + aim.shift;
     }
     glm::dvec3 movedHip(int side, std::int64_t f) const {
@@ -630,6 +723,7 @@ private:
     std::vector<double> m_rise;       // a jump's arc above the source
     std::vector<double> m_lower;      // the pelvis's change for levels and reach
     std::array<std::vector<Run>, 2> m_runs;
+    std::vector<std::uint8_t> m_pivots; // per window frame, the feet turns pivot on (turnplan.h)
     WeightPlan m_plan;
 };
 
@@ -640,6 +734,26 @@ glm::dvec3 WeightPlan::shiftAt(std::int64_t f) const {
         return glm::dvec3(0.0);
     const auto i = static_cast<std::size_t>(f - first);
     return i < rootShift.size() ? rootShift[i] : after;
+}
+
+BodyTurn WeightPlan::turnAt(std::int64_t f) const {
+    if (turns.empty() || f < first)
+        return BodyTurn{};
+    const auto i = static_cast<std::size_t>(f - first);
+    return i < turns.size() ? turns[i] : turnAfter;
+}
+
+Plant WeightPlan::plantAt(std::int32_t k, std::int64_t f) const {
+    Plant plant = plants[static_cast<std::size_t>(k)];
+    if (plant.turnFrame < 0)
+        return plant;
+    const BodyTurn now = turnAt(f), then = turnAt(plant.turnFrame);
+    if (now == then)
+        return plant;
+    const BodyTurn move = now.inverse().after(then);
+    plant.ankle = move.apply(plant.ankle);
+    plant.rotation = move.rotation * plant.rotation;
+    return plant;
 }
 
 FootAim WeightPlan::aimAt(int side, std::int64_t f) const {
@@ -656,7 +770,7 @@ bool WeightPlan::follows(int side, std::int64_t f) const {
 }
 
 bool WeightPlan::sameAt(const WeightPlan& other, std::int64_t f) const {
-    if (shiftAt(f) != other.shiftAt(f))
+    if (shiftAt(f) != other.shiftAt(f) || turnAt(f) != other.turnAt(f))
         return false;
     for (int side = 0; side < 2; ++side) {
         const FootAim x = aimAt(side, f);
@@ -694,7 +808,7 @@ framesThatDiffer(const WeightPlan& a, const WeightPlan& b, std::int64_t frames) 
         else
             out.push_back({f, f + 1});
     }
-    if (hi < frames && a.shiftAt(hi) != b.shiftAt(hi)) {
+    if (hi < frames && (a.shiftAt(hi) != b.shiftAt(hi) || a.turnAt(hi) != b.turnAt(hi))) {
         if (!out.empty() && out.back().second == hi)
             out.back().second = frames;
         else

@@ -13,7 +13,9 @@
 // - a free foot goes smoothly from where it left the floor to where it lands, and is lifted clear
 //   of the floor where the source foot touched it but the score now says it is free;
 // - a gap in both columns that the source did not have is a jump: the body follows a ballistic
-//   arc; the supporting leg's level lowers or raises the pelvis; a foot out of reach lowers it.
+//   arc; the supporting leg's level lowers or raises the pelvis; a foot out of reach lowers it;
+// - a turn the scores do not share turns the whole body about the vertical through its support
+//   (the source's own turn undone, the edited one done), and it stays turned afterwards.
 //
 // A plan whose support columns equal the source's is empty: nothing moves (bit-identical).
 
@@ -34,7 +36,29 @@ struct Plant {
     glm::dvec3 ankle{0.0};
     glm::dquat rotation{1.0, 0.0, 0.0, 0.0};
     std::int64_t poseFrame = 0; // the source frame the pose is taken from (its toes' too)
+    // -1: the pose turns with the body (the foot a turn pivots on); otherwise the frame whose
+    // body turn puts it in the room, where it then stays while the body turns on.
+    std::int64_t turnFrame = -1;
     friend bool operator==(const Plant&, const Plant&) = default;
+};
+
+// A turn of the whole body about the room's vertical: x -> rotation * x + shift (the shift
+// keeps the support's vertical in place). Applied last, to the body as the rest of the plan put
+// it: everything else is planned as if the body had not turned.
+struct BodyTurn {
+    glm::dquat rotation{1.0, 0.0, 0.0, 0.0};
+    glm::dvec3 shift{0.0};
+    bool identity() const { return *this == BodyTurn{}; }
+    BodyTurn inverse() const {
+        const glm::dquat back = glm::conjugate(rotation);
+        return {back, -(back * shift)};
+    }
+    glm::dvec3 apply(const glm::dvec3& x) const { return rotation * x + shift; }
+    // This turn after `first`.
+    BodyTurn after(const BodyTurn& first) const {
+        return {rotation * first.rotation, rotation * first.shift + shift};
+    }
+    friend bool operator==(const BodyTurn&, const BodyTurn&) = default;
 };
 
 struct FootAim {
@@ -52,6 +76,8 @@ struct WeightPlan {
     std::array<std::vector<FootAim>, 2> feet; // per foot (0 left), per window frame
     glm::dvec3 after{0.0};                    // the body's offset after the window
     std::vector<Plant> plants;
+    std::vector<BodyTurn> turns; // per window frame; empty: the body turns as in the source
+    BodyTurn turnAfter;          // the body's turn after the window
 
     bool active() const { return !rootShift.empty(); }
     // The frame after the window (0 for an empty plan).
@@ -60,6 +86,11 @@ struct WeightPlan {
     }
     // The body's offset at frame f (any frame of the clip).
     glm::dvec3 shiftAt(std::int64_t f) const;
+    // The body's turn at frame f, applied after its offset (any frame of the clip).
+    BodyTurn turnAt(std::int64_t f) const;
+    // Plant k as frame f's body sees it before its turn (for a plant that stays in the room
+    // while the body turns, it moves against the turn).
+    Plant plantAt(std::int32_t k, std::int64_t f) const;
     // Where the foot is aimed at frame f (outside the window: with the body).
     FootAim aimAt(int side, std::int64_t f) const;
     // Whether the foot goes where the body takes it at frame f (no leg to solve).

@@ -129,6 +129,7 @@ std::optional<WeightSource> measureWeightSource(const WeightSourceInput& in) {
                      .measure = std::move(*measured),
                      .room = RoomAxes(in.mapping->up)};
     out.mover = mover;
+    out.moverTurns = in.skeleton->nodes[static_cast<std::size_t>(mover)].rotationCount == 3;
     trackFeet(out, *in.clip, *in.skeleton);
     measureHabits(out);
     return out;

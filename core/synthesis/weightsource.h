@@ -33,6 +33,7 @@ struct WeightSource {
     std::array<double, 2>
         clearance{}; // median height of the lowest point above the floor in contact
     int mover = -1;  // the node whose position channels carry the body (no rotated ancestor)
+    bool moverTurns = false; // it has three rotation channels too: an edited turn can turn it
 };
 
 struct WeightSourceInput {

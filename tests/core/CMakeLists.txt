@@ -17,6 +17,7 @@ add_executable(kgcore_tests
   ../app/cli/test_cli_notation.cpp
   synthesis/test_synthesizer.cpp
   synthesis/test_plantedfeet.cpp
+  synthesis/test_turns.cpp
   ../app/cli/test_cli_synthesis.cpp
   test_hostile.cpp
   test_fuzz_regressions.cpp

@@ -1,0 +1,45 @@
+#pragma once
+// How an edited score turns the body (docs/supports.md section 7, "Turns"): per frame of the
+// weight plan's window, the turn of the whole body about the vertical through its support that
+// makes its facing follow the edited turn signs instead of the source's. A turn sign the two
+// scores share turns nothing more (the capture turns as it did); one whose amount or sense the
+// edit changed turns the body by the change, over the frames the capture turned in where the
+// turn's foot alone is on the floor (the other foot, free, is carried round; on the floor it
+// would be dragged), smoothly. Each frame's share of a turn goes about the support of its column
+// in that frame, where the turn so far has put it: the middle of the foot on the floor, of both
+// feet, or under the pelvis in the air.
+
+#include "notation/score.h"
+#include "synthesis/weightplan.h"
+#include "synthesis/weightsource.h"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace kg::core {
+
+struct TurnPivot {
+    glm::dvec3 at{0.0};    // as the rest of the plan puts the body, before its turn
+    std::uint8_t feet = 0; // the feet it stands on: bit 1 left, 2 right; 0 in the air
+};
+
+struct TurnPlanInput {
+    const WeightSource* source = nullptr;
+    const Score* sourceNotation = nullptr;
+    const Score* edited = nullptr;
+    std::int64_t first = 0, end = 0; // the window's frames
+    // Where a turn in the column stands at a frame, as the rest of the plan puts the body.
+    std::function<TurnPivot(Side column, std::int64_t frame)> pivot;
+    // The feet on the floor at a frame (bit 1 left, 2 right).
+    std::function<std::uint8_t(std::int64_t frame)> onFloor;
+};
+
+struct TurnPlan {
+    std::vector<BodyTurn> turns;      // per window frame; empty: the turn signs are the same
+    std::vector<std::uint8_t> pivots; // per window frame: the feet turning ones pivot on (bits)
+};
+
+TurnPlan planTurns(const TurnPlanInput& input);
+
+} // namespace kg::core

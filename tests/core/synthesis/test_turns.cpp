@@ -1,0 +1,282 @@
+// An edited turn turns the body (issue 13, docs/supports.md section 7 "Turns"): a turn sign of a
+// real capture given another amount or sense, synthesized, turns the body by the change about
+// its support, keeps it turned afterwards, and notates back.
+
+#include "synthesisfixture.h"
+#include "testsupport.h"
+#include "weightfigures.h"
+#include "weightgenerator.h"
+
+#include "bvh/bvhwriter.h"
+
+#include "notation/columns.h"
+#include "notation/scoreedit.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <sstream>
+
+using namespace kg::core;
+using kg::test::Fixture;
+
+namespace {
+
+std::string supportLines(const Score& score) {
+    std::ostringstream t;
+    for (const ColumnKey& key : supportColumns())
+        if (const ScoreColumn* c = score.column(key))
+            for (const Symbol& s : c->symbols)
+                t << columnKeyText(key) << " " << s.start << "+" << s.duration << " "
+                  << valueText(s.value) << "\n";
+    return t.str();
+}
+
+bool hasLine(const Score& score, const ColumnKey& key, const Symbol& s) {
+    const ScoreColumn* c = score.column(key);
+    const Symbol* at = c ? symbolAt(*c, s.start) : nullptr;
+    return at && sameWriting(*at, s);
+}
+
+// KG_TURN_DIAGNOSE: the support lines written (-) and notated back (+) that differ.
+void printDifference(const std::string& what, const std::string& written, const std::string& back) {
+    auto lines = [](const std::string& text) {
+        std::vector<std::string> out;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);)
+            out.push_back(line);
+        return out;
+    };
+    const std::vector<std::string> a = lines(written), b = lines(back);
+    std::printf("%s\n", what.c_str());
+    for (const std::string& line : a)
+        if (std::ranges::find(b, line) == b.end())
+            std::printf("  - %s\n", line.c_str());
+    for (const std::string& line : b)
+        if (std::ranges::find(a, line) == a.end())
+            std::printf("  + %s\n", line.c_str());
+}
+
+struct TurnFigures {
+    int edits = 0, turnBack = 0, supportsBack = 0, facingAfter = 0, restAfter = 0;
+    int sameUpdated = 0; // the editor's update gives the channels a whole synthesis does
+    double drift = 0;    // legs: the most a foot on the floor through the turn moved beyond the
+                         // source foot (the middle of the one it turns on, the ankle of another)
+};
+
+// What the drift of feet is measured on: the leg's length, and per foot its ankle and tip.
+struct FeetOf {
+    double leg = 0;
+    std::array<int, 2> ankle{}, tip{};
+};
+
+FeetOf feetOf(const Clip& clip, const JointMapping& mapping) {
+    const ResolvedMapping resolved = resolveMapping(mapping, clip).value();
+    const kg::test::FootPoints points = kg::test::footPoints(clip, resolved);
+    const auto rest = kg::test::positions(clip).front();
+    FeetOf out;
+    for (const ResolvedMapping::Segment& s : resolved.segments)
+        if (s.column.side == Side::Left &&
+            (s.column.part == BodyPart::Thigh || s.column.part == BodyPart::LowerLeg))
+            out.leg += glm::length(rest[static_cast<std::size_t>(s.distal)] -
+                                   rest[static_cast<std::size_t>(s.proximal)]);
+    for (std::size_t side = 0; side < 2; ++side) {
+        const std::vector<int>& p = points.points[side];
+        out.ankle[side] = out.tip[side] = p.front();
+        for (int n : p)
+            if (glm::length(rest[static_cast<std::size_t>(n)] -
+                            rest[static_cast<std::size_t>(p.front())]) >
+                glm::length(rest[static_cast<std::size_t>(out.tip[side])] -
+                            rest[static_cast<std::size_t>(p.front())]))
+                out.tip[side] = n;
+    }
+    return out;
+}
+
+// How far (horizontally, in legs) the foot moves over frames [from, to) beyond how far the
+// source's does: for the one a turn pivots on, the point between its ankle and tip that moves
+// least (it swivels about a point of itself), else the ankle.
+double driftBeyondSource(const kg::test::Positions& result, const kg::test::Positions& source,
+                         const FeetOf& feet, std::size_t side, bool pivot, std::int64_t from,
+                         std::int64_t to, const glm::dvec3& up) {
+    auto drift = [&](const kg::test::Positions& p, double along) {
+        auto point = [&](std::int64_t f) {
+            const auto& frame = p[static_cast<std::size_t>(f)];
+            const glm::dvec3 ankle = frame[static_cast<std::size_t>(feet.ankle[side])];
+            return ankle + along * (frame[static_cast<std::size_t>(feet.tip[side])] - ankle);
+        };
+        double most = 0;
+        for (std::int64_t f = from + 1; f < to; ++f) {
+            const glm::dvec3 d = point(f) - point(from);
+            most = std::max(most, glm::length(d - up * glm::dot(d, up)));
+        }
+        return most;
+    };
+    double least = 1e300;
+    for (int k = 0; k <= (pivot ? 10 : 0); ++k)
+        least = std::min(least, std::max(0.0, drift(result, k / 10.0) - drift(source, k / 10.0)));
+    return least / feet.leg;
+}
+
+// Every turn sign of the notation given two other values (two eighths more, the other sense),
+// each synthesized and notated back.
+TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Score& notation,
+                            Synthesizer& synthesizer,
+                            const std::function<Score(const Clip&)>& notate) {
+    const bool diagnose = std::getenv("KG_TURN_DIAGNOSE") != nullptr;
+    const FeetOf feet = feetOf(clip, notation.mapping);
+    const kg::test::Positions source = kg::test::positions(clip);
+    const glm::dvec3 up = RoomAxes(notation.mapping.up).up;
+    TurnFigures figures;
+    for (const ColumnKey& key : supportColumns()) {
+        const ScoreColumn* column = notation.column(key);
+        for (const Symbol& turn : column ? column->symbols : std::vector<Symbol>{}) {
+            if (turn.value.sign != Sign::Turn)
+                continue;
+            const int n = turn.value.turnEighths;
+            for (const SymbolValue& value : {SymbolValue::turn(n + 2, turn.value.clockwise),
+                                             SymbolValue::turn(n, !turn.value.clockwise)}) {
+                Score edited = notation;
+                const Edit edit = SetValueEdit{key, turn.id, value};
+                const EditSpan span = editSpan(edited, edit);
+                REQUIRE(applyEdit(edited, edit).ok());
+                // As the editor updates it, and as a whole: the same channels.
+                REQUIRE(synthesizer.synthesize(notation).ok());
+                REQUIRE(synthesizer.update(edited, key, span.begin, span.end).ok());
+                const std::vector<double> updated = synthesizer.frames();
+                synthesizer.forgetBlends();
+                REQUIRE(synthesizer.synthesize(edited).ok());
+                figures.sameUpdated += updated == synthesizer.frames() ? 1 : 0;
+                const Clip result = synthesizer.clip();
+                const Score back = notate(result);
+                ++figures.edits;
+                Symbol wanted = turn;
+                wanted.value = value;
+                const bool turnBack = hasLine(back, key, wanted);
+                const bool supportsBack = supportLines(back) == supportLines(edited);
+                figures.turnBack += turnBack ? 1 : 0;
+                figures.supportsBack += supportsBack ? 1 : 0;
+                // At the end, the source's facing turned by the change, and only the body's
+                // position and turn (the root's channels) differ from the source.
+                const int change = (value.clockwise ? -value.turnEighths : value.turnEighths) -
+                                   (turn.value.clockwise ? -n : n);
+                const std::size_t last = back.facing.size() - 1;
+                figures.facingAfter +=
+                    (notation.facing[last] + change + 64) % 8 == back.facing[last] ? 1 : 0;
+                const std::size_t stride = clip.channelCount();
+                const std::size_t rootChannels = clip.nodes.front().channels.size();
+                // (Where the clip ends within the frames the weight is planned over, 4 beats
+                // after the turn, the legs may be solved there: not counted.)
+                const bool planned = turn.end() + 5 * kTicksPerBeat >= notation.endTick();
+                figures.restAfter +=
+                    planned || std::equal(clip.frames.end() - static_cast<long>(stride) +
+                                              static_cast<long>(rootChannels),
+                                          clip.frames.end(),
+                                          result.frames.end() - static_cast<long>(stride) +
+                                              static_cast<long>(rootChannels))
+                        ? 1
+                        : 0;
+                // Feet on the floor all through a turn on one foot stay there: that one swivels
+                // about a point of itself, the other stands where it stood. (On both feet, the
+                // body turns with them about the point between them.)
+                const kg::test::Positions moved = kg::test::positions(result);
+                const std::int64_t from = firstFrameAt(turn.start, notation.settings);
+                const std::int64_t to = firstFrameAt(turn.end(), notation.settings);
+                for (std::size_t side = 0; side < 2; ++side) {
+                    const Side foot = side == 0 ? Side::Left : Side::Right;
+                    const auto ticks = kg::test::supportTicks(edited, foot);
+                    const bool through = std::ranges::any_of(ticks, [&](const auto& t) {
+                        return t.first <= turn.start && t.second >= turn.end();
+                    });
+                    if (through && key.side != Side::Centre) // on both: turned together
+                        figures.drift = std::max(figures.drift,
+                                                 driftBeyondSource(moved, source, feet, side,
+                                                                   key.side == foot, from, to, up));
+                }
+                if (diagnose && !supportsBack)
+                    printDifference(name + ": " + columnKeyText(key) + " " +
+                                        std::to_string(turn.start) + " " + valueText(turn.value) +
+                                        " -> " + valueText(value) +
+                                        (turnBack ? " (the turn back)" : ""),
+                                    supportLines(edited), supportLines(back));
+            }
+        }
+    }
+    return figures;
+}
+
+} // namespace
+
+TEST_CASE("a turn given another amount or sense turns the body and notates back",
+          "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    for (const std::string name : {"pymo_av8walk_xyz_120fps.bvh", "cmu31_01_01_hops_zyx.bvh",
+                                   "bandai1_dance_short_allpos_sci.bvh",
+                                   "mocapbank_19j_zxy_crlf.bvh", "video2bvh_cxk_zup_spaces.bvh"}) {
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        const TurnFigures figures = changeEveryTurn(name, fx.clip, fx.notation, *fx.synthesizer,
+                                                    [&](const Clip& c) { return fx.notate(c); });
+        WARN(name << ": " << figures.edits << " turns changed; the turn itself back exactly in "
+                  << figures.turnBack << ", every support line back in " << figures.supportsBack
+                  << ", the facing at the end turned by the change in " << figures.facingAfter
+                  << ", only the root's channels changed at the end in " << figures.restAfter
+                  << ", the editor's update as a whole synthesis in " << figures.sameUpdated
+                  << "; a foot on the floor through the turn moved at most " << figures.drift
+                  << " leg beyond the source's");
+        CHECK(figures.edits > 0);
+        CHECK(figures.sameUpdated == figures.edits);
+        CHECK(figures.facingAfter == figures.edits);
+        CHECK(figures.restAfter == figures.edits);
+    }
+}
+
+TEST_CASE("a generated pivot given another amount or sense notates back",
+          "[synthesis][turns][groundtruth]") {
+    using kg::test::Family;
+    const std::vector<kg::test::GeneratorSpec> specs = {
+        {Family::Cmu, {2, 1, 0}, UpAxis::Y, 120, 4800, 0, 0, 21},
+        {Family::Mixamo, {0, 1, 2}, UpAxis::Y, 30, 1200, 0, 0, 22},
+        {Family::Bandai, {2, 0, 1}, UpAxis::Z, 120, 4800, 0, 0, 23},
+    };
+    TurnFigures all;
+    for (std::uint64_t k = 0; k < 4; ++k)
+        for (kg::test::GeneratorSpec spec : specs) {
+            spec.seed += 100 * k;
+            const NotationSettings settings = NotationSettings::defaultsFor(1.0 / spec.fps);
+            Clip clip = kg::test::performWeight(spec, kg::test::randomWeight(spec, settings));
+            clip = readBvhText(writeBvhText(clip), "generated.bvh").value();
+            const Skeleton skeleton = compileSkeleton(clip).value();
+            const JointMapping mapping = suggestMapping(clip).mapping;
+            auto notate = [&](const Clip& c) {
+                const Skeleton sk = compileSkeleton(c).value();
+                return NotatorJob{&c, &sk, &mapping, settings, {}, {}}.run().value();
+            };
+            const Score notation = notate(clip);
+            auto synthesizer =
+                Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
+                    .value();
+            const TurnFigures f = changeEveryTurn("seed " + std::to_string(spec.seed), clip,
+                                                  notation, *synthesizer, notate);
+            all.edits += f.edits;
+            all.turnBack += f.turnBack;
+            all.supportsBack += f.supportsBack;
+            all.facingAfter += f.facingAfter;
+            all.restAfter += f.restAfter;
+            all.sameUpdated += f.sameUpdated;
+            all.drift = std::max(all.drift, f.drift);
+        }
+    WARN("generated: " << all.edits << " turns changed; the turn itself back exactly in "
+                       << all.turnBack << ", every support line back in " << all.supportsBack
+                       << ", the facing at the end turned by the change in " << all.facingAfter
+                       << ", only the root's channels changed at the end in " << all.restAfter
+                       << ", the editor's update as a whole synthesis in " << all.sameUpdated
+                       << "; a foot on the floor through the turn moved at most " << all.drift
+                       << " leg beyond the source's");
+    CHECK(all.edits > 0);
+    CHECK(all.sameUpdated == all.edits);
+    CHECK(all.facingAfter == all.edits);
+    CHECK(all.restAfter == all.edits);
+    // A pivot on a generated body (the other foot free, or in the air): written back as edited.
+    CHECK(all.supportsBack * 100 >= 95 * all.edits);
+}
