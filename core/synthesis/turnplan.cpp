@@ -73,25 +73,36 @@ public:
 
 private:
     // The source's turn signs that the edited score has at the same time with another amount
-    // or sense. A turn moved, stretched, inserted or deleted keeps the capture's turn for now
+    // or sense, or not at all (no turn sign in their column over their ticks: deleted, or
+    // given another sign). A turn moved, stretched or inserted keeps the capture's turn for now
     // (docs/supports.md section 7, "What does not hold yet").
     void collect(const ScoreColumn* source, const ScoreColumn* edited) {
         if (!source || !edited)
             return;
         for (const Symbol& s : source->symbols) {
-            const Symbol* now = symbolAt(*edited, s.start);
-            if (s.value.sign != Sign::Turn || !s.source || !now || now->start != s.start ||
-                now->duration != s.duration || now->value.sign != Sign::Turn ||
-                now->value == s.value)
+            if (s.value.sign != Sign::Turn || !s.source)
                 continue;
+            const Symbol* now = symbolAt(*edited, s.start);
+            const bool changed = now && now->start == s.start && now->duration == s.duration &&
+                                 now->value.sign == Sign::Turn && now->value != s.value;
+            if (!changed && turnDuring(*edited, s.start, s.end()))
+                continue; // moved or stretched: the capture's turn is kept
             ChangedTurn turn{.column = source->key.side,
                              .first = std::clamp(s.source->first, m_in.first, m_in.end - 1),
-                             .change = signedDegrees(now->value) - signedDegrees(s.value)};
+                             .change = (changed ? signedDegrees(now->value) : 0.0) -
+                                       signedDegrees(s.value)};
             turn.end = std::clamp(s.source->end, turn.first + 1, m_in.end);
             widen(turn, signedDegrees(s.value) > 0.0 ? 1.0 : -1.0);
             turn.profile = profileOf(turn, signedDegrees(s.value));
             m_turns.push_back(std::move(turn));
         }
+    }
+
+    // Whether the column has a turn sign over ticks [from, to).
+    static bool turnDuring(const ScoreColumn& column, std::int64_t from, std::int64_t to) {
+        return std::ranges::any_of(column.symbols, [&](const Symbol& s) {
+            return s.value.sign == Sign::Turn && s.start < to && s.end() > from;
+        });
     }
 
     // The sign's frames start where the facing has already left its direction by up to the

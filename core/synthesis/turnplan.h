@@ -1,13 +1,13 @@
 #pragma once
 // How an edited score turns the body (docs/supports.md section 7, "Turns"): per frame of the
-// weight plan's window, the turn of the whole body about the vertical through its support that
-// makes its facing follow the edited turn signs instead of the source's. A turn sign the two
-// scores share turns nothing more (the capture turns as it did); one whose amount or sense the
-// edit changed turns the body by the change, over the frames the capture turned in where the
-// turn's foot alone is on the floor (the other foot, free, is carried round; on the floor it
-// would be dragged), smoothly. Each frame's share of a turn goes about the support of its column
-// in that frame, where the turn so far has put it: the middle of the foot on the floor, of both
-// feet, or under the pelvis in the air.
+// weight plan's window, the turn of the whole body about the vertical that makes its facing
+// follow the edited turn signs instead of the source's. A turn sign the two scores share turns
+// nothing more (the capture turns as it did); one whose amount or sense the edit changed, or
+// that it deleted, turns the body by the change (back by the whole turn), over the frames the
+// capture turned in, as it turned there while only the sign's foot was on the floor (a smooth
+// ramp where it did not turn then). Each frame's share goes about the support of the sign's
+// column in that frame, where the turn so far has put it: the middle of the foot, of both feet,
+// or under the pelvis in the air.
 
 #include "notation/score.h"
 #include "synthesis/weightplan.h"

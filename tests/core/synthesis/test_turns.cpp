@@ -11,10 +11,13 @@
 
 #include "notation/columns.h"
 #include "notation/scoreedit.h"
+#include "notation/supportedits.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <map>
+#include <optional>
 #include <sstream>
 
 using namespace kg::core;
@@ -30,6 +33,15 @@ std::string supportLines(const Score& score) {
                 t << columnKeyText(key) << " " << s.start << "+" << s.duration << " "
                   << valueText(s.value) << "\n";
     return t.str();
+}
+
+bool turnDuring(const Score& score, std::int64_t from, std::int64_t to) {
+    for (const ColumnKey& key : supportColumns())
+        if (const ScoreColumn* c = score.column(key))
+            for (const Symbol& s : c->symbols)
+                if (s.value.sign == Sign::Turn && s.start < to && s.end() > from)
+                    return true;
+    return false;
 }
 
 bool hasLine(const Score& score, const ColumnKey& key, const Symbol& s) {
@@ -118,11 +130,11 @@ double driftBeyondSource(const kg::test::Positions& result, const kg::test::Posi
     return least / feet.leg;
 }
 
-// Every turn sign of the notation given two other values (two eighths more, the other sense),
-// each synthesized and notated back.
+// Every turn sign of the notation given two other values (two eighths more, the other sense), or
+// deleted, each synthesized and notated back.
 TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Score& notation,
                             Synthesizer& synthesizer,
-                            const std::function<Score(const Clip&)>& notate) {
+                            const std::function<Score(const Clip&)>& notate, bool deletes) {
     const bool diagnose = std::getenv("KG_TURN_DIAGNOSE") != nullptr;
     const FeetOf feet = feetOf(clip, notation.mapping);
     const kg::test::Positions source = kg::test::positions(clip);
@@ -134,15 +146,33 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
             if (turn.value.sign != Sign::Turn)
                 continue;
             const int n = turn.value.turnEighths;
-            for (const SymbolValue& value : {SymbolValue::turn(n + 2, turn.value.clockwise),
-                                             SymbolValue::turn(n, !turn.value.clockwise)}) {
+            const std::vector<std::optional<SymbolValue>> values = {
+                SymbolValue::turn(n + 2, turn.value.clockwise),
+                SymbolValue::turn(n, !turn.value.clockwise), std::nullopt};
+            for (const std::optional<SymbolValue>& value : values) {
+                if (value.has_value() == deletes)
+                    continue;
+                const Edit edit = value ? Edit{SetValueEdit{key, turn.id, *value}}
+                                        : Edit{DeleteEdit{key, turn.id}};
                 Score edited = notation;
-                const Edit edit = SetValueEdit{key, turn.id, value};
-                const EditSpan span = editSpan(edited, edit);
-                REQUIRE(applyEdit(edited, edit).ok());
-                // As the editor updates it, and as a whole: the same channels.
+                // As the editor applies it (keeping the weight), updates the synthesis (one
+                // column at a time, the supports first), and as a whole: the same channels.
+                Result<std::vector<Edit>> expanded = editsKeepingWeight(edited, edit);
+                if (!expanded)
+                    continue; // a delete that would leave nothing to stand on
+                std::map<ColumnKey, EditSpan> spans;
+                for (const Edit& e : *expanded) {
+                    const EditSpan span = editSpan(edited, e);
+                    auto [it, fresh] = spans.try_emplace(span.column, span);
+                    it->second.begin = std::min(it->second.begin, span.begin);
+                    it->second.end = std::max(it->second.end, span.end);
+                    REQUIRE(applyEdit(edited, e).ok());
+                }
                 REQUIRE(synthesizer.synthesize(notation).ok());
-                REQUIRE(synthesizer.update(edited, key, span.begin, span.end).ok());
+                for (bool supports : {true, false})
+                    for (const auto& [spanned, span] : spans)
+                        if ((spanned.part == BodyPart::Support) == supports)
+                            REQUIRE(synthesizer.update(edited, spanned, span.begin, span.end).ok());
                 const std::vector<double> updated = synthesizer.frames();
                 synthesizer.forgetBlends();
                 REQUIRE(synthesizer.synthesize(edited).ok());
@@ -151,15 +181,18 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                 const Score back = notate(result);
                 ++figures.edits;
                 Symbol wanted = turn;
-                wanted.value = value;
-                const bool turnBack = hasLine(back, key, wanted);
+                wanted.value = value.value_or(turn.value);
+                // A deleted turn: no turn sign where it was.
+                const bool turnBack =
+                    value ? hasLine(back, key, wanted) : !turnDuring(back, turn.start, turn.end());
                 const bool supportsBack = supportLines(back) == supportLines(edited);
                 figures.turnBack += turnBack ? 1 : 0;
                 figures.supportsBack += supportsBack ? 1 : 0;
                 // At the end, the source's facing turned by the change, and only the body's
                 // position and turn (the root's channels) differ from the source.
-                const int change = (value.clockwise ? -value.turnEighths : value.turnEighths) -
-                                   (turn.value.clockwise ? -n : n);
+                const int change =
+                    (value ? (value->clockwise ? -value->turnEighths : value->turnEighths) : 0) -
+                    (turn.value.clockwise ? -n : n);
                 const std::size_t last = back.facing.size() - 1;
                 figures.facingAfter +=
                     (notation.facing[last] + change + 64) % 8 == back.facing[last] ? 1 : 0;
@@ -196,7 +229,7 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                 if (diagnose && !supportsBack)
                     printDifference(name + ": " + columnKeyText(key) + " " +
                                         std::to_string(turn.start) + " " + valueText(turn.value) +
-                                        " -> " + valueText(value) +
+                                        " -> " + (value ? valueText(*value) : "deleted") +
                                         (turnBack ? " (the turn back)" : ""),
                                     supportLines(edited), supportLines(back));
             }
@@ -215,8 +248,9 @@ TEST_CASE("a turn given another amount or sense turns the body and notates back"
                                    "bandai1_dance_short_allpos_sci.bvh",
                                    "mocapbank_19j_zxy_crlf.bvh", "video2bvh_cxk_zup_spaces.bvh"}) {
         Fixture fx(kg::test::sharedPath("bvh/" + name));
-        const TurnFigures figures = changeEveryTurn(name, fx.clip, fx.notation, *fx.synthesizer,
-                                                    [&](const Clip& c) { return fx.notate(c); });
+        const TurnFigures figures = changeEveryTurn(
+            name, fx.clip, fx.notation, *fx.synthesizer,
+            [&](const Clip& c) { return fx.notate(c); }, false);
         WARN(name << ": " << figures.edits << " turns changed; the turn itself back exactly in "
                   << figures.turnBack << ", every support line back in " << figures.supportsBack
                   << ", the facing at the end turned by the change in " << figures.facingAfter
@@ -231,7 +265,7 @@ TEST_CASE("a turn given another amount or sense turns the body and notates back"
     }
 }
 
-TEST_CASE("a generated pivot given another amount or sense notates back",
+TEST_CASE("a generated pivot given another amount or sense, or deleted, notates back",
           "[synthesis][turns][groundtruth]") {
     using kg::test::Family;
     const std::vector<kg::test::GeneratorSpec> specs = {
@@ -239,7 +273,7 @@ TEST_CASE("a generated pivot given another amount or sense notates back",
         {Family::Mixamo, {0, 1, 2}, UpAxis::Y, 30, 1200, 0, 0, 22},
         {Family::Bandai, {2, 0, 1}, UpAxis::Z, 120, 4800, 0, 0, 23},
     };
-    TurnFigures all;
+    TurnFigures all, deleted;
     for (std::uint64_t k = 0; k < 4; ++k)
         for (kg::test::GeneratorSpec spec : specs) {
             spec.seed += 100 * k;
@@ -257,7 +291,15 @@ TEST_CASE("a generated pivot given another amount or sense notates back",
                 Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
                     .value();
             const TurnFigures f = changeEveryTurn("seed " + std::to_string(spec.seed), clip,
-                                                  notation, *synthesizer, notate);
+                                                  notation, *synthesizer, notate, false);
+            const TurnFigures d = changeEveryTurn("seed " + std::to_string(spec.seed), clip,
+                                                  notation, *synthesizer, notate, true);
+            deleted.edits += d.edits;
+            deleted.turnBack += d.turnBack;
+            deleted.supportsBack += d.supportsBack;
+            deleted.facingAfter += d.facingAfter;
+            deleted.restAfter += d.restAfter;
+            deleted.sameUpdated += d.sameUpdated;
             all.edits += f.edits;
             all.turnBack += f.turnBack;
             all.supportsBack += f.supportsBack;
@@ -279,4 +321,38 @@ TEST_CASE("a generated pivot given another amount or sense notates back",
     CHECK(all.restAfter == all.edits);
     // A pivot on a generated body (the other foot free, or in the air): written back as edited.
     CHECK(all.supportsBack * 100 >= 95 * all.edits);
+    WARN("generated: " << deleted.edits << " turns deleted; no turn notated there in "
+                       << deleted.turnBack << ", every support line back in "
+                       << deleted.supportsBack << ", the facing at the end turned back in "
+                       << deleted.facingAfter << ", only the root's channels changed at the end in "
+                       << deleted.restAfter << ", the editor's update as a whole synthesis in "
+                       << deleted.sameUpdated);
+    CHECK(deleted.edits > 0);
+    CHECK(deleted.sameUpdated == deleted.edits);
+    CHECK(deleted.facingAfter == deleted.edits);
+    CHECK(deleted.restAfter == deleted.edits);
+}
+
+TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    for (const std::string name : {"pymo_av8walk_xyz_120fps.bvh", "cmu31_01_01_hops_zyx.bvh",
+                                   "bandai1_dance_short_allpos_sci.bvh",
+                                   "mocapbank_19j_zxy_crlf.bvh", "video2bvh_cxk_zup_spaces.bvh"}) {
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        const TurnFigures figures = changeEveryTurn(
+            name, fx.clip, fx.notation, *fx.synthesizer,
+            [&](const Clip& c) { return fx.notate(c); }, true);
+        WARN(name << ": " << figures.edits << " turns deleted; no turn notated there in "
+                  << figures.turnBack << ", every support line back in " << figures.supportsBack
+                  << ", the facing at the end turned back by the turn in " << figures.facingAfter
+                  << ", only the root's channels changed at the end in " << figures.restAfter
+                  << ", the editor's update as a whole synthesis in " << figures.sameUpdated
+                  << "; a foot on the floor through the turn moved at most " << figures.drift
+                  << " leg beyond the source's");
+        CHECK(figures.edits > 0);
+        CHECK(figures.sameUpdated == figures.edits);
+        CHECK(figures.facingAfter == figures.edits);
+        CHECK(figures.restAfter == figures.edits);
+    }
 }
