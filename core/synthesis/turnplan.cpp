@@ -11,6 +11,9 @@ namespace kg::core {
 namespace {
 
 constexpr double kRadians = std::numbers::pi / 180.0;
+// Of the notator's dwell: how near its start (and end) direction an inserted turn is at its
+// first (and last) frame, so that its notation starts and ends with the sign.
+constexpr double kNearShare = 0.8;
 
 // Degrees from a to b, in (-180, 180].
 double wrapped(double d) {
@@ -41,13 +44,68 @@ struct ChangedTurn {
     }
 };
 
+// The shape of an inserted turn of `whole` degrees whose sign spans n + 1 frames: kNearShare of
+// the dwell into it at its first frame and that short of the end at its last, easing from and
+// to rest just outside (at a continuous speed); between, faster across the directions it passes
+// (three times within dwell + 5 degrees of them), so that the notator, which splits a turn that
+// dwells a quarter beat on one, writes one turn.
+class InsertedTurn {
+public:
+    InsertedTurn(double whole, double n, double dwell, double room)
+        : m_whole(whole), m_near(kNearShare * dwell), m_n(n) {
+        const double band = dwell + 5.0;
+        double time = 0.0; // in frames at the slow speed of one degree a frame
+        for (double d = m_near; d <= m_whole - m_near; d += kStep) {
+            const double nearest = 45.0 * std::round(d / 45.0);
+            const bool passing = nearest > 0.0 && nearest < m_whole && std::abs(d - nearest) < band;
+            m_degrees.push_back(d);
+            m_time.push_back(time);
+            time += kStep * (passing ? 1.0 / 3.0 : 1.0);
+        }
+        m_slow = std::max(time, kStep) / m_n; // degrees a frame away from the directions
+        for (double& t : m_time)
+            t /= m_slow;
+        m_ease = std::clamp(2.0 * m_near / m_slow, 1.0, std::max(1.0, room));
+    }
+
+    double ease() const { return m_ease; }
+
+    // The share of the turn done x frames after the sign's first frame.
+    double shareAt(double x) const {
+        const double e = m_ease;
+        if (x <= -e)
+            return 0.0;
+        if (x < 0.0)
+            return m_near * ((x + e) / e) * ((x + e) / e) / m_whole;
+        if (x - m_n >= e)
+            return 1.0;
+        if (x > m_n)
+            return 1.0 - m_near * ((e - (x - m_n)) / e) * ((e - (x - m_n)) / e) / m_whole;
+        const auto at = std::ranges::upper_bound(m_time, x) - m_time.begin();
+        if (at <= 0)
+            return m_near / m_whole;
+        const auto i = static_cast<std::size_t>(at - 1);
+        if (i + 1 >= m_time.size())
+            return (m_whole - m_near) / m_whole;
+        const double u = (x - m_time[i]) / (m_time[i + 1] - m_time[i]);
+        return (m_degrees[i] + u * (m_degrees[i + 1] - m_degrees[i])) / m_whole;
+    }
+
+private:
+    static constexpr double kStep = 0.25; // degrees
+    double m_whole, m_near, m_n, m_slow = 1.0, m_ease = 1.0;
+    std::vector<double> m_degrees, m_time; // the turn's middle part: degrees done, frames taken
+};
+
 class TurnPlanner {
 public:
     explicit TurnPlanner(const TurnPlanInput& in) : m_in(in), m_up(in.source->room.up) {}
 
     TurnPlan run() {
-        for (const ColumnKey& key : supportColumns())
+        for (const ColumnKey& key : supportColumns()) {
             collect(m_in.sourceNotation->column(key), m_in.edited->column(key));
+            collectAdded(m_in.edited->column(key), m_in.sourceNotation->column(key));
+        }
         if (m_turns.empty())
             return {};
         const auto n = static_cast<std::size_t>(m_in.end - m_in.first);
@@ -72,21 +130,24 @@ public:
     }
 
 private:
-    // The source's turn signs that the edited score has at the same time with another amount
-    // or sense, or not at all (no turn sign in their column over their ticks: deleted, or
-    // given another sign). A turn moved, stretched or inserted keeps the capture's turn for now
-    // (docs/supports.md section 7, "What does not hold yet").
+    // The source's turn signs that the edited score does not have as they are: at the same time
+    // with another amount or sense (the body turns by the change), or with no turn sign in
+    // their column over their ticks (deleted, or given another sign: the body turns back by the
+    // whole turn). A turn moved or stretched keeps the capture's turn for now (docs/supports.md
+    // section 7): the capture's turn there, undone, would take a foot on the floor with it.
     void collect(const ScoreColumn* source, const ScoreColumn* edited) {
-        if (!source || !edited)
+        if (!source)
             return;
         for (const Symbol& s : source->symbols) {
             if (s.value.sign != Sign::Turn || !s.source)
                 continue;
-            const Symbol* now = symbolAt(*edited, s.start);
+            const Symbol* now = edited ? symbolAt(*edited, s.start) : nullptr;
+            if (now && sameWriting(*now, s))
+                continue;
             const bool changed = now && now->start == s.start && now->duration == s.duration &&
-                                 now->value.sign == Sign::Turn && now->value != s.value;
-            if (!changed && turnDuring(*edited, s.start, s.end()))
-                continue; // moved or stretched: the capture's turn is kept
+                                 now->value.sign == Sign::Turn;
+            if (!changed && edited && turnDuring(*edited, s.start, s.end()))
+                continue;
             ChangedTurn turn{.column = source->key.side,
                              .first = std::clamp(s.source->first, m_in.first, m_in.end - 1),
                              .change = (changed ? signedDegrees(now->value) : 0.0) -
@@ -94,6 +155,39 @@ private:
             turn.end = std::clamp(s.source->end, turn.first + 1, m_in.end);
             widen(turn, signedDegrees(s.value) > 0.0 ? 1.0 : -1.0);
             turn.profile = profileOf(turn, signedDegrees(s.value));
+            m_turns.push_back(std::move(turn));
+        }
+    }
+
+    // The edited score's turn signs inserted where the source's column has none: done at an even
+    // speed over the sign's frames, easing in and out just outside them.
+    void collectAdded(const ScoreColumn* edited, const ScoreColumn* source) {
+        if (!edited)
+            return;
+        for (const Symbol& s : edited->symbols) {
+            if (s.value.sign != Sign::Turn)
+                continue;
+            if (source && turnDuring(*source, s.start, s.end()))
+                continue; // the same, changed (collect() has it), moved or stretched
+            const NotationSettings& settings = m_in.edited->settings;
+            const std::int64_t a =
+                std::clamp(firstFrameAt(s.start, settings), m_in.first + 1, m_in.end - 1);
+            const std::int64_t b = std::clamp(firstFrameAt(s.end(), settings), a + 1, m_in.end);
+            const InsertedTurn shape(
+                std::abs(signedDegrees(s.value)),
+                static_cast<double>(std::max<std::int64_t>(1, b - 1 - a)),
+                settings.supports.turnDwell,
+                static_cast<double>(std::min(a - m_in.first - 1, m_in.end - b)));
+            const auto k = static_cast<std::int64_t>(std::ceil(shape.ease()));
+            // On whichever feet are on the floor: where the other foot stands too, the turn is
+            // on both (and written across both columns), about the point between them.
+            ChangedTurn turn{.column = Side::Centre,
+                             .first = std::max(m_in.first, a - k),
+                             .end = std::min(m_in.end, b + k),
+                             .change = signedDegrees(s.value)};
+            for (std::int64_t f = turn.first; f < turn.end; ++f)
+                turn.profile.push_back(shape.shareAt(static_cast<double>(f - a)));
+            turn.profile.back() = 1.0;
             m_turns.push_back(std::move(turn));
         }
     }

@@ -5,9 +5,11 @@
 // nothing more (the capture turns as it did); one whose amount or sense the edit changed, or
 // that it deleted, turns the body by the change (back by the whole turn), over the frames the
 // capture turned in, as it turned there while only the sign's foot was on the floor (a smooth
-// ramp where it did not turn then). Each frame's share goes about the support of the sign's
-// column in that frame, where the turn so far has put it: the middle of the foot, of both feet,
-// or under the pelvis in the air.
+// ramp where it did not turn then); one inserted where the column had none turns the body by
+// its amount over the sign's own frames, on whichever feet stand. A turn moved or stretched
+// keeps the capture's turn. Each frame's share goes about the support of the sign's column in
+// that frame, where the turn so far has put it: the middle of the foot, of both feet, or under
+// the pelvis in the air.
 
 #include "notation/score.h"
 #include "synthesis/weightplan.h"

@@ -69,6 +69,8 @@ void printDifference(const std::string& what, const std::string& written, const 
             std::printf("  + %s\n", line.c_str());
 }
 
+enum class TurnEdit { Values, Deletes, Inserts };
+
 struct TurnFigures {
     int edits = 0, turnBack = 0, supportsBack = 0, facingAfter = 0, restAfter = 0;
     int sameUpdated = 0; // the editor's update gives the channels a whole synthesis does
@@ -134,7 +136,7 @@ double driftBeyondSource(const kg::test::Positions& result, const kg::test::Posi
 // deleted, each synthesized and notated back.
 TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Score& notation,
                             Synthesizer& synthesizer,
-                            const std::function<Score(const Clip&)>& notate, bool deletes) {
+                            const std::function<Score(const Clip&)>& notate, TurnEdit kind) {
     const bool diagnose = std::getenv("KG_TURN_DIAGNOSE") != nullptr;
     const FeetOf feet = feetOf(clip, notation.mapping);
     const kg::test::Positions source = kg::test::positions(clip);
@@ -143,15 +145,22 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
     for (const ColumnKey& key : supportColumns()) {
         const ScoreColumn* column = notation.column(key);
         for (const Symbol& turn : column ? column->symbols : std::vector<Symbol>{}) {
-            if (turn.value.sign != Sign::Turn)
+            // Turns given other values or deleted; holds of half a beat or more on one foot given
+            // a quarter turn (a turn inserted; where the other foot stands too, the turn is on
+            // both and written across both columns).
+            const bool inserts = kind == TurnEdit::Inserts;
+            if (inserts ? turn.value.sign != Sign::Hold || key.side == Side::Centre ||
+                              2 * turn.duration < kTicksPerBeat
+                        : turn.value.sign != Sign::Turn)
                 continue;
             const int n = turn.value.turnEighths;
-            const std::vector<std::optional<SymbolValue>> values = {
-                SymbolValue::turn(n + 2, turn.value.clockwise),
-                SymbolValue::turn(n, !turn.value.clockwise), std::nullopt};
+            std::vector<std::optional<SymbolValue>> values = {std::nullopt};
+            if (kind == TurnEdit::Values)
+                values = {SymbolValue::turn(n + 2, turn.value.clockwise),
+                          SymbolValue::turn(n, !turn.value.clockwise)};
+            if (inserts)
+                values = {SymbolValue::turn(2, true)};
             for (const std::optional<SymbolValue>& value : values) {
-                if (value.has_value() == deletes)
-                    continue;
                 const Edit edit = value ? Edit{SetValueEdit{key, turn.id, *value}}
                                         : Edit{DeleteEdit{key, turn.id}};
                 Score edited = notation;
@@ -184,7 +193,10 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                 wanted.value = value.value_or(turn.value);
                 // A deleted turn: no turn sign where it was.
                 const bool turnBack =
-                    value ? hasLine(back, key, wanted) : !turnDuring(back, turn.start, turn.end());
+                    value
+                        ? hasLine(back, key, wanted) ||
+                              (inserts && hasLine(back, {Side::Centre, BodyPart::Support}, wanted))
+                        : !turnDuring(back, turn.start, turn.end());
                 const bool supportsBack = supportLines(back) == supportLines(edited);
                 figures.turnBack += turnBack ? 1 : 0;
                 figures.supportsBack += supportsBack ? 1 : 0;
@@ -192,7 +204,7 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                 // position and turn (the root's channels) differ from the source.
                 const int change =
                     (value ? (value->clockwise ? -value->turnEighths : value->turnEighths) : 0) -
-                    (turn.value.clockwise ? -n : n);
+                    (turn.value.clockwise ? -n : n); // a hold's n is 0
                 const std::size_t last = back.facing.size() - 1;
                 figures.facingAfter +=
                     (notation.facing[last] + change + 64) % 8 == back.facing[last] ? 1 : 0;
@@ -211,21 +223,27 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                         : 0;
                 // Feet on the floor all through a turn on one foot stay there: that one swivels
                 // about a point of itself, the other stands where it stood. (On both feet, the
-                // body turns with them about the point between them.)
+                // body turns with them about the point between them: a sign across both, or an
+                // inserted turn while both feet stand.)
                 const kg::test::Positions moved = kg::test::positions(result);
                 const std::int64_t from = firstFrameAt(turn.start, notation.settings);
                 const std::int64_t to = firstFrameAt(turn.end(), notation.settings);
-                for (std::size_t side = 0; side < 2; ++side) {
-                    const Side foot = side == 0 ? Side::Left : Side::Right;
-                    const auto ticks = kg::test::supportTicks(edited, foot);
-                    const bool through = std::ranges::any_of(ticks, [&](const auto& t) {
-                        return t.first <= turn.start && t.second >= turn.end();
-                    });
-                    if (through && key.side != Side::Centre) // on both: turned together
-                        figures.drift = std::max(figures.drift,
-                                                 driftBeyondSource(moved, source, feet, side,
-                                                                   key.side == foot, from, to, up));
-                }
+                std::array<bool, 2> through{};
+                for (std::size_t side = 0; side < 2; ++side)
+                    through[side] = std::ranges::any_of(
+                        kg::test::supportTicks(edited, side == 0 ? Side::Left : Side::Right),
+                        [&](const auto& t) {
+                            return t.first <= turn.start && t.second >= turn.end();
+                        });
+                const bool together =
+                    key.side == Side::Centre || (inserts && through[0] && through[1]);
+                for (std::size_t side = 0; side < 2; ++side)
+                    if (through[side] && !together)
+                        figures.drift = std::max(
+                            figures.drift,
+                            driftBeyondSource(moved, source, feet, side,
+                                              key.side == (side == 0 ? Side::Left : Side::Right),
+                                              from, to, up));
                 if (diagnose && !supportsBack)
                     printDifference(name + ": " + columnKeyText(key) + " " +
                                         std::to_string(turn.start) + " " + valueText(turn.value) +
@@ -250,7 +268,7 @@ TEST_CASE("a turn given another amount or sense turns the body and notates back"
         Fixture fx(kg::test::sharedPath("bvh/" + name));
         const TurnFigures figures = changeEveryTurn(
             name, fx.clip, fx.notation, *fx.synthesizer,
-            [&](const Clip& c) { return fx.notate(c); }, false);
+            [&](const Clip& c) { return fx.notate(c); }, TurnEdit::Values);
         WARN(name << ": " << figures.edits << " turns changed; the turn itself back exactly in "
                   << figures.turnBack << ", every support line back in " << figures.supportsBack
                   << ", the facing at the end turned by the change in " << figures.facingAfter
@@ -265,7 +283,7 @@ TEST_CASE("a turn given another amount or sense turns the body and notates back"
     }
 }
 
-TEST_CASE("a generated pivot given another amount or sense, or deleted, notates back",
+TEST_CASE("a generated pivot given another amount or sense, deleted or inserted, notates back",
           "[synthesis][turns][groundtruth]") {
     using kg::test::Family;
     const std::vector<kg::test::GeneratorSpec> specs = {
@@ -273,7 +291,7 @@ TEST_CASE("a generated pivot given another amount or sense, or deleted, notates 
         {Family::Mixamo, {0, 1, 2}, UpAxis::Y, 30, 1200, 0, 0, 22},
         {Family::Bandai, {2, 0, 1}, UpAxis::Z, 120, 4800, 0, 0, 23},
     };
-    TurnFigures all, deleted;
+    TurnFigures all, deleted, inserted;
     for (std::uint64_t k = 0; k < 4; ++k)
         for (kg::test::GeneratorSpec spec : specs) {
             spec.seed += 100 * k;
@@ -291,9 +309,20 @@ TEST_CASE("a generated pivot given another amount or sense, or deleted, notates 
                 Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
                     .value();
             const TurnFigures f = changeEveryTurn("seed " + std::to_string(spec.seed), clip,
-                                                  notation, *synthesizer, notate, false);
-            const TurnFigures d = changeEveryTurn("seed " + std::to_string(spec.seed), clip,
-                                                  notation, *synthesizer, notate, true);
+                                                  notation, *synthesizer, notate, TurnEdit::Values);
+            const TurnFigures d =
+                changeEveryTurn("seed " + std::to_string(spec.seed), clip, notation, *synthesizer,
+                                notate, TurnEdit::Deletes);
+            const TurnFigures i =
+                changeEveryTurn("seed " + std::to_string(spec.seed), clip, notation, *synthesizer,
+                                notate, TurnEdit::Inserts);
+            inserted.edits += i.edits;
+            inserted.turnBack += i.turnBack;
+            inserted.supportsBack += i.supportsBack;
+            inserted.facingAfter += i.facingAfter;
+            inserted.restAfter += i.restAfter;
+            inserted.sameUpdated += i.sameUpdated;
+            inserted.drift = std::max(inserted.drift, i.drift);
             deleted.edits += d.edits;
             deleted.turnBack += d.turnBack;
             deleted.supportsBack += d.supportsBack;
@@ -331,6 +360,18 @@ TEST_CASE("a generated pivot given another amount or sense, or deleted, notates 
     CHECK(deleted.sameUpdated == deleted.edits);
     CHECK(deleted.facingAfter == deleted.edits);
     CHECK(deleted.restAfter == deleted.edits);
+    WARN("generated: " << inserted.edits << " holds given a quarter turn; the turn back exactly in "
+                       << inserted.turnBack << ", every support line back in "
+                       << inserted.supportsBack << ", the facing at the end turned in "
+                       << inserted.facingAfter
+                       << ", only the root's channels changed at the end in " << inserted.restAfter
+                       << ", the editor's update as a whole synthesis in " << inserted.sameUpdated
+                       << "; a foot on the floor through the turn moved at most " << inserted.drift
+                       << " leg beyond the source's");
+    CHECK(inserted.edits > 0);
+    CHECK(inserted.sameUpdated == inserted.edits);
+    CHECK(inserted.facingAfter == inserted.edits);
+    CHECK(inserted.restAfter == inserted.edits);
 }
 
 TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][turns][shared]") {
@@ -342,7 +383,7 @@ TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][tur
         Fixture fx(kg::test::sharedPath("bvh/" + name));
         const TurnFigures figures = changeEveryTurn(
             name, fx.clip, fx.notation, *fx.synthesizer,
-            [&](const Clip& c) { return fx.notate(c); }, true);
+            [&](const Clip& c) { return fx.notate(c); }, TurnEdit::Deletes);
         WARN(name << ": " << figures.edits << " turns deleted; no turn notated there in "
                   << figures.turnBack << ", every support line back in " << figures.supportsBack
                   << ", the facing at the end turned back by the turn in " << figures.facingAfter
@@ -351,6 +392,30 @@ TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][tur
                   << "; a foot on the floor through the turn moved at most " << figures.drift
                   << " leg beyond the source's");
         CHECK(figures.edits > 0);
+        CHECK(figures.sameUpdated == figures.edits);
+        CHECK(figures.facingAfter == figures.edits);
+        CHECK(figures.restAfter == figures.edits);
+    }
+}
+
+TEST_CASE("a hold given a turn turns the body", "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    for (const std::string name : {"pymo_av8walk_xyz_120fps.bvh", "cmu31_01_01_hops_zyx.bvh",
+                                   "bandai1_dance_short_allpos_sci.bvh",
+                                   "mocapbank_19j_zxy_crlf.bvh", "video2bvh_cxk_zup_spaces.bvh"}) {
+        Fixture fx(kg::test::sharedPath("bvh/" + name));
+        const TurnFigures figures = changeEveryTurn(
+            name, fx.clip, fx.notation, *fx.synthesizer,
+            [&](const Clip& c) { return fx.notate(c); }, TurnEdit::Inserts);
+        WARN(name << ": " << figures.edits
+                  << " holds given a quarter turn; the turn back exactly in " << figures.turnBack
+                  << ", every support line back in " << figures.supportsBack
+                  << ", the facing at the end turned in " << figures.facingAfter
+                  << ", only the root's channels changed at the end in " << figures.restAfter
+                  << ", the editor's update as a whole synthesis in " << figures.sameUpdated
+                  << "; a foot on the floor through the turn moved at most " << figures.drift
+                  << " leg beyond the source's");
         CHECK(figures.sameUpdated == figures.edits);
         CHECK(figures.facingAfter == figures.edits);
         CHECK(figures.restAfter == figures.edits);
