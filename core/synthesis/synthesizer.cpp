@@ -433,8 +433,8 @@ void Synthesizer::writeChannels(std::int64_t frame) {
 }
 
 void Synthesizer::shiftBody(std::int64_t frame) {
-    if (!m_weightPlan.active())
-        return;
+    if (!m_weight)
+        return; // the feet are not planted: the body never moves
     const auto f = static_cast<std::size_t>(frame);
     const glm::dvec3 shift = m_weightPlan.shiftAt(frame);
     // The skeleton's channel count: the clip's counts its nodes' channels on every call.
@@ -444,11 +444,16 @@ void Synthesizer::shiftBody(std::int64_t frame) {
     const BodyTurn turn = m_weightPlan.turnAt(frame);
     // Turned: about the vertical, after the shift (weightplan.h); the mover is the body's
     // first rotated node, and no solve turns it, so its source rotation is the one to turn.
+    // Every channel of the mover is written: an earlier plan may have moved or turned it here.
     const glm::dvec3 move =
         turn.identity() ? shift : turnMover(turn, shift, row, m_frames.data() + f * stride);
-    for (int k = 0; k < 3; ++k) {
-        const auto c = static_cast<std::size_t>(mover.positionChannel[static_cast<std::size_t>(k)]);
-        m_frames[f * stride + c] = row[c] + move[k];
+    for (std::size_t k = 0; k < 3; ++k) {
+        const auto c = static_cast<std::size_t>(mover.positionChannel[k]);
+        m_frames[f * stride + c] = row[c] + move[static_cast<int>(k)];
+        if (turn.identity() && k < mover.rotationCount) {
+            const auto r = static_cast<std::size_t>(mover.rotationChannel[k]);
+            m_frames[f * stride + r] = row[r];
+        }
     }
 }
 

@@ -7,6 +7,7 @@
 #include "bvh/skeleton.h"
 #include "mapping/mappingsuggest.h"
 #include "notate/notator.h"
+#include "notation/columns.h"
 #include "notation/scoreedit.h"
 #include "notation/supportedits.h"
 #include "synthesis/synthesizer.h"
@@ -239,6 +240,38 @@ void BM_RegenerateAfterStepEdit(benchmark::State& state) {
     reportMillis(state, micros);
 }
 
+// One turn sign of the ten-minute walk given two eighths more: the body turned by the change
+// about its support and every later frame turned with it (docs/supports.md section 7, "Turns").
+void BM_RegenerateAfterTurnEdit(benchmark::State& state) {
+    TenMinutes& t = tenMinutesOfWalking();
+    (void)t.synthesizer->synthesize(t.notation);
+    std::vector<std::pair<core::ColumnKey, core::Symbol>> turns;
+    for (const core::ColumnKey& key : core::supportColumns())
+        if (const core::ScoreColumn* c = t.notation.column(key))
+            for (const core::Symbol& s : c->symbols)
+                if (s.value.sign == core::Sign::Turn)
+                    turns.push_back({key, s});
+    if (turns.empty()) {
+        state.SkipWithError("the walk has no turn");
+        return;
+    }
+    std::mt19937_64 random(19);
+    std::vector<double> micros;
+    for (auto _ : state) {
+        state.PauseTiming();
+        core::Score edited = t.notation;
+        const auto& [column, s] = turns[random() % turns.size()];
+        timedEditKeepingWeight(
+            t, edited,
+            core::SetValueEdit{column, s.id,
+                               core::SymbolValue::turn(s.value.turnEighths + 2, s.value.clockwise)},
+            micros);
+        (void)t.synthesizer->synthesize(t.notation);
+        state.ResumeTiming();
+    }
+    reportMillis(state, micros);
+}
+
 // A step dragged later a grid step at a time, each drag step one regeneration (the editor's
 // drag; the repaint is kg_bench_editor's).
 void BM_DragStepOfWalk(benchmark::State& state) {
@@ -288,5 +321,6 @@ BENCHMARK(BM_RegenerateAfterOneEdit)->Unit(benchmark::kMillisecond)->Iterations(
 BENCHMARK(BM_RegenerateInEditedColumn)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(BM_DragSteps)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_RegenerateAfterStepEdit)->Unit(benchmark::kMillisecond)->Iterations(200);
+BENCHMARK(BM_RegenerateAfterTurnEdit)->Unit(benchmark::kMillisecond)->Iterations(200);
 BENCHMARK(BM_DragStepOfWalk)->Unit(benchmark::kMillisecond)->Iterations(100);
 BENCHMARK(BM_FullSynthesisEverythingEdited)->Unit(benchmark::kMillisecond)->Iterations(2);

@@ -73,7 +73,8 @@ enum class TurnEdit { Values, Deletes, Inserts };
 
 struct TurnFigures {
     int edits = 0, turnBack = 0, supportsBack = 0, facingAfter = 0, restAfter = 0;
-    int sameUpdated = 0; // the editor's update gives the channels a whole synthesis does
+    int sameUpdated = 0; // the editor's update (and its redo) gives a whole synthesis's channels
+    int undone = 0;      // its undo gives the capture back bit for bit
     double drift = 0;    // legs: the most a foot on the floor through the turn moved beyond the
                          // source foot (the middle of the one it turns on, the ankle of another)
 };
@@ -183,9 +184,23 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                         if ((spanned.part == BodyPart::Support) == supports)
                             REQUIRE(synthesizer.update(edited, spanned, span.begin, span.end).ok());
                 const std::vector<double> updated = synthesizer.frames();
+                // Undone and redone as the editor does it (the same updates back to the
+                // source's score and forth): undone, every channel of the capture back, bit for
+                // bit; redone, the edit's channels again.
+                auto updateTo = [&](const Score& score) {
+                    for (bool supports : {true, false})
+                        for (const auto& [spanned, span] : spans)
+                            if ((spanned.part == BodyPart::Support) == supports)
+                                REQUIRE(
+                                    synthesizer.update(score, spanned, span.begin, span.end).ok());
+                };
+                updateTo(notation);
+                figures.undone += synthesizer.frames() == clip.frames ? 1 : 0;
+                updateTo(edited);
+                const bool redone = synthesizer.frames() == updated;
                 synthesizer.forgetBlends();
                 REQUIRE(synthesizer.synthesize(edited).ok());
-                figures.sameUpdated += updated == synthesizer.frames() ? 1 : 0;
+                figures.sameUpdated += redone && updated == synthesizer.frames() ? 1 : 0;
                 const Clip result = synthesizer.clip();
                 const Score back = notate(result);
                 ++figures.edits;
@@ -274,10 +289,12 @@ TEST_CASE("a turn given another amount or sense turns the body and notates back"
                   << ", the facing at the end turned by the change in " << figures.facingAfter
                   << ", only the root's channels changed at the end in " << figures.restAfter
                   << ", the editor's update as a whole synthesis in " << figures.sameUpdated
+                  << ", undone to the capture bit for bit in " << figures.undone
                   << "; a foot on the floor through the turn moved at most " << figures.drift
                   << " leg beyond the source's");
         CHECK(figures.edits > 0);
         CHECK(figures.sameUpdated == figures.edits);
+        CHECK(figures.undone == figures.edits);
         CHECK(figures.facingAfter == figures.edits);
         CHECK(figures.restAfter == figures.edits);
     }
@@ -322,6 +339,7 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
             inserted.facingAfter += i.facingAfter;
             inserted.restAfter += i.restAfter;
             inserted.sameUpdated += i.sameUpdated;
+            inserted.undone += i.undone;
             inserted.drift = std::max(inserted.drift, i.drift);
             deleted.edits += d.edits;
             deleted.turnBack += d.turnBack;
@@ -329,12 +347,14 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
             deleted.facingAfter += d.facingAfter;
             deleted.restAfter += d.restAfter;
             deleted.sameUpdated += d.sameUpdated;
+            deleted.undone += d.undone;
             all.edits += f.edits;
             all.turnBack += f.turnBack;
             all.supportsBack += f.supportsBack;
             all.facingAfter += f.facingAfter;
             all.restAfter += f.restAfter;
             all.sameUpdated += f.sameUpdated;
+            all.undone += f.undone;
             all.drift = std::max(all.drift, f.drift);
         }
     WARN("generated: " << all.edits << " turns changed; the turn itself back exactly in "
@@ -346,6 +366,7 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
                        << " leg beyond the source's");
     CHECK(all.edits > 0);
     CHECK(all.sameUpdated == all.edits);
+    CHECK(all.undone == all.edits);
     CHECK(all.facingAfter == all.edits);
     CHECK(all.restAfter == all.edits);
     // A pivot on a generated body (the other foot free, or in the air): written back as edited.
@@ -358,6 +379,7 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
                        << deleted.sameUpdated);
     CHECK(deleted.edits > 0);
     CHECK(deleted.sameUpdated == deleted.edits);
+    CHECK(deleted.undone == deleted.edits);
     CHECK(deleted.facingAfter == deleted.edits);
     CHECK(deleted.restAfter == deleted.edits);
     WARN("generated: " << inserted.edits << " holds given a quarter turn; the turn back exactly in "
@@ -370,6 +392,7 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
                        << " leg beyond the source's");
     CHECK(inserted.edits > 0);
     CHECK(inserted.sameUpdated == inserted.edits);
+    CHECK(inserted.undone == inserted.edits);
     CHECK(inserted.facingAfter == inserted.edits);
     CHECK(inserted.restAfter == inserted.edits);
 }
@@ -389,10 +412,12 @@ TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][tur
                   << ", the facing at the end turned back by the turn in " << figures.facingAfter
                   << ", only the root's channels changed at the end in " << figures.restAfter
                   << ", the editor's update as a whole synthesis in " << figures.sameUpdated
+                  << ", undone to the capture bit for bit in " << figures.undone
                   << "; a foot on the floor through the turn moved at most " << figures.drift
                   << " leg beyond the source's");
         CHECK(figures.edits > 0);
         CHECK(figures.sameUpdated == figures.edits);
+        CHECK(figures.undone == figures.edits);
         CHECK(figures.facingAfter == figures.edits);
         CHECK(figures.restAfter == figures.edits);
     }
@@ -414,9 +439,11 @@ TEST_CASE("a hold given a turn turns the body", "[synthesis][turns][shared]") {
                   << ", the facing at the end turned in " << figures.facingAfter
                   << ", only the root's channels changed at the end in " << figures.restAfter
                   << ", the editor's update as a whole synthesis in " << figures.sameUpdated
+                  << ", undone to the capture bit for bit in " << figures.undone
                   << "; a foot on the floor through the turn moved at most " << figures.drift
                   << " leg beyond the source's");
         CHECK(figures.sameUpdated == figures.edits);
+        CHECK(figures.undone == figures.edits);
         CHECK(figures.facingAfter == figures.edits);
         CHECK(figures.restAfter == figures.edits);
     }
