@@ -197,6 +197,7 @@ Status Synthesizer::synthesize(const Score& edited) {
         return invalid(
             "the edited score has other settings or another length than the source's notation");
     m_frames = m_in.source->frames;
+    m_moverTurned = false;
     for (Column& c : m_columns)
         c.plan = planColumn(c.source, *c.sourceSymbols, edited.column(c.key), *m_in.sourceNotation,
                             *m_in.conversion, &c.blends, supportedFor(edited, c.key));
@@ -279,6 +280,7 @@ std::vector<std::pair<std::int64_t, std::int64_t>> Synthesizer::replanWeight(con
         {.source = &*m_weight, .sourceNotation = m_in.sourceNotation, .edited = &edited});
     auto differ = framesThatDiffer(m_weightPlan, plan, m_in.sourceNotation->source.frames);
     m_weightPlan = std::move(plan);
+    m_moverTurned = m_moverTurned || !m_weightPlan.turns.empty();
     return differ;
 }
 
@@ -441,19 +443,19 @@ void Synthesizer::shiftBody(std::int64_t frame) {
     const std::size_t stride = m_in.skeleton->channelCount;
     const SkeletonNode& mover = m_in.skeleton->nodes[static_cast<std::size_t>(m_weight->mover)];
     const double* row = m_in.source->frames.data() + f * stride;
-    const BodyTurn turn = m_weightPlan.turnAt(frame);
-    // Turned: about the vertical, after the shift (weightplan.h); the mover is the body's
-    // first rotated node, and no solve turns it, so its source rotation is the one to turn.
+    double* out = m_frames.data() + f * stride;
     // Every channel of the mover is written: an earlier plan may have moved or turned it here.
-    const glm::dvec3 move =
-        turn.identity() ? shift : turnMover(turn, shift, row, m_frames.data() + f * stride);
+    // Turned: about the vertical, after the shift (weightplan.h); the mover is the body's first
+    // rotated node, and no solve turns it, so its source rotation is the one to turn.
+    glm::dvec3 move = shift;
+    if (const BodyTurn turn = m_weightPlan.turnAt(frame); !turn.identity())
+        move = turnMover(turn, shift, row, out);
+    else if (m_moverTurned)
+        for (std::size_t k = 0; k < mover.rotationCount; ++k)
+            out[mover.rotationChannel[k]] = row[mover.rotationChannel[k]];
     for (std::size_t k = 0; k < 3; ++k) {
         const auto c = static_cast<std::size_t>(mover.positionChannel[k]);
-        m_frames[f * stride + c] = row[c] + move[static_cast<int>(k)];
-        if (turn.identity() && k < mover.rotationCount) {
-            const auto r = static_cast<std::size_t>(mover.rotationChannel[k]);
-            m_frames[f * stride + r] = row[r];
-        }
+        out[c] = row[c] + move[static_cast<int>(k)];
     }
 }
 

@@ -96,6 +96,7 @@ private:
     std::vector<std::pair<std::int64_t, std::int64_t>> m_touched;
     std::optional<WeightSource> m_weight; // none: the feet are not planted (docs/synthesis.md)
     WeightPlan m_weightPlan;
+    bool m_moverTurned = false; // a plan since the last whole synthesis turned the body somewhere
     // Per-frame workspace.
     std::vector<glm::dmat3> m_local, m_world;
     std::vector<glm::dvec3> m_translation, m_position;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <numbers>
+#include <span>
 
 namespace kg::core {
 namespace {
@@ -138,7 +139,7 @@ private:
     void collect(const ScoreColumn* source, const ScoreColumn* edited) {
         if (!source)
             return;
-        for (const Symbol& s : source->symbols) {
+        for (const Symbol& s : inWindow(*source)) {
             if (s.value.sign != Sign::Turn || !s.source)
                 continue;
             const Symbol* now = edited ? symbolAt(*edited, s.start) : nullptr;
@@ -164,7 +165,7 @@ private:
     void collectAdded(const ScoreColumn* edited, const ScoreColumn* source) {
         if (!edited)
             return;
-        for (const Symbol& s : edited->symbols) {
+        for (const Symbol& s : inWindow(*edited)) {
             if (s.value.sign != Sign::Turn)
                 continue;
             if (source && turnDuring(*source, s.start, s.end()))
@@ -194,9 +195,26 @@ private:
 
     // Whether the column has a turn sign over ticks [from, to).
     static bool turnDuring(const ScoreColumn& column, std::int64_t from, std::int64_t to) {
-        return std::ranges::any_of(column.symbols, [&](const Symbol& s) {
-            return s.value.sign == Sign::Turn && s.start < to && s.end() > from;
-        });
+        return std::ranges::any_of(during(column, from, to),
+                                   [](const Symbol& s) { return s.value.sign == Sign::Turn; });
+    }
+
+    // The column's symbols over ticks [from, to) (a column's symbols are in time order and do
+    // not overlap, so their ends are in order too): found by halving, the score may be long.
+    static std::span<const Symbol> during(const ScoreColumn& column, std::int64_t from,
+                                          std::int64_t to) {
+        const std::vector<Symbol>& all = column.symbols;
+        const auto first =
+            std::ranges::partition_point(all, [&](const Symbol& s) { return s.end() <= from; });
+        const auto last =
+            std::partition_point(first, all.end(), [&](const Symbol& s) { return s.start < to; });
+        return {first, last};
+    }
+
+    // The column's symbols over the window's frames.
+    std::span<const Symbol> inWindow(const ScoreColumn& column) const {
+        const NotationSettings& settings = m_in.edited->settings;
+        return during(column, frameTick(m_in.first, settings), frameTick(m_in.end, settings) + 1);
     }
 
     // The sign's frames start where the facing has already left its direction by up to the
