@@ -271,10 +271,46 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
     return figures;
 }
 
-} // namespace
+// The figures summed over several choreographies.
+TurnFigures& operator+=(TurnFigures& a, const TurnFigures& b) {
+    a.edits += b.edits;
+    a.turnBack += b.turnBack;
+    a.supportsBack += b.supportsBack;
+    a.facingAfter += b.facingAfter;
+    a.restAfter += b.restAfter;
+    a.sameUpdated += b.sameUpdated;
+    a.undone += b.undone;
+    a.drift = std::max(a.drift, b.drift);
+    return a;
+}
 
-TEST_CASE("a turn given another amount or sense turns the body and notates back",
-          "[synthesis][turns][shared]") {
+std::string report(const std::string& name, const TurnFigures& f, TurnEdit kind) {
+    std::ostringstream t;
+    t << name << ": " << f.edits
+      << (kind == TurnEdit::Values    ? " turns given another amount or sense"
+          : kind == TurnEdit::Deletes ? " turns deleted"
+                                      : " holds given a quarter turn")
+      << "; the turn (or for a deleted one, none) notated back there in " << f.turnBack
+      << ", every support line back in " << f.supportsBack
+      << ", the facing at the end turned by the change in " << f.facingAfter
+      << ", only the root's channels changed at the end in " << f.restAfter
+      << ", the editor's update (and redo) as a whole synthesis in " << f.sameUpdated
+      << ", undone to the capture bit for bit in " << f.undone
+      << "; a foot on the floor through a turn on one foot moved at most " << f.drift
+      << " leg beyond the source's";
+    return t.str();
+}
+
+// What holds for every turn edit: the facing, the later frames, the editor's update and undo.
+void checkEveryEdit(const TurnFigures& f) {
+    CHECK(f.edits > 0);
+    CHECK(f.facingAfter == f.edits);
+    CHECK(f.restAfter == f.edits);
+    CHECK(f.sameUpdated == f.edits);
+    CHECK(f.undone == f.edits);
+}
+
+void onRealCaptures(TurnEdit kind) {
     if (kg::test::sharedPath("bvh").empty())
         return;
     for (const std::string name : {"pymo_av8walk_xyz_120fps.bvh", "cmu31_01_01_hops_zyx.bvh",
@@ -283,21 +319,25 @@ TEST_CASE("a turn given another amount or sense turns the body and notates back"
         Fixture fx(kg::test::sharedPath("bvh/" + name));
         const TurnFigures figures = changeEveryTurn(
             name, fx.clip, fx.notation, *fx.synthesizer,
-            [&](const Clip& c) { return fx.notate(c); }, TurnEdit::Values);
-        WARN(name << ": " << figures.edits << " turns changed; the turn itself back exactly in "
-                  << figures.turnBack << ", every support line back in " << figures.supportsBack
-                  << ", the facing at the end turned by the change in " << figures.facingAfter
-                  << ", only the root's channels changed at the end in " << figures.restAfter
-                  << ", the editor's update as a whole synthesis in " << figures.sameUpdated
-                  << ", undone to the capture bit for bit in " << figures.undone
-                  << "; a foot on the floor through the turn moved at most " << figures.drift
-                  << " leg beyond the source's");
-        CHECK(figures.edits > 0);
-        CHECK(figures.sameUpdated == figures.edits);
-        CHECK(figures.undone == figures.edits);
-        CHECK(figures.facingAfter == figures.edits);
-        CHECK(figures.restAfter == figures.edits);
+            [&](const Clip& c) { return fx.notate(c); }, kind);
+        WARN(report(name, figures, kind));
+        checkEveryEdit(figures);
     }
+}
+
+} // namespace
+
+TEST_CASE("a turn given another amount or sense turns the body and notates back",
+          "[synthesis][turns][shared]") {
+    onRealCaptures(TurnEdit::Values);
+}
+
+TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][turns][shared]") {
+    onRealCaptures(TurnEdit::Deletes);
+}
+
+TEST_CASE("a hold given a turn turns the body", "[synthesis][turns][shared]") {
+    onRealCaptures(TurnEdit::Inserts);
 }
 
 TEST_CASE("a generated pivot given another amount or sense, deleted or inserted, notates back",
@@ -308,7 +348,8 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
         {Family::Mixamo, {0, 1, 2}, UpAxis::Y, 30, 1200, 0, 0, 22},
         {Family::Bandai, {2, 0, 1}, UpAxis::Z, 120, 4800, 0, 0, 23},
     };
-    TurnFigures all, deleted, inserted;
+    std::array<TurnFigures, 3> all; // by kind
+    const std::array<TurnEdit, 3> kinds = {TurnEdit::Values, TurnEdit::Deletes, TurnEdit::Inserts};
     for (std::uint64_t k = 0; k < 4; ++k)
         for (kg::test::GeneratorSpec spec : specs) {
             spec.seed += 100 * k;
@@ -325,126 +366,16 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
             auto synthesizer =
                 Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
                     .value();
-            const TurnFigures f = changeEveryTurn("seed " + std::to_string(spec.seed), clip,
-                                                  notation, *synthesizer, notate, TurnEdit::Values);
-            const TurnFigures d =
-                changeEveryTurn("seed " + std::to_string(spec.seed), clip, notation, *synthesizer,
-                                notate, TurnEdit::Deletes);
-            const TurnFigures i =
-                changeEveryTurn("seed " + std::to_string(spec.seed), clip, notation, *synthesizer,
-                                notate, TurnEdit::Inserts);
-            inserted.edits += i.edits;
-            inserted.turnBack += i.turnBack;
-            inserted.supportsBack += i.supportsBack;
-            inserted.facingAfter += i.facingAfter;
-            inserted.restAfter += i.restAfter;
-            inserted.sameUpdated += i.sameUpdated;
-            inserted.undone += i.undone;
-            inserted.drift = std::max(inserted.drift, i.drift);
-            deleted.edits += d.edits;
-            deleted.turnBack += d.turnBack;
-            deleted.supportsBack += d.supportsBack;
-            deleted.facingAfter += d.facingAfter;
-            deleted.restAfter += d.restAfter;
-            deleted.sameUpdated += d.sameUpdated;
-            deleted.undone += d.undone;
-            all.edits += f.edits;
-            all.turnBack += f.turnBack;
-            all.supportsBack += f.supportsBack;
-            all.facingAfter += f.facingAfter;
-            all.restAfter += f.restAfter;
-            all.sameUpdated += f.sameUpdated;
-            all.undone += f.undone;
-            all.drift = std::max(all.drift, f.drift);
+            for (std::size_t i = 0; i < kinds.size(); ++i)
+                all[i] += changeEveryTurn("seed " + std::to_string(spec.seed), clip, notation,
+                                          *synthesizer, notate, kinds[i]);
         }
-    WARN("generated: " << all.edits << " turns changed; the turn itself back exactly in "
-                       << all.turnBack << ", every support line back in " << all.supportsBack
-                       << ", the facing at the end turned by the change in " << all.facingAfter
-                       << ", only the root's channels changed at the end in " << all.restAfter
-                       << ", the editor's update as a whole synthesis in " << all.sameUpdated
-                       << "; a foot on the floor through the turn moved at most " << all.drift
-                       << " leg beyond the source's");
-    CHECK(all.edits > 0);
-    CHECK(all.sameUpdated == all.edits);
-    CHECK(all.undone == all.edits);
-    CHECK(all.facingAfter == all.edits);
-    CHECK(all.restAfter == all.edits);
-    // A pivot on a generated body (the other foot free, or in the air): written back as edited.
-    CHECK(all.supportsBack * 100 >= 95 * all.edits);
-    WARN("generated: " << deleted.edits << " turns deleted; no turn notated there in "
-                       << deleted.turnBack << ", every support line back in "
-                       << deleted.supportsBack << ", the facing at the end turned back in "
-                       << deleted.facingAfter << ", only the root's channels changed at the end in "
-                       << deleted.restAfter << ", the editor's update as a whole synthesis in "
-                       << deleted.sameUpdated);
-    CHECK(deleted.edits > 0);
-    CHECK(deleted.sameUpdated == deleted.edits);
-    CHECK(deleted.undone == deleted.edits);
-    CHECK(deleted.facingAfter == deleted.edits);
-    CHECK(deleted.restAfter == deleted.edits);
-    WARN("generated: " << inserted.edits << " holds given a quarter turn; the turn back exactly in "
-                       << inserted.turnBack << ", every support line back in "
-                       << inserted.supportsBack << ", the facing at the end turned in "
-                       << inserted.facingAfter
-                       << ", only the root's channels changed at the end in " << inserted.restAfter
-                       << ", the editor's update as a whole synthesis in " << inserted.sameUpdated
-                       << "; a foot on the floor through the turn moved at most " << inserted.drift
-                       << " leg beyond the source's");
-    CHECK(inserted.edits > 0);
-    CHECK(inserted.sameUpdated == inserted.edits);
-    CHECK(inserted.undone == inserted.edits);
-    CHECK(inserted.facingAfter == inserted.edits);
-    CHECK(inserted.restAfter == inserted.edits);
-}
-
-TEST_CASE("a deleted turn leaves the body facing as before it", "[synthesis][turns][shared]") {
-    if (kg::test::sharedPath("bvh").empty())
-        return;
-    for (const std::string name : {"pymo_av8walk_xyz_120fps.bvh", "cmu31_01_01_hops_zyx.bvh",
-                                   "bandai1_dance_short_allpos_sci.bvh",
-                                   "mocapbank_19j_zxy_crlf.bvh", "video2bvh_cxk_zup_spaces.bvh"}) {
-        Fixture fx(kg::test::sharedPath("bvh/" + name));
-        const TurnFigures figures = changeEveryTurn(
-            name, fx.clip, fx.notation, *fx.synthesizer,
-            [&](const Clip& c) { return fx.notate(c); }, TurnEdit::Deletes);
-        WARN(name << ": " << figures.edits << " turns deleted; no turn notated there in "
-                  << figures.turnBack << ", every support line back in " << figures.supportsBack
-                  << ", the facing at the end turned back by the turn in " << figures.facingAfter
-                  << ", only the root's channels changed at the end in " << figures.restAfter
-                  << ", the editor's update as a whole synthesis in " << figures.sameUpdated
-                  << ", undone to the capture bit for bit in " << figures.undone
-                  << "; a foot on the floor through the turn moved at most " << figures.drift
-                  << " leg beyond the source's");
-        CHECK(figures.edits > 0);
-        CHECK(figures.sameUpdated == figures.edits);
-        CHECK(figures.undone == figures.edits);
-        CHECK(figures.facingAfter == figures.edits);
-        CHECK(figures.restAfter == figures.edits);
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+        WARN(report("generated", all[i], kinds[i]));
+        checkEveryEdit(all[i]);
     }
-}
-
-TEST_CASE("a hold given a turn turns the body", "[synthesis][turns][shared]") {
-    if (kg::test::sharedPath("bvh").empty())
-        return;
-    for (const std::string name : {"pymo_av8walk_xyz_120fps.bvh", "cmu31_01_01_hops_zyx.bvh",
-                                   "bandai1_dance_short_allpos_sci.bvh",
-                                   "mocapbank_19j_zxy_crlf.bvh", "video2bvh_cxk_zup_spaces.bvh"}) {
-        Fixture fx(kg::test::sharedPath("bvh/" + name));
-        const TurnFigures figures = changeEveryTurn(
-            name, fx.clip, fx.notation, *fx.synthesizer,
-            [&](const Clip& c) { return fx.notate(c); }, TurnEdit::Inserts);
-        WARN(name << ": " << figures.edits
-                  << " holds given a quarter turn; the turn back exactly in " << figures.turnBack
-                  << ", every support line back in " << figures.supportsBack
-                  << ", the facing at the end turned in " << figures.facingAfter
-                  << ", only the root's channels changed at the end in " << figures.restAfter
-                  << ", the editor's update as a whole synthesis in " << figures.sameUpdated
-                  << ", undone to the capture bit for bit in " << figures.undone
-                  << "; a foot on the floor through the turn moved at most " << figures.drift
-                  << " leg beyond the source's");
-        CHECK(figures.sameUpdated == figures.edits);
-        CHECK(figures.undone == figures.edits);
-        CHECK(figures.facingAfter == figures.edits);
-        CHECK(figures.restAfter == figures.edits);
-    }
+    // A pivot on a generated body (the other foot free, or in the air), given another amount
+    // or sense: written back as edited.
+    CHECK(all[0].supportsBack * 100 >= 95 * all[0].edits);
+    CHECK(all[0].drift < 0.01);
 }
