@@ -155,10 +155,9 @@ ScoreDocument::prepareAdoption(core::Score edited, const QString& path,
     return prepare(std::move(source).value(), std::move(edited), path, progress);
 }
 
-core::Result<ScoreDocument::PreparedScore> ScoreDocument::prepare(core::Score source,
-                                                                  core::Score edited,
-                                                                  const QString& path,
-                                                                  const Progress& progress) const {
+core::Result<ScoreDocument::PreparedScore>
+ScoreDocument::prepare(core::Score source, core::Score edited, const QString& path,
+                       const Progress& progress, Journal journal) const {
     // The source on the heap: the synthesizer keeps its address, which must survive install().
     PreparedScore prepared{.source = std::make_unique<core::Score>(std::move(source)),
                            .edited = std::move(edited),
@@ -173,7 +172,7 @@ core::Result<ScoreDocument::PreparedScore> ScoreDocument::prepare(core::Score so
     if (!synth)
         return synth.error();
     prepared.synth = std::move(synth).value();
-    if (!m_journalPath.isEmpty())
+    if (!m_journalPath.isEmpty() && journal == Journal::Restart)
         prepared.journalHeader = core::EditJournal::headerLine(
             {path.toStdString(), static_cast<long>(QCoreApplication::applicationPid())},
             prepared.edited);
@@ -232,7 +231,8 @@ ScoreDocument::prepareRetiming(const core::NotationSettings& settings,
     score.title = m_score.title;
     score.music = m_score.music;
     score.conversionTemplate = m_score.conversionTemplate;
-    return prepare(std::move(source).value(), std::move(score), m_path, progress);
+    return prepare(std::move(source).value(), std::move(score), m_path, progress,
+                   Journal::Continue);
 }
 
 void ScoreDocument::retime(PreparedScore prepared, const QString& text) {

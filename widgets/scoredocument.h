@@ -135,8 +135,12 @@ signals:
     void changed(const kg::widgets::ChangeEvent& event);
 
 private:
+    // The journal's header line is made only for a score that restarts the journal (a retime
+    // goes on writing the running one: making it there costs a pass over every symbol).
+    enum class Journal { Restart, Continue };
     core::Result<PreparedScore> prepare(core::Score source, core::Score edited, const QString& path,
-                                        const Progress& progress) const;
+                                        const Progress& progress,
+                                        Journal journal = Journal::Restart) const;
     void restartJournal(const std::string& headerLine);
     QString journalFileFor() const; // where the journal of the score at m_path belongs
     void placeJournal();            // moves it there, and notes where it is
