@@ -103,6 +103,8 @@ public:
     explicit TurnPlanner(const TurnPlanInput& in) : m_in(in), m_up(in.source->room.up) {}
 
     TurnPlan run() {
+        if (m_in.end - m_in.first < 3)
+            return {}; // no room to turn in (a clip of a frame or two)
         for (const ColumnKey& key : supportColumns()) {
             collect(m_in.sourceNotation->column(key), m_in.edited->column(key));
             collectAdded(m_in.edited->column(key), m_in.sourceNotation->column(key));
