@@ -16,6 +16,9 @@ public:
     void pan(float dxPixels, float dyPixels, float viewHeightPixels);
     // Wheel steps (120 per notch in Qt): positive zooms in.
     void zoom(float steps);
+    // Moves the target (and the eye with it) by `delta` along the ground (its Y ignored): a
+    // camera that follows a walking figure.
+    void travel(const glm::vec3& delta) { m_target += glm::vec3(delta.x, 0.0f, delta.z); }
 
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;

@@ -61,7 +61,13 @@ void SkeletonPreview::setHierarchy(std::vector<int> parents, bool zUp) {
 }
 
 void SkeletonPreview::setPose(const std::vector<glm::dvec3>& positions) {
-    m_joints = toView(positions);
+    std::vector<glm::vec3> joints = toView(positions);
+    if (m_follow && !m_joints.empty() && joints.size() == m_joints.size()) {
+        // The first node (the root) carries the figure through the room.
+        m_camera.travel(joints.front() - m_joints.front());
+        rebuildGrid();
+    }
+    m_joints = std::move(joints);
     update();
 }
 
@@ -118,7 +124,9 @@ void SkeletonPreview::rebuildGrid() {
     // A square of 2 x 10 cells around the figure's feet, each cell a fifth of the figure's size.
     m_grid.clear();
     const float cell = m_figureSize / 5.0f;
-    const glm::vec3 centre(m_camera.target().x, m_ground, m_camera.target().z);
+    // On whole cells of the room: a camera that travels moves the square, not its lines.
+    const glm::vec3 centre(std::round(m_camera.target().x / cell) * cell, m_ground,
+                           std::round(m_camera.target().z / cell) * cell);
     const int half = 10;
     for (int i = -half; i <= half; ++i) {
         const float d = static_cast<float>(i) * cell;

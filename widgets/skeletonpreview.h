@@ -44,6 +44,10 @@ public:
     const std::vector<glm::vec3>& joints() const { return m_joints; }
     // Points the camera at the current pose and puts the ground grid at `groundHeight` (view Y).
     void frameFigure(float groundHeight);
+    // Whether the camera travels along the floor with the figure from pose to pose (a walk
+    // stays in view; the grid stays put in the room, so the figure is still seen to travel).
+    void setFollowFigure(bool on) { m_follow = on; }
+    bool followsFigure() const { return m_follow; }
     // Moves the ground grid to `height` (view Y): the floor the notation measured.
     void setFloor(float height);
     float floor() const { return m_ground; }
@@ -75,6 +79,7 @@ private:
     std::vector<int> m_parents;
     bool m_zUp = false;
     std::vector<glm::vec3> m_joints; // view space (Y up)
+    bool m_follow = true;
     std::vector<glm::vec3> m_ghost;
     std::vector<int> m_highlighted;
     std::vector<glm::vec3> m_grid;

@@ -2,6 +2,7 @@
 
 #include "mainwindow.h"
 
+#include "widgets/skeletonpreview.h"
 #include "widgets/staffexport.h"
 #include "widgets/staffscene.h"
 #include "widgets/staffview.h"
@@ -206,6 +207,17 @@ void MainWindow::createViewMenu() {
     connect(m_followAction, &QAction::toggled, this, [this](bool on) {
         m_staffView->setFollowPlayback(on);
         QSettings().setValue(QStringLiteral("view/follow"), on);
+    });
+    QAction* cameraFollows = view->addAction(tr("&Camera Follows the Figure"));
+    cameraFollows->setObjectName(QStringLiteral("cameraFollowsAction"));
+    cameraFollows->setCheckable(true);
+    cameraFollows->setChecked(settings.value(QStringLiteral("view/cameraFollows"), true).toBool());
+    if (m_preview)
+        m_preview->setFollowFigure(cameraFollows->isChecked());
+    connect(cameraFollows, &QAction::toggled, this, [this](bool on) {
+        if (m_preview)
+            m_preview->setFollowFigure(on);
+        QSettings().setValue(QStringLiteral("view/cameraFollows"), on);
     });
     m_ghostAction = view->addAction(tr("Show Source as &Ghost"));
     m_ghostAction->setObjectName(QStringLiteral("ghostAction"));

@@ -7,12 +7,15 @@
 #include "widgets/skeletonpreview.h"
 #include "widgets/transportbar.h"
 
+#include <QAction>
 #include <QLabel>
 #include <QMessageBox>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTest>
 #include <QToolButton>
+#include <cmath>
 
 using kg::app::MainWindow;
 
@@ -228,4 +231,39 @@ TEST_CASE("the preview's floor is the measured one, and it marks the feet that c
     CHECK(window.preview()->contacts().empty());
     window.transport()->setFrame(static_cast<int>(kg::core::firstFrameAt(5760, score.settings)));
     CHECK(window.preview()->contacts().empty());
+}
+
+TEST_CASE("the preview's camera follows a walking figure, and can be told not to",
+          "[gui][gl][shared]") {
+    KG_REQUIRE_OPENGL();
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    QSettings().remove(QStringLiteral("view/cameraFollows"));
+    MainWindow window;
+    window.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    REQUIRE(window.openFile(
+        QString::fromStdString(kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh"))));
+    kg::widgets::SkeletonPreview* preview = window.preview();
+    REQUIRE(preview);
+    auto* follow = window.findChild<QAction*>(QStringLiteral("cameraFollowsAction"));
+    REQUIRE(follow);
+    CHECK(follow->isChecked());
+    const glm::vec3 target = preview->camera().target();
+    const glm::vec3 root = preview->joints().front();
+    // The walker has gone some way by frame 900: the camera went with it, along the floor.
+    window.transport()->setFrame(900);
+    const glm::vec3 walked = preview->joints().front() - root;
+    REQUIRE(std::hypot(walked.x, walked.z) > 0.5f * preview->camera().distance());
+    const glm::vec3 moved = preview->camera().target() - target;
+    CHECK(std::abs(moved.x - walked.x) < 1e-3f * std::abs(walked.x) + 1e-4f);
+    CHECK(std::abs(moved.z - walked.z) < 1e-3f * std::abs(walked.z) + 1e-4f);
+    CHECK(moved.y == 0.0f);
+    // Told not to, it stays where it is.
+    follow->toggle();
+    CHECK_FALSE(preview->followsFigure());
+    const glm::vec3 still = preview->camera().target();
+    window.transport()->setFrame(0);
+    CHECK(preview->camera().target() == still);
+    QSettings().remove(QStringLiteral("view/cameraFollows"));
 }
