@@ -2,6 +2,7 @@
 
 #include "bvh/skeleton.h"
 #include "notate/performerframe.h"
+#include "util/degrees.h"
 
 #include <algorithm>
 #include <cmath>
@@ -217,20 +218,6 @@ SymbolValue Measurer::stepValue(int side, std::size_t first, std::size_t end) co
                         m_in.settings.supports, m_out.leg);
 }
 
-namespace {
-
-// Degrees from `a` to `b`, in (-180, 180].
-double angleBetween(double a, double b) {
-    double d = std::fmod(b - a, 360.0);
-    if (d > 180.0)
-        d -= 360.0;
-    if (d <= -180.0)
-        d += 360.0;
-    return d;
-}
-
-} // namespace
-
 // Changes of the quantised facing in one sense make one turn, unless the raw facing dwells on a
 // direction between them (within turnDwell degrees) for a quarter beat or more. A turn spans
 // from the last frame the raw facing is near where it starts to the first it is near where it
@@ -239,7 +226,7 @@ void Measurer::findTurns() {
     const std::vector<std::uint8_t>& facing = *m_in.facing;
     const std::vector<float>& raw = m_sampled.rawFacing;
     auto near = [&](std::size_t f, int k) {
-        return std::fabs(angleBetween(raw[f], 45.0 * k)) <= m_in.settings.supports.turnDwell;
+        return std::fabs(degreesFromTo(raw[f], 45.0 * k)) <= m_in.settings.supports.turnDwell;
     };
     struct Change {
         std::size_t frame;
@@ -249,7 +236,7 @@ void Measurer::findTurns() {
     for (std::size_t f = 1; f < m_frames; ++f)
         if (facing[f] != facing[f - 1]) {
             int d = (facing[f] - facing[f - 1] + 8) % 8;
-            if (d > 4 || (d == 4 && angleBetween(raw[f - 1], raw[f]) < 0))
+            if (d > 4 || (d == 4 && degreesFromTo(raw[f - 1], raw[f]) < 0))
                 d -= 8;
             changes.push_back({f, facing[f - 1], facing[f], d});
         }

@@ -1,6 +1,7 @@
 #include "synthesis/turnplan.h"
 
 #include "notation/columns.h"
+#include "util/degrees.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +16,6 @@ constexpr double kRadians = std::numbers::pi / 180.0;
 // Of the notator's dwell: how near its start (and end) direction an inserted turn is at its
 // first (and last) frame, so that its notation starts and ends with the sign.
 constexpr double kNearShare = 0.8;
-
-// Degrees from a to b, in (-180, 180].
-double wrapped(double d) {
-    d = std::fmod(d, 360.0);
-    if (d > 180.0)
-        d -= 360.0;
-    if (d <= -180.0)
-        d += 360.0;
-    return d;
-}
 
 double signedDegrees(const SymbolValue& turn) {
     return 45.0 * turn.turnEighths * (turn.clockwise ? -1.0 : 1.0); // counter-clockwise positive
@@ -234,13 +225,13 @@ private:
         const std::int64_t most = std::max(1, m_in.edited->settings.framesPerBeat / 4);
         const double start = direction(turn.first), end = direction(turn.end - 1);
         for (std::int64_t k = 0; k < most && turn.first > m_in.first + 1 &&
-                                 wrapped(at(turn.first) - at(turn.first - 1)) * sense > 0.0 &&
-                                 wrapped(at(turn.first - 1) - start) * sense > 0.0;
+                                 degreesFromTo(at(turn.first - 1), at(turn.first)) * sense > 0.0 &&
+                                 degreesFromTo(start, at(turn.first - 1)) * sense > 0.0;
              ++k)
             --turn.first;
         for (std::int64_t k = 0; k < most && turn.end < m_in.end &&
-                                 wrapped(at(turn.end) - at(turn.end - 1)) * sense > 0.0 &&
-                                 wrapped(end - at(turn.end - 1)) * sense > 0.0;
+                                 degreesFromTo(at(turn.end - 1), at(turn.end)) * sense > 0.0 &&
+                                 degreesFromTo(at(turn.end - 1), end) * sense > 0.0;
              ++k)
             ++turn.end;
     }
@@ -264,8 +255,8 @@ private:
             alone[i] = (m_in.onFloor(f) & ~feet & 3) == 0;
             const double step =
                 i == 0 ? 0.0
-                       : wrapped(static_cast<double>(raw[static_cast<std::size_t>(f)]) -
-                                 static_cast<double>(raw[static_cast<std::size_t>(f - 1)]));
+                       : degreesFromTo(static_cast<double>(raw[static_cast<std::size_t>(f - 1)]),
+                                       static_cast<double>(raw[static_cast<std::size_t>(f)]));
             profile[i] = (i == 0 ? 0.0 : profile[i - 1]) + (alone[i] ? step : 0.0);
         }
         const double done = profile.back();
