@@ -53,6 +53,7 @@ add_library(kgcore STATIC
   synthesis/weightplan.cpp
   synthesis/turnplan.cpp
   synthesis/synthesizer.cpp
+  synthesis/synthesizerfeet.cpp
   synthesis/synthesissetup.cpp
 )
 target_include_directories(kgcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

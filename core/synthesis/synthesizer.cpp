@@ -5,28 +5,17 @@
 #include "kinematics/localtransform.h"
 #include "kinematics/posesolve.h"
 #include "kinematics/rotation.h"
-#include "kinematics/twobone.h"
 #include "notate/notator.h"
 #include "notate/performerframe.h"
 #include "notate/sectors.h"
 #include "synthesis/blendmemo.h"
+#include "synthesis/synthesizercolumn.h"
 
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
 namespace kg::core {
-
-struct Synthesizer::Column {
-    ColumnKey key;
-    int proximal = -1;
-    int distal = -1;
-    std::vector<int> drivers; // joints turned to point the segment, root side first
-    ColumnSource source;      // the source's directions in the performer frame
-    ColumnPlan plan;
-    BlendMemo blends; // the blends of earlier plans, reused where nothing around them changed
-    const std::vector<Symbol>* sourceSymbols = nullptr;
-};
 
 namespace {
 
@@ -362,6 +351,27 @@ void Synthesizer::solveFrom(int start) {
     job.solve(); // validated once, in prepare()
 }
 
+bool Synthesizer::ancestorModified(int node) const {
+    for (int n = node; n >= 0; n = m_in.skeleton->nodes[static_cast<size_t>(n)].parent)
+        if (m_modified[static_cast<size_t>(n)])
+            return true;
+    return false;
+}
+
+void Synthesizer::pointColumn(std::size_t c, const std::optional<glm::dvec3>& wanted,
+                              std::int64_t frame, const PerformerBasis& roomBasis) {
+    const Column& column = m_columns[c];
+    if (column.drivers.empty() || (!wanted && !ancestorModified(column.drivers.front())))
+        return;
+    // Changed: the wanted direction; otherwise its source direction, kept absolute.
+    const glm::dvec3 performer =
+        wanted ? *wanted : column.source.performerDirection[static_cast<std::size_t>(frame)];
+    if (glm::length(performer) < 1e-12)
+        return;
+    // In the torso frame, the torso as the columns before this one left it.
+    turnToward(column, glm::normalize(basisFor(column, roomBasis).toWorld(performer)));
+}
+
 void Synthesizer::solveFrame(std::int64_t frame) {
     const Skeleton& s = *m_in.skeleton;
     const std::size_t f = static_cast<std::size_t>(frame);
@@ -385,32 +395,14 @@ void Synthesizer::solveFrame(std::int64_t frame) {
     solveFrom(0);
     const RoomAxes room(m_in.sourceNotation->mapping.up);
     const PerformerBasis roomBasis = facingBasis(room, m_in.sourceNotation->facing[f]);
-    auto ancestorModified = [&](int node) {
-        for (int n = node; n >= 0; n = s.nodes[static_cast<size_t>(n)].parent)
-            if (m_modified[static_cast<size_t>(n)])
-                return true;
-        return false;
-    };
-    for (std::size_t c = 0; c < m_columns.size(); ++c) {
-        const Column& column = m_columns[c];
-        if (column.drivers.empty())
-            continue;
-        if (!wanted[c] && !ancestorModified(column.drivers.front()))
-            continue;
-        // Changed: the wanted direction; otherwise its source direction, kept absolute.
-        const glm::dvec3 performer = wanted[c] ? *wanted[c] : column.source.performerDirection[f];
-        if (glm::length(performer) < 1e-12)
-            continue;
-        // In the torso frame, the torso as the columns before this one left it.
-        const glm::dvec3 target = glm::normalize(basisFor(column, roomBasis).toWorld(performer));
-        turnToward(column, target);
-    }
+    for (std::size_t c = 0; c < m_columns.size(); ++c)
+        pointColumn(c, wanted[c], frame, roomBasis);
     if (legs)
         placeFeet(frame);
     if (m_weight)
         for (int side = 0; side < 2; ++side)
             if (legMoved(wanted, side) || !m_weightPlan.follows(side, f))
-                keepAboveFloor(side, frame);
+                keepAboveFloor(side, frame, wanted, roomBasis);
     writeChannels(frame);
     shiftBody(frame);
 }
@@ -475,108 +467,6 @@ glm::dvec3 Synthesizer::turnMover(const BodyTurn& turn, const glm::dvec3& shift,
     for (std::size_t k = 0; k < 3; ++k)
         out[mover.rotationChannel[k]] = angles[k];
     return turn.apply(at + shift) - at;
-}
-
-void Synthesizer::placeFeet(std::int64_t frame) {
-    const auto f = static_cast<std::size_t>(frame);
-    const auto mover = static_cast<std::size_t>(m_weight->mover);
-    m_translation[mover] += m_weightPlan.shiftAt(frame);
-    solveFrom(m_weight->mover);
-    for (int side = 0; side < 2; ++side)
-        if (!m_weightPlan.follows(side, f))
-            placeFoot(side, frame);
-}
-
-bool Synthesizer::legMoved(const std::vector<std::optional<glm::dvec3>>& wanted, int side) const {
-    const Side key = side == 0 ? Side::Left : Side::Right;
-    for (std::size_t c = 0; c < m_columns.size(); ++c)
-        if (wanted[c] && m_columns[c].key.side == key && isLegGesture(m_columns[c].key))
-            return true;
-    return false;
-}
-
-// A free foot that a gesture or the weight took lower than the source foot was at this frame,
-// and into the band of contact height over the floor (or under the floor), is lifted back out of
-// it: the leg solved again, the foot's rotation kept. So an edit of a free leg neither puts the
-// foot through the floor nor makes it touch (or skate on) the floor where the source did not.
-void Synthesizer::keepAboveFloor(int side, std::int64_t frame) {
-    const auto f = static_cast<std::size_t>(frame);
-    const FootAim aim = m_weightPlan.aimAt(side, frame);
-    if (aim.plant >= 0 && aim.weight == 1.0)
-        return; // planted: at the floor by construction
-    const SupportLeg& leg = m_weight->sampled.leg(side);
-    const glm::dvec3& up = m_weight->room.up;
-    double lowest = 1e300;
-    for (int n : leg.footPoints)
-        lowest = std::min(lowest, glm::dot(m_position[static_cast<std::size_t>(n)], up));
-    // Not into the band where a foot reads as on the floor, unless the source foot was there.
-    const double band =
-        m_weight->measure.floor +
-        1.1 * m_in.sourceNotation->settings.supports.contactHeight * m_weight->measure.leg;
-    const double source = m_weight->sampled.lowest[static_cast<std::size_t>(side)][f];
-    const double deficit = std::min(band, source) - lowest;
-    if (deficit <= 0.0)
-        return;
-    solveLeg(side, m_position[static_cast<std::size_t>(leg.ankle)] + up * deficit,
-             glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]));
-}
-
-// Two-bone inverse kinematics: the knee stays in the plane it bends in (continuous with the
-// frames that follow the source), the ankle reaches its aim, the foot takes its rotation.
-void Synthesizer::placeFoot(int side, std::int64_t frame) {
-    const SupportLeg& leg = m_weight->sampled.leg(side);
-    const FootAim aim = m_weightPlan.aimAt(side, frame);
-    auto pos = [&](int n) { return m_position[static_cast<std::size_t>(n)]; };
-    glm::dvec3 target = pos(leg.ankle) - m_weightPlan.shiftAt(frame) + aim.shift;
-    glm::dquat rotation = glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]);
-    if (aim.plant >= 0) {
-        const Plant plant = m_weightPlan.plantAt(aim.plant, frame);
-        // Near a plant the foot eases into (or out of) it: at rest when it touches down.
-        target = aim.weight == 1.0 ? plant.ankle : target + (plant.ankle - target) * aim.weight;
-        rotation = glm::slerp(rotation, plant.rotation, aim.weight);
-    }
-    solveLeg(side, target, rotation);
-    if (aim.plant >= 0)
-        holdToes(side, m_weightPlan.plants[static_cast<std::size_t>(aim.plant)].poseFrame,
-                 aim.weight);
-}
-
-void Synthesizer::holdToes(int side, std::int64_t poseFrame, double weight) {
-    const std::vector<int>& toes = m_toes[static_cast<std::size_t>(side)];
-    if (toes.empty() || weight <= 0.0)
-        return;
-    if (poseFrame != m_poseFrame) {
-        const std::size_t stride = m_in.skeleton->channelCount;
-        localTransforms(
-            *m_in.skeleton,
-            {m_in.source->frames.data() + static_cast<std::size_t>(poseFrame) * stride, stride},
-            m_poseLocal, m_poseTranslation);
-        m_poseFrame = poseFrame;
-    }
-    for (int n : toes) {
-        const auto i = static_cast<std::size_t>(n);
-        m_local[i] = weight >= 1.0
-                         ? m_poseLocal[i]
-                         : glm::mat3_cast(glm::slerp(glm::quat_cast(m_local[i]),
-                                                     glm::quat_cast(m_poseLocal[i]), weight));
-        m_modified[i] = 1;
-    }
-    solveFrom(toes.front());
-}
-
-void Synthesizer::solveLeg(int side, const glm::dvec3& target, const glm::dquat& rotation) {
-    const SupportLeg& leg = m_weight->sampled.leg(side);
-    auto pos = [&](int n) { return m_position[static_cast<std::size_t>(n)]; };
-    const glm::dvec3 hip = pos(leg.hip), knee = pos(leg.knee);
-    const glm::dvec3 bent = kneeFor(hip, glm::length(knee - hip),
-                                    glm::length(pos(leg.ankle) - knee), target, knee - hip);
-    if (glm::length(bent - hip) > 1e-12 && glm::length(knee - hip) > 1e-12)
-        turnJoint(leg.hip, rotationBetween(knee - hip, bent - hip));
-    const glm::dvec3 shin = pos(leg.ankle) - pos(leg.knee);
-    if (glm::length(shin) > 1e-12 && glm::length(target - pos(leg.knee)) > 1e-12)
-        turnJoint(leg.knee, rotationBetween(shin, target - pos(leg.knee)));
-    turnJoint(leg.ankle, glm::mat3_cast(rotation) *
-                             glm::transpose(m_world[static_cast<std::size_t>(leg.ankle)]));
 }
 
 PerformerBasis Synthesizer::basisFor(const Column& column, const PerformerBasis& roomBasis) const {

@@ -55,6 +55,7 @@ public:
 
 private:
     struct Column;
+    using Wanted = std::vector<std::optional<glm::dvec3>>; // per column, the plan's direction
     explicit Synthesizer(const SynthesisInput& input);
     Status prepare();
     Column columnFor(const ResolvedMapping::Segment& segment,
@@ -76,8 +77,19 @@ private:
                          double* out) const;
     void placeFeet(std::int64_t frame); // after the gestures: the body moved, the legs solved
     void placeFoot(int side, std::int64_t frame);
-    bool legMoved(const std::vector<std::optional<glm::dvec3>>& wanted, int side) const;
-    void keepAboveFloor(int side, std::int64_t frame);
+    bool legMoved(const Wanted& wanted, int side) const;
+    // Column c pointed as the plan wants at this frame, or kept at its source direction where a
+    // joint above it was turned.
+    void pointColumn(std::size_t c, const std::optional<glm::dvec3>& wanted, std::int64_t frame,
+                     const PerformerBasis& roomBasis);
+    bool ancestorModified(int node) const;
+    void keepAboveFloor(int side, std::int64_t frame, const Wanted& wanted,
+                        const PerformerBasis& roomBasis);
+    // The edited gesture columns of the leg raised within their sectors toward the foot's lowest
+    // point being at `floorAt` (synthesizerfeet.cpp); returns the lowest point's height.
+    double raiseEditedColumns(int side, std::int64_t frame, const Wanted& wanted,
+                              const PerformerBasis& roomBasis, double floorAt);
+    double lowestFootPoint(int side) const;
     // The leg's hip and knee turned so that the ankle reaches `target`, the foot given `rotation`.
     void solveLeg(int side, const glm::dvec3& target, const glm::dquat& rotation);
     // The joints below the ankle turned `weight` of the way to their rotations at `poseFrame`

@@ -95,26 +95,55 @@ inline WeightFigures supportFigures(const Positions& positions, const std::vecto
     return out;
 }
 
-// The foot-skate ratio: frames x feet whose lowest point is within contact height and moves
-// faster than 0.5 leg/s horizontally, over all frames x feet.
+// The lowest of a foot's points at frame f (the one the skate is measured on).
+inline int lowestPoint(const Positions& positions, const std::vector<int>& points, std::size_t f,
+                       const WeightRules& rules) {
+    int lowest = points.front();
+    for (int n : points)
+        if (glm::dot(positions[f][static_cast<std::size_t>(n)], rules.up) <
+            glm::dot(positions[f][static_cast<std::size_t>(lowest)], rules.up))
+            lowest = n;
+    return lowest;
+}
+
+// How fast the lowest point of a foot moves horizontally into frame f (f > 0), in legs per second.
+inline double horizontalSpeed(const Positions& positions, const std::vector<int>& points,
+                              std::size_t f, const WeightRules& rules) {
+    const auto lowest = static_cast<std::size_t>(lowestPoint(positions, points, f, rules));
+    const glm::dvec3 d = positions[f][lowest] - positions[f - 1][lowest];
+    return glm::length(d - rules.up * glm::dot(d, rules.up)) / rules.frameTime / rules.leg;
+}
+
+// Whether a foot skates into frame f: its lowest point within contact height of the floor and
+// moving faster than 0.5 leg/s horizontally.
+inline bool skatesAt(const Positions& positions, const std::vector<int>& points, std::size_t f,
+                     const WeightRules& rules) {
+    const auto lowest = static_cast<std::size_t>(lowestPoint(positions, points, f, rules));
+    return glm::dot(positions[f][lowest], rules.up) - rules.floor <
+               rules.contactHeight * rules.leg &&
+           horizontalSpeed(positions, points, f, rules) > 0.5;
+}
+
+// The fastest any foot point moves from one frame to the next, in legs per second.
+inline double fastestFootPoint(const Positions& positions, const FootPoints& feet,
+                               const WeightRules& rules) {
+    double fastest = 0;
+    for (std::size_t f = 1; f < positions.size(); ++f)
+        for (const auto& points : feet.points)
+            for (int n : points) {
+                const auto i = static_cast<std::size_t>(n);
+                fastest = std::max(fastest, glm::length(positions[f][i] - positions[f - 1][i]));
+            }
+    return fastest / rules.frameTime / rules.leg;
+}
+
+// The foot-skate ratio: frames x feet that skate (skatesAt), over all frames x feet.
 inline double skateRatio(const Positions& positions, const FootPoints& feet,
                          const WeightRules& rules) {
     int skating = 0;
-    const double contact = rules.contactHeight * rules.leg;
     for (std::size_t f = 1; f < positions.size(); ++f)
-        for (const auto& points : feet.points) {
-            int lowest = points.front();
-            for (int n : points)
-                if (glm::dot(positions[f][static_cast<std::size_t>(n)], rules.up) <
-                    glm::dot(positions[f][static_cast<std::size_t>(lowest)], rules.up))
-                    lowest = n;
-            const glm::dvec3& p = positions[f][static_cast<std::size_t>(lowest)];
-            const glm::dvec3 d = p - positions[f - 1][static_cast<std::size_t>(lowest)];
-            if (glm::dot(p, rules.up) - rules.floor < contact &&
-                glm::length(d - rules.up * glm::dot(d, rules.up)) / rules.frameTime >
-                    0.5 * rules.leg)
-                ++skating;
-        }
+        for (const auto& points : feet.points)
+            skating += skatesAt(positions, points, f, rules) ? 1 : 0;
     return static_cast<double>(skating) / (2.0 * static_cast<double>(positions.size()));
 }
 

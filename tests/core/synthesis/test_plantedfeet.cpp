@@ -65,7 +65,9 @@ struct FileFigures {
     int skatier = 0;        // edits whose foot-skate ratio is above the source's
     int skatierSupport = 0; // ... of those, edits of a support column
     int sliding = 0, offTheFloor = 0, underTheFloor = 0; // edits that break each bar
-    double worstSkate = 0, sourceSkate = 0;
+    double worstSkate = 0, sourceSkate = 0, skateSum = 0;
+    double sourceFastest = 0; // legs per second, the fastest any foot point moves in the source
+    int faster = 0;           // edits in which a foot point moves faster than that
     std::string worstSlideAt, worstFloorAt, worstBelowAt; // which edit, for the message
 };
 
@@ -162,6 +164,41 @@ double deeperThanSource(const std::vector<std::vector<glm::dvec3>>& result,
     return worst;
 }
 
+// KG_SKATE_DIAGNOSE: where an edit skates more than the source (frames x feet the result skates
+// and the source does not), and whether the edited score has that foot on the floor there.
+void printSkates(const std::string& file, const std::string& edit,
+                 const kg::test::Positions& result, const kg::test::Positions& source,
+                 const kg::test::FootPoints& feet, const Score& edited,
+                 const kg::test::WeightRules& rules) {
+    std::ostringstream out;
+    int more = 0, fewer = 0;
+    for (int side = 0; side < 2; ++side) {
+        const auto& points = feet.points[static_cast<std::size_t>(side)];
+        const auto ticks = kg::test::supportTicks(edited, side == 0 ? Side::Left : Side::Right);
+        int shown = 0;
+        for (std::size_t f = 1; f < result.size(); ++f) {
+            const bool r = kg::test::skatesAt(result, points, f, rules);
+            const bool s = kg::test::skatesAt(source, points, f, rules);
+            fewer += s && !r ? 1 : 0;
+            if (!r || s)
+                continue;
+            ++more;
+            const std::int64_t tick = frameTick(static_cast<std::int64_t>(f), edited.settings);
+            const bool supports = std::ranges::any_of(
+                ticks, [&](const auto& t) { return t.first <= tick && tick < t.second; });
+            if (shown++ < 3)
+                out << "\n   foot " << side << " frame " << f << (supports ? " supports" : " free")
+                    << " height " << kg::test::lowestOf(result[f], points, rules) / rules.leg
+                    << " (source " << kg::test::lowestOf(source[f], points, rules) / rules.leg
+                    << ") speed " << kg::test::horizontalSpeed(result, points, f, rules)
+                    << " (source " << kg::test::horizontalSpeed(source, points, f, rules) << ")";
+        }
+    }
+    if (more > fewer)
+        std::printf("%s: %s skates on %d more, %d fewer%s\n", file.c_str(), edit.c_str(), more,
+                    fewer, out.str().c_str());
+}
+
 bool supportsNotateBack(const Score& edited, const Score& back) {
     for (const ColumnKey& key : supportColumns())
         if (lineOf(edited.column(key)) != lineOf(back.column(key)))
@@ -213,6 +250,7 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
         const auto source = kg::test::positions(fx.clip);
         FileFigures figures;
         figures.sourceSkate = kg::test::skateRatio(source, feet, rules);
+        figures.sourceFastest = kg::test::fastestFootPoint(source, feet, rules);
         while (figures.edits < 250) {
             Score edited = fx.notation;
             const Edit edit = kg::test::randomEdit(edited, random);
@@ -277,6 +315,9 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
             figures.below = std::max(figures.below, below);
             const double skate = kg::test::skateRatio(result, feet, rules);
             figures.worstSkate = std::max(figures.worstSkate, skate);
+            figures.skateSum += skate;
+            const double fastest = kg::test::fastestFootPoint(result, feet, rules);
+            figures.faster += fastest > figures.sourceFastest ? 1 : 0;
             figures.skatier += skate > figures.sourceSkate ? 1 : 0;
             figures.skatierSupport +=
                 skate > figures.sourceSkate &&
@@ -292,6 +333,8 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
                                                   edited.endTick()) ==
                             kg::test::actualSymbols(*back.column(column.key));
             figures.exact += exact ? 1 : 0;
+            if (skate > figures.sourceSkate && std::getenv("KG_SKATE_DIAGNOSE"))
+                printSkates(name, describe(edit), result, source, feet, edited, rules);
             if (!exact && std::getenv("KG_SYNTHESIS_DIAGNOSE"))
                 printMismatch(name, describe(edit), edited, back, fx.notation);
         }
@@ -301,14 +344,16 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
                   << " supports placed by the synthesis: largest slide " << figures.slide
                   << " leg, largest distance from the floor " << figures.offFloor
                   << " leg; deepest below the floor beyond the source " << figures.below
-                  << " leg; foot-skate ratio at most " << figures.worstSkate << " (source "
-                  << figures.sourceSkate << "), above the source's in " << figures.skatier
-                  << " edits"
-                  << " (" << figures.skatierSupport
+                  << " leg; foot-skate ratio " << figures.skateSum / figures.edits
+                  << " over all edits (source " << figures.sourceSkate << "), at most "
+                  << figures.worstSkate << ", above the source's in " << figures.skatier
+                  << " edits (" << figures.skatierSupport
                   << " of them of a support column); edits over the bars: slide " << figures.sliding
                   << ", floor " << figures.offTheFloor << ", below " << figures.underTheFloor
-                  << "\n worst slide: " << figures.worstSlideAt << "\n worst floor: "
-                  << figures.worstFloorAt << "\n worst below: " << figures.worstBelowAt);
+                  << "; a foot point faster than any in the source (" << figures.sourceFastest
+                  << " leg/s) in " << figures.faster << " edits\n worst slide: "
+                  << figures.worstSlideAt << "\n worst floor: " << figures.worstFloorAt
+                  << "\n worst below: " << figures.worstBelowAt);
         // The bars of issue 13 as far as they hold today (docs/supports.md section 7 names the
         // edits that still break them): no supporting foot placed more than 0.02 leg from the
         // floor, none takes a foot 0.01 leg deeper under the floor than the capture's; at most 2
@@ -380,4 +425,38 @@ TEST_CASE("a changed step followed by a turn on the foot lands within the legs' 
                                      REQUIRE(turn);
                                      REQUIRE(turn->value.sign == Sign::Turn);
                                  }) < 0.01);
+}
+
+TEST_CASE(
+    "a free foot a gesture takes into the floor is raised by the edited column, in its sector",
+    "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's right lower leg at beat 4 (backward/low for half a beat) shortened to a
+    // quarter beat: the gap after it holds backward/low, which takes the foot into the floor as
+    // the leg comes forward. Lifted by solving the leg, the thigh turned from backward/low to
+    // place/low; raised within its own sector first, every column notates back as written.
+    Fixture fx(kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh"));
+    const ColumnKey lowerLeg{Side::Right, BodyPart::LowerLeg};
+    Score edited = fx.notation;
+    const Symbol* symbol = symbolAt(*edited.column(lowerLeg), 1920);
+    REQUIRE(symbol);
+    REQUIRE(symbol->start == 1920);
+    REQUIRE(symbol->duration == 240);
+    const std::vector<Edit> edits =
+        editsKeepingWeight(edited, ResizeEdit{lowerLeg, symbol->id, 1920, 120}).value();
+    for (const Edit& e : edits)
+        REQUIRE(applyEdit(edited, e).ok());
+    REQUIRE(fx.synthesizer->synthesize(edited).ok());
+    const Clip clip = fx.synthesizer->clip();
+    const Score back = fx.notate(clip);
+    for (const ScoreColumn& column : edited.columns) {
+        INFO(columnKeyText(column.key));
+        CHECK(kg::test::expectedSymbols(edited, column, *fx.notation.column(column.key),
+                                        edited.endTick()) ==
+              kg::test::actualSymbols(*back.column(column.key)));
+    }
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    CHECK(deeperThanSource(kg::test::positions(clip), kg::test::positions(fx.clip),
+                           kg::test::footPoints(fx.clip, *resolved), rulesOf(fx)) < 0.01);
 }

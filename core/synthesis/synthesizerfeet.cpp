@@ -1,0 +1,194 @@
+// The synthesizer's legs (docs/supports.md section 7): the body moved by the weight's plan, the
+// feet planted or aimed by two-bone inverse kinematics, and a free foot kept off the floor where
+// the score does not put it there.
+
+#include "kinematics/posesolve.h"
+#include "kinematics/twobone.h"
+#include "synthesis/synthesizercolumn.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace kg::core {
+
+namespace {
+
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+// How many degrees `d` (performer frame, unit) can be raised toward the vertical, its azimuth
+// kept, staying in its level band `margin` short of the band's upper boundary (so that the
+// notator reads the label it had, hysteresis or not). None for a direction that is nearly
+// vertical (no azimuth to raise it along) or at place high.
+double raiseRoom(const glm::dvec3& d, const NotationSettings& settings, double margin) {
+    if (std::hypot(d.x, d.z) < std::sin(2.0 / kDegrees))
+        return 0.0;
+    const double e = std::asin(std::clamp(d.y, -1.0, 1.0)) * kDegrees;
+    const double place = settings.placeBoundaryDegrees, level = settings.levelBoundaryDegrees;
+    for (double upper : {-place, -level, level, place})
+        if (e < upper)
+            return std::max(0.0, upper - margin - e);
+    return 0.0;
+}
+
+// `d` raised by `degrees` in its vertical plane.
+glm::dvec3 raised(const glm::dvec3& d, double degrees) {
+    const glm::dvec3 flat = glm::normalize(glm::dvec3(d.x, 0.0, d.z));
+    const double e = std::asin(std::clamp(d.y, -1.0, 1.0)) + degrees / kDegrees;
+    return flat * std::cos(e) + glm::dvec3(0.0, std::sin(e), 0.0);
+}
+
+} // namespace
+
+void Synthesizer::placeFeet(std::int64_t frame) {
+    const auto f = static_cast<std::size_t>(frame);
+    const auto mover = static_cast<std::size_t>(m_weight->mover);
+    m_translation[mover] += m_weightPlan.shiftAt(frame);
+    solveFrom(m_weight->mover);
+    for (int side = 0; side < 2; ++side)
+        if (!m_weightPlan.follows(side, f))
+            placeFoot(side, frame);
+}
+
+bool Synthesizer::legMoved(const Wanted& wanted, int side) const {
+    const Side key = side == 0 ? Side::Left : Side::Right;
+    for (std::size_t c = 0; c < m_columns.size(); ++c)
+        if (wanted[c] && m_columns[c].key.side == key && isLegGesture(m_columns[c].key))
+            return true;
+    return false;
+}
+
+// A free foot that a gesture or the weight took lower than the source foot was at this frame,
+// and into the band of contact height over the floor (or under the floor), is lifted back out of
+// it: first by raising the leg's edited columns within their sectors (their labels kept, no
+// other column turned), then, for what is still missing, by solving the leg, the foot's rotation
+// kept. So an edit of a free leg neither puts the foot through the floor nor makes it touch the
+// floor where the source did not.
+void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wanted,
+                                 const PerformerBasis& roomBasis) {
+    const auto f = static_cast<std::size_t>(frame);
+    const FootAim aim = m_weightPlan.aimAt(side, frame);
+    if (aim.plant >= 0 && aim.weight == 1.0)
+        return; // planted: at the floor by construction
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    const glm::dvec3& up = m_weight->room.up;
+    // Not into the band where a foot reads as on the floor, unless the source foot was there.
+    const double band =
+        m_weight->measure.floor +
+        1.1 * m_in.sourceNotation->settings.supports.contactHeight * m_weight->measure.leg;
+    const double floorAt = std::min(
+        band, static_cast<double>(m_weight->sampled.lowest[static_cast<std::size_t>(side)][f]));
+    double lowest = lowestFootPoint(side);
+    // A foot the weight's plan places is solved anyway: raising a column would be undone.
+    if (lowest < floorAt && m_weightPlan.follows(side, f))
+        lowest = raiseEditedColumns(side, frame, wanted, roomBasis, floorAt);
+    const double deficit = floorAt - lowest;
+    if (deficit <= 0.0)
+        return;
+    solveLeg(side, m_position[static_cast<std::size_t>(leg.ankle)] + up * deficit,
+             glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]));
+}
+
+double Synthesizer::lowestFootPoint(int side) const {
+    const glm::dvec3& up = m_weight->room.up;
+    double lowest = 1e300;
+    for (int n : m_weight->sampled.leg(side).footPoints)
+        lowest = std::min(lowest, glm::dot(m_position[static_cast<std::size_t>(n)], up));
+    return lowest;
+}
+
+// From the foot up, each edited column of the leg is raised by the least angle that brings the
+// foot's lowest point to `floorAt` (bisection), or as far as its sector allows; the columns below
+// it are pointed again (an unedited one keeps its source direction). Returns the lowest point's
+// height.
+double Synthesizer::raiseEditedColumns(int side, std::int64_t frame, const Wanted& wanted,
+                                       const PerformerBasis& roomBasis, double floorAt) {
+    const Side key = side == 0 ? Side::Left : Side::Right;
+    const NotationSettings& settings = m_in.sourceNotation->settings;
+    const double margin = settings.hysteresisDegrees + 2.0;
+    Wanted pointed = wanted;
+    double lowest = lowestFootPoint(side);
+    for (std::size_t c = m_columns.size(); c-- > 0 && lowest < floorAt;) {
+        if (!wanted[c] || m_columns[c].key.side != key || !isLegGesture(m_columns[c].key))
+            continue;
+        const double room = raiseRoom(*wanted[c], settings, margin);
+        if (room <= 0.0)
+            continue;
+        auto raiseBy = [&](double degrees) {
+            pointed[c] = raised(*wanted[c], degrees);
+            pointColumn(c, pointed[c], frame, roomBasis);
+            for (std::size_t below = c + 1; below < m_columns.size(); ++below)
+                if (m_columns[below].key.side == key && isLegGesture(m_columns[below].key))
+                    pointColumn(below, pointed[below], frame, roomBasis);
+            return lowestFootPoint(side);
+        };
+        double low = 0.0, high = room;
+        if (raiseBy(high) >= floorAt)
+            for (int step = 0; step < 12; ++step) {
+                const double middle = (low + high) / 2;
+                (raiseBy(middle) >= floorAt ? high : low) = middle;
+            }
+        lowest = raiseBy(high);
+    }
+    return lowest;
+}
+
+// Two-bone inverse kinematics: the knee stays in the plane it bends in (continuous with the
+// frames that follow the source), the ankle reaches its aim, the foot takes its rotation.
+void Synthesizer::placeFoot(int side, std::int64_t frame) {
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    const FootAim aim = m_weightPlan.aimAt(side, frame);
+    auto pos = [&](int n) { return m_position[static_cast<std::size_t>(n)]; };
+    glm::dvec3 target = pos(leg.ankle) - m_weightPlan.shiftAt(frame) + aim.shift;
+    glm::dquat rotation = glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]);
+    if (aim.plant >= 0) {
+        const Plant plant = m_weightPlan.plantAt(aim.plant, frame);
+        // Near a plant the foot eases into (or out of) it: at rest when it touches down.
+        target = aim.weight == 1.0 ? plant.ankle : target + (plant.ankle - target) * aim.weight;
+        rotation = glm::slerp(rotation, plant.rotation, aim.weight);
+    }
+    solveLeg(side, target, rotation);
+    if (aim.plant >= 0)
+        holdToes(side, m_weightPlan.plants[static_cast<std::size_t>(aim.plant)].poseFrame,
+                 aim.weight);
+}
+
+void Synthesizer::holdToes(int side, std::int64_t poseFrame, double weight) {
+    const std::vector<int>& toes = m_toes[static_cast<std::size_t>(side)];
+    if (toes.empty() || weight <= 0.0)
+        return;
+    if (poseFrame != m_poseFrame) {
+        const std::size_t stride = m_in.skeleton->channelCount;
+        localTransforms(
+            *m_in.skeleton,
+            {m_in.source->frames.data() + static_cast<std::size_t>(poseFrame) * stride, stride},
+            m_poseLocal, m_poseTranslation);
+        m_poseFrame = poseFrame;
+    }
+    for (int n : toes) {
+        const auto i = static_cast<std::size_t>(n);
+        m_local[i] = weight >= 1.0
+                         ? m_poseLocal[i]
+                         : glm::mat3_cast(glm::slerp(glm::quat_cast(m_local[i]),
+                                                     glm::quat_cast(m_poseLocal[i]), weight));
+        m_modified[i] = 1;
+    }
+    solveFrom(toes.front());
+}
+
+void Synthesizer::solveLeg(int side, const glm::dvec3& target, const glm::dquat& rotation) {
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    auto pos = [&](int n) { return m_position[static_cast<std::size_t>(n)]; };
+    const glm::dvec3 hip = pos(leg.hip), knee = pos(leg.knee);
+    const glm::dvec3 bent = kneeFor(hip, glm::length(knee - hip),
+                                    glm::length(pos(leg.ankle) - knee), target, knee - hip);
+    if (glm::length(bent - hip) > 1e-12 && glm::length(knee - hip) > 1e-12)
+        turnJoint(leg.hip, rotationBetween(knee - hip, bent - hip));
+    const glm::dvec3 shin = pos(leg.ankle) - pos(leg.knee);
+    if (glm::length(shin) > 1e-12 && glm::length(target - pos(leg.knee)) > 1e-12)
+        turnJoint(leg.knee, rotationBetween(shin, target - pos(leg.knee)));
+    turnJoint(leg.ankle, glm::mat3_cast(rotation) *
+                             glm::transpose(m_world[static_cast<std::size_t>(leg.ankle)]));
+}
+
+} // namespace kg::core
