@@ -1,5 +1,7 @@
 #include "widgets/staffedittool.h"
 
+#include "notation/supportedits.h"
+
 #include "widgets/scoredocument.h"
 #include "widgets/staffscene.h"
 #include "widgets/symbolitem.h"
@@ -165,6 +167,23 @@ void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
         symbol.duration = end - start;
         placed.emplace_back(d.grabbed, symbol);
     }
+    // A step dragged by its body or its start moves its touch-down: the other foot's steps
+    // around it follow (core::retimeStep), and its end stays at the other foot's touch-down.
+    std::vector<core::Edit> otherFoot;
+    if (placed.size() == 1 && d.grip != static_cast<int>(SymbolItem::Grip::EndEdge)) {
+        auto& [ref, symbol] = placed.front();
+        core::Result<std::optional<core::StepRetiming>> retiming =
+            core::retimeStep(d.before, ref.column, ref.id, symbol.start, symbol.end(),
+                             d.grip == static_cast<int>(SymbolItem::Grip::Body));
+        if (!retiming) {
+            emit editRefused(QString::fromStdString(retiming.error().message));
+            return;
+        }
+        if (*retiming) {
+            symbol.duration = (*retiming)->end - symbol.start;
+            otherFoot = (*retiming)->otherFoot;
+        }
+    }
     // Lift the dragged symbols, cut back what their new spans cover, put them down.
     core::Score work = d.before;
     std::vector<core::Edit> edits;
@@ -178,6 +197,8 @@ void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
         changed = changed || symbol.start != was.start || symbol.duration != was.duration;
         add(core::DeleteEdit{ref.column, ref.id});
     }
+    for (const core::Edit& e : otherFoot)
+        add(e);
     if (changed)
         for (const auto& [ref, symbol] : placed) {
             for (core::Edit& e : core::clearEdits(work, ref.column, symbol.start, symbol.end()))

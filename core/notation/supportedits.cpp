@@ -130,6 +130,41 @@ Status checkStepsEndAtTouchDowns(const Score& score, Side side, const TickSpan& 
     return Done{};
 }
 
+// The other foot's steps in `score` (its support column's direction symbols), in order.
+std::vector<const Symbol*> otherFootSteps(const Score& score, Side side) {
+    std::vector<const Symbol*> out;
+    const ScoreColumn* column =
+        score.column({side == Side::Left ? Side::Right : Side::Left, BodyPart::Support});
+    for (const Symbol& s : column ? column->symbols : std::vector<Symbol>{})
+        if (s.value.isDirection())
+            out.push_back(&s);
+    return out;
+}
+
+// The edit of `edit` that moves a step's touch-down: its column, symbol, new start and the end
+// the edit gives; nullopt for any other edit.
+struct TouchDownMove {
+    ColumnKey column;
+    std::uint64_t id = 0;
+    std::int64_t start = 0, end = 0;
+    bool moved = false;
+};
+std::optional<TouchDownMove> touchDownMove(const Score& score, const Edit& edit) {
+    const auto* move = std::get_if<MoveEdit>(&edit);
+    const auto* resize = std::get_if<ResizeEdit>(&edit);
+    if (!move && !resize)
+        return std::nullopt;
+    const ColumnKey key = move ? move->column : resize->column;
+    const ScoreColumn* column = score.column(key);
+    const Symbol* step = column ? findSymbol(*column, move ? move->id : resize->id) : nullptr;
+    if (!step || (!move && resize->start == step->start))
+        return std::nullopt;
+    if (move)
+        return TouchDownMove{key, step->id, step->start + move->delta, step->end() + move->delta,
+                             true};
+    return TouchDownMove{key, step->id, resize->start, resize->start + resize->duration, false};
+}
+
 // Across both support columns the notation writes turns alone (docs/supports.md section 2): two
 // feet that land together are a step in each foot's column, and each foot holds in its own.
 // A step or hold written across both could not be notated back: refused, saying what to write.
@@ -147,10 +182,68 @@ Status checkAcrossBoth(const ColumnKey& key, const std::optional<SymbolValue>& v
 
 } // namespace
 
-Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& edit) {
-    const ColumnKey key = std::visit([](const auto& e) { return e.column; }, edit);
-    const std::optional<TickSpan> span = writtenSpan(score, edit);
+Result<std::optional<StepRetiming>> retimeStep(const Score& score, const ColumnKey& key,
+                                               std::uint64_t id, std::int64_t start,
+                                               std::int64_t end, bool moved) {
+    const ScoreColumn* column = score.column(key);
+    const Symbol* step = column ? findSymbol(*column, id) : nullptr;
+    if (key.part != BodyPart::Support || key.side == Side::Centre || !step ||
+        !step->value.isDirection() || !hasSupportColumns(score) || start == step->start)
+        return std::optional<StepRetiming>{};
+    const std::int64_t was = step->start;
+    const std::vector<const Symbol*> other = otherFootSteps(score, key.side);
+    const ColumnKey otherKey{key.side == Side::Left ? Side::Right : Side::Left, BodyPart::Support};
+    for (const Symbol* s : other)
+        if (start > was ? (s->start > was && s->start <= start)
+                        : (s->start >= start && s->start < was))
+            return refuse("a step of the " + legName(key.side) + " foot moved from beat " +
+                          beatText(was) + " to " + beatText(start) + " would pass the " +
+                          legName(otherKey.side) + " foot's step at beat " + beatText(s->start) +
+                          ": a touch-down cannot pass the other foot's");
+    StepRetiming out{.end = end};
+    for (const Symbol* s : other) {
+        // It lands inside that step, or the weight was handed over where it landed before: that
+        // step ends where it lands now (shortened, or held longer).
+        if ((s->start < start && start < s->end()) || (start > was && s->end() == was))
+            out.otherFoot.push_back(ResizeEdit{otherKey, s->id, s->start, start - s->start});
+        // A moved step still ends at the touch-down it ended at, or at the first after it lands.
+        if (moved && s->start == step->end())
+            out.end = s->start;
+        if (s->start > start && s->start < out.end)
+            out.end = s->start;
+    }
+    if (out.end <= start)
+        return refuse("a step of the " + legName(key.side) + " foot moved to beat " +
+                      beatText(start) + " would have no time before the " + legName(otherKey.side) +
+                      " foot's next step");
+    return std::optional<StepRetiming>{std::move(out)};
+}
+
+Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& requested) {
+    const ColumnKey key = std::visit([](const auto& e) { return e.column; }, requested);
     std::vector<Edit> out;
+    Edit edit = requested;
+    bool retimed = false;
+    if (const std::optional<TouchDownMove> m = touchDownMove(score, requested)) {
+        Result<std::optional<StepRetiming>> retiming =
+            retimeStep(score, m->column, m->id, m->start, m->end, m->moved);
+        if (!retiming)
+            return retiming.error();
+        if (*retiming) {
+            // The other foot's steps first; where one is held longer its leg carries weight
+            // there, and its gestures go.
+            for (const Edit& e : (*retiming)->otherFoot) {
+                const auto& r = std::get<ResizeEdit>(e);
+                for (const ScoreColumn& c : score.columns)
+                    if (isLegGesture(c.key) && c.key.side == r.column.side)
+                        clearSpan(c, {r.start, r.start + r.duration}, out);
+                out.push_back(e);
+            }
+            edit = ResizeEdit{m->column, m->id, m->start, (*retiming)->end - m->start};
+            retimed = true;
+        }
+    }
+    const std::optional<TickSpan> span = writtenSpan(score, edit);
     if (span && span->end > span->begin && hasSupportColumns(score)) {
         if (isLegGesture(key)) {
             if (Status s = freeLeg(score, key.side, *span, out); !s)
@@ -159,7 +252,8 @@ Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& edi
             const std::optional<SymbolValue> value = writtenValue(score, edit);
             if (Status s = checkAcrossBoth(key, value, *span); !s)
                 return s.error();
-            if (key.side != Side::Centre && value && value->isDirection())
+            // A retimed step ends at touch-downs by construction (retimeStep).
+            if (key.side != Side::Centre && value && value->isDirection() && !retimed)
                 if (Status s = checkStepsEndAtTouchDowns(score, key.side, *span); !s)
                     return s.error();
             // The leg (both, for a sign across both) now carries weight: its gestures there go.

@@ -336,9 +336,8 @@ TEST_CASE("after drags of gestures and steps the motion is a whole synthesis of 
         const Symbol* before = findSymbol(*e.original.column(column), id);
         const Symbol* after = findSymbol(*e.score().column(column), id);
         REQUIRE(after);
-        // Moved (a step only where it does not run into the other foot's steps: moves that
-        // would are refused and the drag keeps its last good step).
-        CHECK(after->start != before->start);
+        // Moved a grid step later (a step's touch-down: docs/supports.md section 6).
+        CHECK(after->start == before->start + 120);
         auto whole =
             kg::core::startSynthesizer({.source = &e.window.document().clip(),
                                         .skeleton = &e.window.document().skeleton(),

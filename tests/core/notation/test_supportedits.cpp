@@ -11,6 +11,8 @@
 #include "notation/supportedits.h"
 #include "notation/supportspans.h"
 
+#include <algorithm>
+
 using namespace kg::core;
 
 namespace {
@@ -175,6 +177,82 @@ TEST_CASE("a step never lasts past the other foot's next step: the edit is refus
     CHECK(applyKeepingWeight(score,
                              ResizeEdit{kLeftSupport, step->id, step->start, step->duration - 120})
               .ok());
+}
+
+namespace {
+
+// The ticks of [from, to) at which no foot supports (a jump, for the notation).
+std::int64_t ticksInTheAir(const Score& score, std::int64_t from, std::int64_t to) {
+    std::int64_t air = 0;
+    const std::vector<TickSpan> left = supportedSpans(score, Side::Left);
+    const std::vector<TickSpan> right = supportedSpans(score, Side::Right);
+    for (std::int64_t t = from; t < to; t += 8)
+        air += coversAny(left, t, t + 1) || coversAny(right, t, t + 1) ? 0 : 8;
+    return air;
+}
+
+} // namespace
+
+TEST_CASE("a step of a walk moved moves its touch-down and keeps the weight on a foot",
+          "[supports][edit]") {
+    const std::string walk = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
+    if (walk.empty())
+        return;
+    const Score notatedWalk = notated(walk);
+    const ColumnKey rightSupport{Side::Right, BodyPart::Support};
+    // A left step in the middle of the walk, the right steps before and after it.
+    const std::vector<Symbol>& left = notatedWalk.column(kLeftSupport)->symbols;
+    const Symbol step =
+        *std::find_if(left.begin() + static_cast<std::ptrdiff_t>(left.size() / 2), left.end(),
+                      [](const Symbol& s) { return s.value.isDirection() && s.duration >= 240; });
+    const Symbol* before = nullptr;
+    const Symbol* after = nullptr;
+    for (const Symbol& s : notatedWalk.column(rightSupport)->symbols) {
+        if (s.value.isDirection() && s.end() == step.start)
+            before = &s;
+        if (s.value.isDirection() && s.start == step.end())
+            after = &s;
+    }
+    REQUIRE(before); // a walk: the weight goes from the right foot to the left and back
+    REQUIRE(after);
+    const std::int64_t air = ticksInTheAir(notatedWalk, before->start, after->end());
+    for (std::int64_t delta : {-120, -60, 60, 120}) {
+        INFO("moved by " << delta << " ticks");
+        Score score = notatedWalk;
+        Result<std::vector<Edit>> inverses =
+            applyKeepingWeight(score, MoveEdit{kLeftSupport, step.id, delta});
+        REQUIRE(inverses.ok());
+        const Symbol* moved = findSymbol(*score.column(kLeftSupport), step.id);
+        REQUIRE(moved);
+        // It lands later or earlier, and still ends where the right foot lands next.
+        CHECK(moved->start == step.start + delta);
+        CHECK(moved->end() == after->start);
+        // The right foot's step before it ends where it lands now: shortened, or held longer.
+        const Symbol* handed = findSymbol(*score.column(rightSupport), before->id);
+        REQUIRE(handed);
+        CHECK(handed->end() == moved->start);
+        CHECK_FALSE(stepsOverlap(score));
+        CHECK(weightConsistent(score));
+        CHECK(ticksInTheAir(score, before->start, after->end()) == air);
+        // One undo step gives the walk back.
+        for (const Edit& inverse : *inverses)
+            REQUIRE(applyEdit(score, inverse).ok());
+        CHECK(score == notatedWalk);
+    }
+    // Dragging its start is the same retiming; its end stays.
+    Score dragged = notatedWalk;
+    REQUIRE(applyKeepingWeight(
+                dragged, ResizeEdit{kLeftSupport, step.id, step.start + 120, step.duration - 120})
+                .ok());
+    CHECK(findSymbol(*dragged.column(rightSupport), before->id)->end() == step.start + 120);
+    // A touch-down moved past the other foot's is refused, saying so, and nothing changes.
+    Score past = notatedWalk;
+    Result<std::vector<Edit>> refused =
+        applyKeepingWeight(past, MoveEdit{kLeftSupport, step.id, before->start - step.start - 60});
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().message.find("would pass the right foot's step at beat") !=
+          std::string::npos);
+    CHECK(past == notatedWalk);
 }
 
 TEST_CASE("across both support columns only a turn is written: a step or hold there is refused",
