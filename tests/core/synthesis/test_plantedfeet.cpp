@@ -336,16 +336,6 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
                                                   edited.endTick()) ==
                             kg::test::actualSymbols(*back.column(column.key));
             figures.exact += exact ? 1 : 0;
-            if (const char* probe = std::getenv("KG_PROBE"); probe && describe(edit) == probe)
-                for (std::size_t f = 680; f < 790 && f < result.size(); f += 4) {
-                    const auto& points = feet.points[0];
-                    const auto a = static_cast<std::size_t>(points[0]);
-                    std::printf("probe %zu L low %.3f (%.3f) ankle %.3f %.3f %.3f src %.3f %.3f %.3f\n", f,
-                                kg::test::lowestOf(result[f], points, rules) / rules.leg,
-                                kg::test::lowestOf(source[f], points, rules) / rules.leg,
-                                result[f][a].x / rules.leg, result[f][a].y / rules.leg, result[f][a].z / rules.leg,
-                                source[f][a].x / rules.leg, source[f][a].y / rules.leg, source[f][a].z / rules.leg);
-                }
             if (skate > figures.sourceSkate && std::getenv("KG_SKATE_DIAGNOSE"))
                 printSkates(name, describe(edit), result, source, feet, edited, rules);
             if (!exact && std::getenv("KG_SYNTHESIS_DIAGNOSE"))
