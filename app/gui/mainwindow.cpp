@@ -104,9 +104,18 @@ void MainWindow::connectViews() {
             &MainWindow::updateTitle);
     connect(&m_scoreDocument, &widgets::ScoreDocument::modifiedChanged, this,
             &MainWindow::updateTitle);
-    connect(m_transport, &widgets::TransportBar::frameChanged, this, &MainWindow::showFrame);
+    // The staff follows the playhead wherever the transport takes it (playing, the slider, the
+    // frame keys), not where a click on the staff put it (it is in view there already, and a
+    // scroll under the mouse would move what is being clicked).
+    connect(m_transport, &widgets::TransportBar::frameChanged, this, [this](int frame) {
+        showFrame(frame);
+        if (!m_seekingFromStaff)
+            m_staffView->showPlayhead();
+    });
     connect(m_staff, &widgets::StaffScene::seekRequested, this, [this](std::int64_t tick) {
+        m_seekingFromStaff = true;
         m_transport->setFrame(static_cast<int>(core::firstFrameAt(tick, score().settings)));
+        m_seekingFromStaff = false;
     });
     connect(m_staff, &widgets::StaffScene::editRefused, this,
             [this](const QString& why) { statusBar()->showMessage(why, 4000); });
@@ -224,8 +233,6 @@ void MainWindow::showFrame(int frame) {
                                     : std::vector<glm::dvec3>{});
     }
     m_staff->setPlayheadTick(core::frameTick(frame, score().settings));
-    if (m_transport->isPlaying())
-        m_staffView->showPlayhead();
 }
 
 } // namespace kg::app

@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QLabel>
 #include <QMessageBox>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -166,19 +167,30 @@ TEST_CASE("the staff shows the sample's score, follows the playhead and seeks on
     CHECK(window.score().columns.size() == 17); // 14 gesture columns, 3 support columns
     // One item per symbol and per starting-position symbol, at least.
     CHECK(static_cast<std::size_t>(staff->items().size()) > window.score().symbolCount() + 14);
-    window.transport()->setFrame(600); // 10 beats at 60 frames a beat
-    CHECK(staff->playheadTick() == 4800);
-    // A click at beat 2 on the staff, where no symbol is (the left thigh's column: the leg
-    // supports there), moves the transport there.
-    const kg::core::ColumnKey thigh{kg::core::Side::Left, kg::core::BodyPart::Thigh};
-    REQUIRE_FALSE(kg::core::symbolAt(*window.score().column(thigh), 960));
-    const double x = kg::widgets::StaffScene::columnCentre(thigh);
     auto* view = window.findChild<QGraphicsView*>(QStringLiteral("staffView"));
     REQUIRE(view);
+    const kg::core::ColumnKey thigh{kg::core::Side::Left, kg::core::BodyPart::Thigh};
+    const double x = kg::widgets::StaffScene::columnCentre(thigh);
+    auto inView = [&](std::int64_t tick) {
+        return view->mapToScene(view->viewport()->rect())
+            .boundingRect()
+            .contains(QPointF(x, staff->yOfTick(tick)));
+    };
+    // The transport moved (the slider, the frame keys) while not playing: the staff follows.
+    for (int frame : {600, 1150, 60}) {
+        window.transport()->setFrame(frame); // 60 frames a beat
+        CHECK(staff->playheadTick() == frame * 8);
+        CHECK(inView(frame * 8));
+    }
+    // A click at beat 2 on the staff, where no symbol is (the left thigh's column: the leg
+    // supports there), moves the transport there, and the staff stays where it was clicked.
+    REQUIRE_FALSE(kg::core::symbolAt(*window.score().column(thigh), 960));
     view->centerOn(x, staff->yOfTick(960));
+    const int scrolled = view->verticalScrollBar()->value();
     const QPoint at = view->mapFromScene(QPointF(x, staff->yOfTick(960)));
     QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at);
     CHECK(std::abs(window.transport()->frame() - 120) <= 1);
+    CHECK(view->verticalScrollBar()->value() == scrolled);
 }
 
 #include <QDialog>
