@@ -206,7 +206,7 @@ private:
     QMenu* m_recentMenu = nullptr;
     QMessageBox* m_errorDialog = nullptr;
     bool m_askMappingWhenUnsure = true;
-    bool m_busy = false; // long work is running (runLong): nothing else long may start
+    bool m_busy = false;             // long work is running (runLong): nothing else long may start
     bool m_seekingFromStaff = false; // the frame is being set by a click on the staff
     widgets::PrintOptions m_printOptions; // the title empty: the score's own
     QString m_libraryPath;
