@@ -164,6 +164,33 @@ TEST_CASE("edit refuses to free a supporting leg while the other foot is in the 
     std::filesystem::remove(out);
 }
 
+TEST_CASE("edit --move of a walk's step moves its touch-down; past the other foot's, exit 2",
+          "[cli][supports]") {
+    const std::string walk = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
+    if (walk.empty())
+        return;
+    const std::string score = kg::test::tempPath(".lnd"), out = kg::test::tempPath(".lnd");
+    REQUIRE(runCli("notate " + quote(walk) + " -o " + quote(score)).exitCode == 0);
+    // The left step at beat 6 (the right foot's step from beat 5 hands the weight over to it; the
+    // right foot lands again at beat 7) a quarter beat later.
+    const std::string before = runCli("symbols " + quote(score)).out;
+    REQUIRE(before.find("R.support\t2400\t480\t") != std::string::npos);
+    REQUIRE(before.find("L.support\t2880\t480\t") != std::string::npos);
+    REQUIRE(runCli("edit " + quote(score) + " -o " + quote(out) + " --move L.support@6.5=0.25")
+                .exitCode == 0);
+    const std::string after = runCli("symbols " + quote(out)).out;
+    CHECK(after.find("R.support\t2400\t600\t") != std::string::npos); // on until it lands
+    CHECK(after.find("L.support\t3000\t360\t") != std::string::npos); // still ends at beat 7
+    std::filesystem::remove(out);
+    // A beat earlier it would land before the right foot's touch-down at beat 5: refused.
+    kg::test::CliRun passed =
+        runCli("edit " + quote(score) + " -o " + quote(out) + " --move L.support@6.5=-1");
+    CHECK(passed.exitCode == 2);
+    CHECK(passed.err.find("would pass the right foot's step at beat 5") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
+    std::filesystem::remove(score);
+}
+
 TEST_CASE("notate takes the support thresholds into the score, and --no-supports leaves them out",
           "[cli][supports]") {
     const std::string score = kg::test::tempPath(".lnd");
