@@ -164,7 +164,7 @@ TEST_CASE("edit refuses to free a supporting leg while the other foot is in the 
     std::filesystem::remove(out);
 }
 
-TEST_CASE("edit --move of a walk's step moves its touch-down; past the other foot's, exit 2",
+TEST_CASE("edit --move of a walk's step moves its touch-down, and past the other foot's exits 2",
           "[cli][supports]") {
     const std::string walk = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
     if (walk.empty())
