@@ -135,7 +135,9 @@ std::vector<const Symbol*> otherFootSteps(const Score& score, Side side) {
     std::vector<const Symbol*> out;
     const ScoreColumn* column =
         score.column({side == Side::Left ? Side::Right : Side::Left, BodyPart::Support});
-    for (const Symbol& s : column ? column->symbols : std::vector<Symbol>{})
+    if (!column)
+        return out;
+    for (const Symbol& s : column->symbols) // (not `column ? ... : {}`: that would copy them)
         if (s.value.isDirection())
             out.push_back(&s);
     return out;
