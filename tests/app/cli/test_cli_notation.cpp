@@ -136,13 +136,25 @@ TEST_CASE("edit applies operations in order and writes nothing when one fails", 
     std::filesystem::remove(score);
 }
 
-TEST_CASE("edit refuses to free a supporting leg while the other foot is in the air, exit 2",
-          "[cli][supports]") {
+namespace {
+
+// The PyMO walk notated by the CLI into a temporary score; empty without ../shared.
+std::string notatedWalk() {
     const std::string walk = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
     if (walk.empty())
-        return;
-    const std::string score = kg::test::tempPath(".lnd"), out = kg::test::tempPath(".lnd");
+        return {};
+    const std::string score = kg::test::tempPath(".lnd");
     REQUIRE(runCli("notate " + quote(walk) + " -o " + quote(score)).exitCode == 0);
+    return score;
+}
+
+} // namespace
+
+TEST_CASE("edit refuses to free a supporting leg while the other foot is in the air, exit 2",
+          "[cli][supports]") {
+    const std::string score = notatedWalk(), out = kg::test::tempPath(".lnd");
+    if (score.empty())
+        return;
     // Beat 2.5: the left foot carries the weight, the right one swings.
     kg::test::CliRun refused = runCli("edit " + quote(score) + " -o " + quote(out) +
                                       " --insert L.thigh@2.5:0.25=forward/middle");
@@ -166,11 +178,9 @@ TEST_CASE("edit refuses to free a supporting leg while the other foot is in the 
 
 TEST_CASE("edit --move of a walk's step moves its touch-down, and past the other foot's exits 2",
           "[cli][supports]") {
-    const std::string walk = kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh");
-    if (walk.empty())
+    const std::string score = notatedWalk(), out = kg::test::tempPath(".lnd");
+    if (score.empty())
         return;
-    const std::string score = kg::test::tempPath(".lnd"), out = kg::test::tempPath(".lnd");
-    REQUIRE(runCli("notate " + quote(walk) + " -o " + quote(score)).exitCode == 0);
     // The left step at beat 6 (the right foot's step from beat 5 hands the weight over to it; the
     // right foot lands again at beat 7) a quarter beat later.
     const std::string before = runCli("symbols " + quote(score)).out;
