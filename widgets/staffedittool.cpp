@@ -134,6 +134,29 @@ bool StaffEditTool::mouseMoveEvent(QGraphicsSceneMouseEvent* event) {
     return true;
 }
 
+// A step dragged by its body or its start moves its touch-down: the other foot's steps around it
+// follow (core::retimeStep; their edits into `otherFoot`), and its end stays at the other foot's
+// touch-down. False (and the refusal said) when the touch-down would pass the other foot's.
+bool StaffEditTool::retimeDraggedStep(std::pair<core::SymbolRef, core::Symbol>& placed,
+                                      std::vector<core::Edit>& otherFoot) {
+    const Drag& d = *m_drag;
+    if (d.grip == static_cast<int>(SymbolItem::Grip::EndEdge))
+        return true;
+    auto& [ref, symbol] = placed;
+    core::Result<std::optional<core::StepRetiming>> retiming =
+        core::retimeStep(d.before, ref.column, ref.id, symbol.start, symbol.end(),
+                         d.grip == static_cast<int>(SymbolItem::Grip::Body));
+    if (!retiming) {
+        emit editRefused(QString::fromStdString(retiming.error().message));
+        return false;
+    }
+    if (*retiming) {
+        symbol.duration = (*retiming)->end - symbol.start;
+        otherFoot = (*retiming)->otherFoot;
+    }
+    return true;
+}
+
 void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
     const Drag& d = *m_drag;
     const std::int64_t delta = m_scene.tickAtY(scenePos.y()) - d.pressTick;
@@ -167,23 +190,9 @@ void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
         symbol.duration = end - start;
         placed.emplace_back(d.grabbed, symbol);
     }
-    // A step dragged by its body or its start moves its touch-down: the other foot's steps
-    // around it follow (core::retimeStep), and its end stays at the other foot's touch-down.
     std::vector<core::Edit> otherFoot;
-    if (placed.size() == 1 && d.grip != static_cast<int>(SymbolItem::Grip::EndEdge)) {
-        auto& [ref, symbol] = placed.front();
-        core::Result<std::optional<core::StepRetiming>> retiming =
-            core::retimeStep(d.before, ref.column, ref.id, symbol.start, symbol.end(),
-                             d.grip == static_cast<int>(SymbolItem::Grip::Body));
-        if (!retiming) {
-            emit editRefused(QString::fromStdString(retiming.error().message));
-            return;
-        }
-        if (*retiming) {
-            symbol.duration = (*retiming)->end - symbol.start;
-            otherFoot = (*retiming)->otherFoot;
-        }
-    }
+    if (placed.size() == 1 && !retimeDraggedStep(placed.front(), otherFoot))
+        return;
     // Lift the dragged symbols, cut back what their new spans cover, put them down.
     core::Score work = d.before;
     std::vector<core::Edit> edits;

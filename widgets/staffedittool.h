@@ -74,6 +74,8 @@ private:
     Drag startDrag(const SymbolItem& item, const QPointF& scenePos);
     std::int64_t snapped(std::int64_t tick, bool free) const;
     void dragTo(const QPointF& scenePos, bool free);
+    bool retimeDraggedStep(std::pair<core::SymbolRef, core::Symbol>& placed,
+                           std::vector<core::Edit>& otherFoot);
     bool editDocument(std::vector<core::Edit> edits, const QString& text);
     std::vector<core::Edit> valueEdits(const std::function<core::SymbolValue(core::SymbolValue)>&);
     void insertAt(const core::ColumnKey& key, std::int64_t tick, const core::SymbolValue& value);
