@@ -26,7 +26,8 @@ double signedDegrees(const SymbolValue& turn) {
 struct ChangedTurn {
     Side column = Side::Centre;
     std::int64_t first = 0, end = 0;
-    double change = 0.0;         // degrees the body turns more (counter-clockwise positive)
+    double change = 0.0; // degrees the body turns more (counter-clockwise positive)
+    std::array<float, 2> pivots{0.5f, 0.5f}; // per foot, the share of ankle to tip turned about
     std::vector<double> profile; // per frame from `first`: the share of the capture's turn done
 
     double degreesBy(std::int64_t f) const {
@@ -111,7 +112,7 @@ public:
                 const double share = turn.degreesBy(f) - turn.degreesBy(f - 1);
                 if (share == 0.0)
                     continue;
-                const TurnPivot pivot = m_in.pivot(turn.column, f);
+                const TurnPivot pivot = m_in.pivot(turn.column, f, turn.pivots);
                 const glm::dvec3 at = total.apply(pivot.at); // where the turn so far put it
                 BodyTurn about{.rotation = glm::angleAxis(share * kRadians, m_up)};
                 about.shift = at - about.rotation * at;
@@ -149,6 +150,10 @@ private:
             turn.end = std::clamp(s.source->end, turn.first + 1, m_in.end);
             widen(turn, signedDegrees(s.value) > 0.0 ? 1.0 : -1.0);
             turn.profile = profileOf(turn, signedDegrees(s.value));
+            for (std::size_t side = 0; side < 2; ++side)
+                turn.pivots[side] =
+                    leastMovingShare(m_in.source->feet[side], m_in.source->measure.contact[side],
+                                     turn.first, turn.end, m_up);
             m_turns.push_back(std::move(turn));
         }
     }

@@ -8,13 +8,15 @@
 // ramp where it did not turn then); one inserted where the column had none turns the body by
 // its amount over the sign's own frames, on whichever feet stand. A turn moved or stretched
 // keeps the capture's turn. Each frame's share goes about the support of the sign's column in
-// that frame, where the turn so far has put it: the middle of the foot, of both feet, or under
-// the pelvis in the air.
+// that frame, where the turn so far has put it: the point of the foot that the capture's foot
+// turned about in the sign's frames (its middle where it did not turn), the point between both
+// feet, or under the pelvis in the air.
 
 #include "notation/score.h"
 #include "synthesis/weightplan.h"
 #include "synthesis/weightsource.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -31,8 +33,10 @@ struct TurnPlanInput {
     const Score* sourceNotation = nullptr;
     const Score* edited = nullptr;
     std::int64_t first = 0, end = 0; // the window's frames
-    // Where a turn in the column stands at a frame, as the rest of the plan puts the body.
-    std::function<TurnPivot(Side column, std::int64_t frame)> pivot;
+    // Where a turn in the column stands at a frame, as the rest of the plan puts the body; a
+    // foot it stands on, at the share of the way from its ankle to its tip given per foot.
+    std::function<TurnPivot(Side column, std::int64_t frame, const std::array<float, 2>& shares)>
+        pivot;
     // The feet on the floor at a frame (bit 1 left, 2 right).
     std::function<std::uint8_t(std::int64_t frame)> onFloor;
 };

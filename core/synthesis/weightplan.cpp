@@ -490,18 +490,21 @@ private:
     // An edited turn turns the body about its support (turnplan.h), as the rest of the plan
     // puts the feet and the pelvis.
     void planBodyTurns() {
-        TurnPlan turns = planTurns(
-            {.source = &m_src,
-             .sourceNotation = &m_source,
-             .edited = &m_edited,
-             .first = m_lo,
-             .end = m_hi,
-             .pivot = [this](Side column, std::int64_t f) { return turnPivot(column, f); },
-             .onFloor =
-                 [this](std::int64_t f) {
-                     return static_cast<std::uint8_t>((m_floor[0][w(f)] ? 1 : 0) |
-                                                      (m_floor[1][w(f)] ? 2 : 0));
-                 }});
+        TurnPlan turns =
+            planTurns({.source = &m_src,
+                       .sourceNotation = &m_source,
+                       .edited = &m_edited,
+                       .first = m_lo,
+                       .end = m_hi,
+                       .pivot =
+                           [this](Side column, std::int64_t f, const std::array<float, 2>& shares) {
+                               return turnPivot(column, f, shares);
+                           },
+                       .onFloor =
+                           [this](std::int64_t f) {
+                               return static_cast<std::uint8_t>((m_floor[0][w(f)] ? 1 : 0) |
+                                                                (m_floor[1][w(f)] ? 2 : 0));
+                           }});
         m_plan.turns = std::move(turns.turns);
         m_pivots = std::move(turns.pivots);
         if (!m_plan.turns.empty())
@@ -549,22 +552,24 @@ private:
         return run.end;
     }
 
-    // Where a turn in the column stands at frame f: the middle of the foot on the floor (of both
+    // Where a turn in the column stands at frame f: the foot's pivot on the floor (between both
     // feet across both columns), under the pelvis in the air.
-    TurnPivot turnPivot(Side column, std::int64_t f) const {
+    TurnPivot turnPivot(Side column, std::int64_t f, const std::array<float, 2>& shares) const {
         // The column's foot; where it is off the floor, the foot that is on it.
         const bool own = column == Side::Centre || m_floor[column == Side::Left ? 0 : 1][w(f)];
         const bool left = (column != Side::Right || !own) && m_floor[0][w(f)];
         const bool right = (column != Side::Left || !own) && m_floor[1][w(f)];
         if (left && right)
-            return {0.5 * (footMiddle(0, f) + footMiddle(1, f)), 3};
+            return {0.5 * (footPivot(0, f, shares[0]) + footPivot(1, f, shares[1])), 3};
         if (left || right)
-            return {footMiddle(left ? 0 : 1, f), static_cast<std::uint8_t>(left ? 1 : 2)};
+            return {footPivot(left ? 0 : 1, f, shares[left ? 0 : 1]),
+                    static_cast<std::uint8_t>(left ? 1 : 2)};
         return {0.5 * (movedHip(0, f) + movedHip(1, f)), 0};
     }
 
-    // The middle of the foot (between ankle and tip) where the plan puts it at frame f.
-    glm::dvec3 footMiddle(int side, std::int64_t f) const {
+    // The point `share` of the way from the foot's ankle to its tip, where the plan puts it at
+    // frame f.
+    glm::dvec3 footPivot(int side, std::int64_t f, double share) const {
         const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
         const FootTrack& t = track(side);
         if (aim.plant >= 0 && aim.weight == 1.0) {
@@ -572,9 +577,9 @@ private:
             const auto r = static_cast<std::size_t>(plant.poseFrame);
             const glm::dvec3 tip = glm::dvec3(t.toe[r]) - glm::dvec3(t.ankle[r]);
             const glm::dquat turned = plant.rotation * glm::inverse(glm::dquat(t.rotation[r]));
-            return plant.ankle + 0.5 * (turned * tip);
+            return plant.ankle + share * (turned * tip);
         }
-        return 0.5 * (ankle(side, f) + glm::dvec3(t.toe[at(f)])) + aim.shift;
+        return ankle(side, f) + share * (glm::dvec3(t.toe[at(f)]) - ankle(side, f)) + aim.shift;
     }
 
     // Where the foot's ankle is aimed at frame f while on the floor.

@@ -12,10 +12,12 @@
 #include "notation/columns.h"
 #include "notation/scoreedit.h"
 #include "notation/supportedits.h"
+#include "synthesis/weightsource.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -128,8 +130,8 @@ double driftBeyondSource(const kg::test::Positions& result, const kg::test::Posi
         return most;
     };
     double least = 1e300;
-    for (int k = 0; k <= (pivot ? 10 : 0); ++k)
-        least = std::min(least, std::max(0.0, drift(result, k / 10.0) - drift(source, k / 10.0)));
+    for (int k = 0; k <= (pivot ? 100 : 0); ++k)
+        least = std::min(least, std::max(0.0, drift(result, k / 100.0) - drift(source, k / 100.0)));
     return least / feet.leg;
 }
 
@@ -378,4 +380,27 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
     // or sense: written back as edited.
     CHECK(all[0].supportsBack * 100 >= 95 * all[0].edits);
     CHECK(all[0].drift < 0.01);
+}
+
+TEST_CASE("a turn on a foot goes round the point the capture's foot swivelled about",
+          "[synthesis][turns]") {
+    // A foot 0.25 long lying along z, turning 90 degrees about the point 0.7 of the way from its
+    // ankle to its tip over 30 frames (a swivel on the ball), with 10 still frames either side.
+    const glm::dvec3 up(0, 1, 0);
+    const double share = 0.7;
+    const glm::dvec3 pivot(0.3, 0.0, 0.7 * 0.25);
+    FootTrack foot;
+    for (int f = 0; f < 50; ++f) {
+        const double turned = std::clamp(f - 10, 0, 30) / 30.0 * 90.0;
+        const glm::dmat3 r = glm::dmat3(glm::rotate(glm::dmat4(1.0), glm::radians(turned), up));
+        foot.ankle.emplace_back(pivot + r * (glm::dvec3(0.3, 0.0, 0.0) - pivot));
+        foot.toe.emplace_back(pivot + r * (glm::dvec3(0.3, 0.0, 0.25) - pivot));
+    }
+    std::vector<char> contact(50, 1);
+    CHECK(leastMovingShare(foot, contact, 0, 50, up) == Approx(share).margin(1e-4));
+    // Over the still frames alone there is no turn to tell the point by: the foot's middle.
+    CHECK(leastMovingShare(foot, contact, 40, 50, up) == 0.5f);
+    // Frames off the floor do not count: turning in the air, the foot has no pivot.
+    std::fill(contact.begin() + 5, contact.begin() + 45, 0);
+    CHECK(leastMovingShare(foot, contact, 0, 50, up) == 0.5f);
 }
