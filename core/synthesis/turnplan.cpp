@@ -16,6 +16,9 @@ constexpr double kRadians = std::numbers::pi / 180.0;
 // Of the notator's dwell: how near its start (and end) direction an inserted turn is at its
 // first (and last) frame, so that its notation starts and ends with the sign.
 constexpr double kNearShare = 0.8;
+// How far the capture's body must turn above a foot on the floor (degrees) before a foot that did
+// not turn with it is taken to stay.
+constexpr double kStayingTurn = 10.0;
 
 double signedDegrees(const SymbolValue& turn) {
     return 45.0 * turn.turnEighths * (turn.clockwise ? -1.0 : 1.0); // counter-clockwise positive
@@ -28,6 +31,7 @@ struct ChangedTurn {
     std::int64_t first = 0, end = 0;
     double change = 0.0; // degrees the body turns more (counter-clockwise positive)
     std::array<float, 2> pivots{0.5f, 0.5f}; // per foot, the share of ankle to tip turned about
+    std::uint8_t staying = 0;    // the feet (bits) the capture turned above without turning them
     std::vector<double> profile; // per frame from `first`: the share of the capture's turn done
 
     double degreesBy(std::int64_t f) const {
@@ -117,7 +121,10 @@ public:
                 BodyTurn about{.rotation = glm::angleAxis(share * kRadians, m_up)};
                 about.shift = at - about.rotation * at;
                 total = about.after(total);
-                out.pivots[i] |= pivot.feet == 0 ? 3 : pivot.feet;
+                // A foot the capture's body turned above stays where it stands (bit 4: the
+                // turn goes on, on no foot that turns with it).
+                const std::uint8_t turning = pivot.feet & ~turn.staying & 3;
+                out.pivots[i] |= pivot.feet == 0 ? 3 : (turning != 0 ? turning : 4);
             }
             out.turns[i] = total;
         }
@@ -150,11 +157,29 @@ private:
             turn.end = std::clamp(s.source->end, turn.first + 1, m_in.end);
             widen(turn, signedDegrees(s.value) > 0.0 ? 1.0 : -1.0);
             turn.profile = profileOf(turn, signedDegrees(s.value));
-            for (std::size_t side = 0; side < 2; ++side)
-                turn.pivots[side] =
-                    leastMovingShare(m_in.source->feet[side], m_in.source->measure.contact[side],
-                                     turn.first, turn.end, m_up);
+            swivels(turn);
             m_turns.push_back(std::move(turn));
+        }
+    }
+
+    // How the capture's feet turned in the turn's frames: the point of each it turned about, and
+    // which it did not turn with the body (by less than half as much, where the body turned 10
+    // degrees or more above it): the body turned above that foot, and so does the edited turn.
+    void swivels(ChangedTurn& turn) const {
+        const std::vector<float>& raw = m_in.source->sampled.rawFacing;
+        for (std::size_t side = 0; side < 2; ++side) {
+            const std::vector<char>& contact = m_in.source->measure.contact[side];
+            const FootSwivel swivel =
+                footSwivel(m_in.source->feet[side], contact, turn.first, turn.end, m_up);
+            turn.pivots[side] = swivel.pivot;
+            double body = 0.0; // the capture's facing change over the foot's frames on the floor
+            for (auto f = static_cast<std::size_t>(turn.first + 1);
+                 f < static_cast<std::size_t>(turn.end); ++f)
+                if (contact[f] && contact[f - 1])
+                    body +=
+                        degreesFromTo(static_cast<double>(raw[f - 1]), static_cast<double>(raw[f]));
+            if (std::abs(body) >= kStayingTurn && std::abs(swivel.degrees) < 0.5 * std::abs(body))
+                turn.staying |= static_cast<std::uint8_t>(1 << side);
         }
     }
 

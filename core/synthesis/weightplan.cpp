@@ -525,22 +525,42 @@ private:
             if (run.planted) {
                 m_plan.plants[static_cast<std::size_t>(run.plant)].turnFrame = run.first;
             } else {
-                // Where it stands as the turn begins, as the source foot stood then.
+                // Where it stands as the turn begins, as the source foot stood then, but down on
+                // the floor a plant stands on: eased into over an eighth of a beat where the
+                // foot is still coming down.
                 run.planted = run.plantedLate = true;
                 run.plant = static_cast<std::int32_t>(m_plan.plants.size());
+                const glm::dvec3 where = ankle(side, from) + aims[w(from)].shift;
+                const double above = glm::dot(ankle(side, from), m_up) -
+                                     m_src.sampled.lowest[static_cast<std::size_t>(side)][at(from)];
                 m_plan.plants.push_back(
-                    Plant{.ankle = ankle(side, from) + aims[w(from)].shift,
+                    Plant{.ankle = flat(where, m_up) + m_up * (plantFloor(side) + above),
                           .rotation = glm::dquat(track(side).rotation[at(from)]),
                           .poseFrame = static_cast<std::int64_t>(at(from)),
                           .turnFrame = from});
             }
             run.endShift = m_plan.plantAt(run.plant, run.end - 1).ankle - ankle(side, run.end - 1);
-            for (std::int64_t f = run.plantedLate ? from : run.first; f < run.end; ++f)
-                aims[w(f)] = FootAim{.plant = run.plant, .weight = 1.0};
+            const std::int64_t ease = run.plantedLate && comingDown(side, from)
+                                          ? std::max(1, m_settings.framesPerBeat / 8)
+                                          : 0;
+            const std::int64_t start = run.plantedLate ? from : run.first;
+            for (std::int64_t f = start; f < run.end; ++f) {
+                const double u = static_cast<double>(f - start + 1) / static_cast<double>(ease + 1);
+                aims[w(f)] = FootAim{.shift = aims[w(f)].shift,
+                                     .plant = run.plant,
+                                     .weight = f - start < ease ? smooth(u) : 1.0};
+            }
             changed = true;
         }
         if (changed)
             swingBetweenRuns(side);
+    }
+
+    // Whether the source foot at frame f is still above the floor a plant stands on (by more than
+    // a thousandth of a leg).
+    bool comingDown(int side, std::int64_t f) const {
+        return m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)] >
+               plantFloor(side) + 1e-3 * m_leg;
     }
 
     // The frame before the first of the run at which a turn that does not pivot on the foot

@@ -141,14 +141,15 @@ std::optional<WeightSource> measureWeightSource(const WeightSourceInput& in) {
 // the sum of their squares, over the frames on which the foot is on the floor and turns by
 // kTurning degrees or more (the others slide or roll it, or only jitter): a foot turning about a
 // point of itself gives that point exactly.
-float leastMovingShare(const FootTrack& track, const std::vector<char>& contact, std::int64_t first,
-                       std::int64_t end, const glm::dvec3& up) {
+FootSwivel footSwivel(const FootTrack& track, const std::vector<char>& contact, std::int64_t first,
+                      std::int64_t end, const glm::dvec3& up) {
     constexpr double kTurning = 0.2, kTurned = 10.0;
     auto flat = [&](const glm::vec3& v) {
         const glm::dvec3 d(v);
         return d - up * glm::dot(d, up);
     };
-    double across = 0, along = 0, turned = 0; // sums of dA.(dT - dA), |dT - dA|^2, degrees
+    double across = 0, along = 0, turned = 0; // sums of dA.(dT - dA), |dT - dA|^2, |degrees|
+    double degreesInAll = 0;
     for (auto f = static_cast<std::size_t>(std::max<std::int64_t>(first, 0) + 1);
          f < static_cast<std::size_t>(end) && f < contact.size(); ++f) {
         if (!contact[f] || !contact[f - 1])
@@ -158,6 +159,7 @@ float leastMovingShare(const FootTrack& track, const std::vector<char>& contact,
         const double degrees =
             std::atan2(glm::dot(glm::cross(before, after), up), glm::dot(before, after)) * 180.0 /
             std::numbers::pi;
+        degreesInAll += degrees;
         if (std::abs(degrees) < kTurning)
             continue;
         const glm::dvec3 dA = flat(track.ankle[f] - track.ankle[f - 1]);
@@ -167,8 +169,9 @@ float leastMovingShare(const FootTrack& track, const std::vector<char>& contact,
         turned += std::abs(degrees);
     }
     if (turned < kTurned || along <= 0.0)
-        return 0.5f;
-    return static_cast<float>(std::clamp(-across / along, 0.0, 1.0));
+        return {.pivot = 0.5f, .degrees = degreesInAll};
+    return {.pivot = static_cast<float>(std::clamp(-across / along, 0.0, 1.0)),
+            .degrees = degreesInAll};
 }
 
 } // namespace kg::core

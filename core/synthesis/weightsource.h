@@ -49,10 +49,15 @@ struct WeightSourceInput {
 // position channels with no rotation above it. Synthesis then keeps the capture's legs.
 std::optional<WeightSource> measureWeightSource(const WeightSourceInput& input);
 
-// Where along the foot (0 the ankle, 1 the tip) the source foot moved least while it turned on
-// the floor over frames [first, end) (a foot swivels on its ball, or its heel): the point a turn
-// on it goes round. The middle where it turned less than 10 degrees on the floor there.
-float leastMovingShare(const FootTrack& track, const std::vector<char>& contact, std::int64_t first,
-                       std::int64_t end, const glm::dvec3& up);
+// How the source foot turned on the floor over frames [first, end).
+struct FootSwivel {
+    // Where along the foot (0 the ankle, 1 the tip) it moved least while it turned (a foot
+    // swivels on its ball, or its heel): the point a turn on it goes round. The middle where it
+    // turned less than 10 degrees on the floor there.
+    float pivot = 0.5f;
+    double degrees = 0.0; // how far it turned on the floor, counter-clockwise positive
+};
+FootSwivel footSwivel(const FootTrack& track, const std::vector<char>& contact, std::int64_t first,
+                      std::int64_t end, const glm::dvec3& up);
 
 } // namespace kg::core

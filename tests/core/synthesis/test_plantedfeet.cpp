@@ -463,3 +463,36 @@ TEST_CASE(
     CHECK(deeperThanSource(kg::test::positions(clip), kg::test::positions(fx.clip),
                            kg::test::footPoints(fx.clip, *resolved), rulesOf(fx)) < 0.01);
 }
+
+TEST_CASE("a foot the capture turned above stays where it stands when the turn is undone",
+          "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The CMU hops' half turn across both support columns from beat 32.75 (in the air, then on
+    // the right foot's landing at beat 33.75) deleted. The capture's right foot hardly swivels as
+    // it lands while the body goes on turning above it; turned back with the body, the foot went
+    // round with it (0.088 leg). Staying where it lands, the leg takes the turn back.
+    Fixture fx(kg::test::sharedPath("bvh/cmu31_01_01_hops_zyx.bvh"));
+    const ColumnKey both{Side::Centre, BodyPart::Support};
+    Score edited = fx.notation;
+    const Symbol* turn = symbolAt(*edited.column(both), 15720);
+    REQUIRE(turn);
+    REQUIRE(turn->value.sign == Sign::Turn);
+    const Symbol* landing = symbolAt(*edited.column({Side::Right, BodyPart::Support}), 16200);
+    REQUIRE(landing);
+    const std::int64_t from = firstFrameAt(landing->start, edited.settings);
+    const std::int64_t to = firstFrameAt(landing->end(), edited.settings);
+    const std::vector<Edit> edits = editsKeepingWeight(edited, DeleteEdit{both, turn->id}).value();
+    for (const Edit& e : edits)
+        REQUIRE(applyEdit(edited, e).ok());
+    REQUIRE(fx.synthesizer->synthesize(edited).ok());
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    const std::vector<int> right = kg::test::footPoints(fx.clip, *resolved).points[1];
+    const kg::test::WeightRules rules = rulesOf(fx);
+    const double slide = kg::test::supportFigures(kg::test::positions(fx.synthesizer->clip()),
+                                                  right, from, to, rules)
+                             .slide;
+    const double sourceSlide =
+        kg::test::supportFigures(kg::test::positions(fx.clip), right, from, to, rules).slide;
+    CHECK(slide <= sourceSlide + 0.01);
+}

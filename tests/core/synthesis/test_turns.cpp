@@ -397,10 +397,12 @@ TEST_CASE("a turn on a foot goes round the point the capture's foot swivelled ab
         foot.toe.emplace_back(pivot + r * (glm::dvec3(0.3, 0.0, 0.25) - pivot));
     }
     std::vector<char> contact(50, 1);
-    CHECK(leastMovingShare(foot, contact, 0, 50, up) == Approx(share).margin(1e-4));
+    const FootSwivel swivel = footSwivel(foot, contact, 0, 50, up);
+    CHECK(swivel.pivot == Approx(share).margin(1e-4));
+    CHECK(swivel.degrees == Approx(90.0).margin(1e-3));
     // Over the still frames alone there is no turn to tell the point by: the foot's middle.
-    CHECK(leastMovingShare(foot, contact, 40, 50, up) == 0.5f);
+    CHECK(footSwivel(foot, contact, 40, 50, up).pivot == 0.5f);
     // Frames off the floor do not count: turning in the air, the foot has no pivot.
     std::fill(contact.begin() + 5, contact.begin() + 45, 0);
-    CHECK(leastMovingShare(foot, contact, 0, 50, up) == 0.5f);
+    CHECK(footSwivel(foot, contact, 0, 50, up).pivot == 0.5f);
 }
