@@ -43,26 +43,39 @@ struct ChangedTurn {
 
 // The shape of an inserted turn of `whole` degrees whose sign spans n + 1 frames: kNearShare of
 // the dwell into it at its first frame and that short of the end at its last, easing from and
-// to rest just outside (at a continuous speed); between, faster across the directions it passes
-// (three times within dwell + 5 degrees of them), so that the notator, which splits a turn that
-// dwells a quarter beat on one, writes one turn.
+// to rest just outside (at a continuous speed). Between, it crosses fast the band of dwell + 5
+// degrees about each direction it starts from, passes or ends at (three times as fast as
+// elsewhere, and faster on a slow turn: each band within an eighth of a beat), so that the
+// notator starts and ends it with the sign though the body sways, and does not split it at a
+// direction it passes (a quarter beat within the dwell of one splits a turn).
 class InsertedTurn {
 public:
-    InsertedTurn(double whole, double n, double dwell, double room)
+    InsertedTurn(double whole, double n, double dwell, double room, double framesPerBeat)
         : m_whole(whole), m_near(kNearShare * dwell), m_n(n) {
         const double band = dwell + 5.0;
+        auto fast = [&](double d) {
+            const double nearest = 45.0 * std::round(d / 45.0);
+            return nearest >= 0.0 && nearest <= m_whole && std::abs(d - nearest) < band;
+        };
+        double slowDegrees = 0.0, fastDegrees = 0.0;
+        for (double d = m_near; d <= m_whole - m_near; d += kStep)
+            (fast(d) ? fastDegrees : slowDegrees) += kStep;
+        // The time a fast degree takes against a slow one: a third, or less where the turn is
+        // so slow that a band would take more than an eighth of a beat (2 band r n <= q T).
+        const double q = framesPerBeat / 8.0;
+        const double over = 2.0 * band * m_n - q * fastDegrees;
+        const double ratio = over > 0.0 ? std::min(1.0 / 3.0, q * slowDegrees / over) : 1.0 / 3.0;
         double time = 0.0; // in frames at the slow speed of one degree a frame
         for (double d = m_near; d <= m_whole - m_near; d += kStep) {
-            const double nearest = 45.0 * std::round(d / 45.0);
-            const bool passing = nearest > 0.0 && nearest < m_whole && std::abs(d - nearest) < band;
             m_degrees.push_back(d);
             m_time.push_back(time);
-            time += kStep * (passing ? 1.0 / 3.0 : 1.0);
+            time += kStep * (fast(d) ? ratio : 1.0);
         }
         m_slow = std::max(time, kStep) / m_n; // degrees a frame away from the directions
         for (double& t : m_time)
             t /= m_slow;
-        m_ease = std::clamp(2.0 * m_near / m_slow, 1.0, std::max(1.0, room));
+        const double edge = m_slow / std::max(ratio, 1e-6); // its speed at the sign's ends
+        m_ease = std::clamp(2.0 * m_near / edge, 1.0, std::max(1.0, room));
     }
 
     double ease() const { return m_ease; }
@@ -201,7 +214,8 @@ private:
                 std::abs(signedDegrees(s.value)),
                 static_cast<double>(std::max<std::int64_t>(1, b - 1 - a)),
                 settings.supports.turnDwell,
-                static_cast<double>(std::min(a - m_in.first - 1, m_in.end - b)));
+                static_cast<double>(std::min(a - m_in.first - 1, m_in.end - b)),
+                static_cast<double>(settings.framesPerBeat));
             const auto k = static_cast<std::int64_t>(std::ceil(shape.ease()));
             // On whichever feet are on the floor: where the other foot stands too, the turn is
             // on both (and written across both columns), about the point between them.

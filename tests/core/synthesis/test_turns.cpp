@@ -406,3 +406,32 @@ TEST_CASE("a turn on a foot goes round the point the capture's foot swivelled ab
     std::fill(contact.begin() + 5, contact.begin() + 45, 0);
     CHECK(footSwivel(foot, contact, 0, 50, up).pivot == 0.5f);
 }
+
+TEST_CASE("a hold given a turn on a swaying capture notates back as that turn",
+          "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The CMU hops stand on both feet for the first 3.75 beats, swaying. The right foot's hold
+    // given a quarter turn clockwise turns the body on both feet: written back across both
+    // columns over the hold's ticks. (When the inserted turn crossed the notator's 5-degree band
+    // about its end direction as slowly as elsewhere, the sway ended it a grid step early.)
+    Fixture fx(kg::test::sharedPath("bvh/cmu31_01_01_hops_zyx.bvh"));
+    const ColumnKey right{Side::Right, BodyPart::Support};
+    Score edited = fx.notation;
+    const Symbol* hold = symbolAt(*edited.column(right), 0);
+    REQUIRE(hold);
+    REQUIRE(hold->value.sign == Sign::Hold);
+    const std::int64_t end = hold->end();
+    const std::vector<Edit> edits =
+        editsKeepingWeight(edited, SetValueEdit{right, hold->id, SymbolValue::turn(2, true)})
+            .value();
+    for (const Edit& e : edits)
+        REQUIRE(applyEdit(edited, e).ok());
+    REQUIRE(fx.synthesizer->synthesize(edited).ok());
+    const Score back = fx.notate(fx.synthesizer->clip());
+    const Symbol* turn = symbolAt(*back.column({Side::Centre, BodyPart::Support}), 0);
+    REQUIRE(turn);
+    CHECK(valueText(turn->value) == "turn/cw/2");
+    CHECK(turn->start == 0);
+    CHECK(turn->end() == end);
+}
