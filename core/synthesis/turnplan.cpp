@@ -32,6 +32,7 @@ struct ChangedTurn {
     double change = 0.0; // degrees the body turns more (counter-clockwise positive)
     std::array<float, 2> pivots{0.5f, 0.5f}; // per foot, the share of ankle to tip turned about
     std::uint8_t staying = 0;    // the feet (bits) the capture turned above without turning them
+    bool inserted = false;       // where the capture did not turn: on both feet, each swivels
     std::vector<double> profile; // per frame from `first`: the share of the capture's turn done
 
     double degreesBy(std::int64_t f) const {
@@ -138,6 +139,8 @@ public:
                 // turn goes on, on no foot that turns with it).
                 const std::uint8_t turning = pivot.feet & ~turn.staying & 3;
                 out.pivots[i] |= pivot.feet == 0 ? 3 : (turning != 0 ? turning : 4);
+                if (turn.inserted && pivot.feet == 3)
+                    out.pivots[i] |= 8; // each foot swivels in place
             }
             out.turns[i] = total;
         }
@@ -222,7 +225,8 @@ private:
             ChangedTurn turn{.column = Side::Centre,
                              .first = std::max(m_in.first, a - k),
                              .end = std::min(m_in.end, b + k),
-                             .change = signedDegrees(s.value)};
+                             .change = signedDegrees(s.value),
+                             .inserted = true};
             for (std::int64_t f = turn.first; f < turn.end; ++f)
                 turn.profile.push_back(shape.shareAt(static_cast<double>(f - a)));
             turn.profile.back() = 1.0;

@@ -42,8 +42,10 @@ struct TurnPlanInput {
 };
 
 struct TurnPlan {
-    std::vector<BodyTurn> turns;      // per window frame; empty: the turn signs are the same
-    std::vector<std::uint8_t> pivots; // per window frame: the feet turning ones pivot on (bits)
+    std::vector<BodyTurn> turns; // per window frame; empty: the turn signs are the same
+    // Per window frame: the feet turning ones pivot on (bits 1 left, 2 right; 4: on neither,
+    // the feet stay where they stand; 8: on both, each swivelling in place).
+    std::vector<std::uint8_t> pivots;
 };
 
 TurnPlan planTurns(const TurnPlanInput& input);

@@ -512,33 +512,31 @@ private:
     }
 
     // A foot on the floor while the body turns on the other one stays where it stands in the
-    // room, planted there: going with the body, it would be dragged round the pivot.
+    // room, planted there: going with the body, it would be dragged round the pivot. A foot on
+    // the floor while an inserted turn turns the body on both swivels in place (about the point
+    // of it the capture's foot turned about, its middle where it did not turn): going with the
+    // body, it would go round the point between the feet.
     void fixInRoom(int side) {
         if (m_plan.turns.empty())
             return;
         std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
         bool changed = false;
         for (Run& run : m_runs[static_cast<std::size_t>(side)]) {
-            const std::int64_t from = turnsAgainst(run, side == 0 ? 1 : 2);
+            std::int64_t from = turnsAgainst(run, side == 0 ? 1 : 2);
+            const bool swivels = from >= run.end;
+            if (swivels)
+                from = turnsOnBoth(run);
             if (from >= run.end)
                 continue;
-            if (run.planted) {
-                m_plan.plants[static_cast<std::size_t>(run.plant)].turnFrame = run.first;
-            } else {
-                // Where it stands as the turn begins, as the source foot stood then, but down on
-                // the floor a plant stands on: eased into over an eighth of a beat where the
-                // foot is still coming down.
+            if (!run.planted) {
                 run.planted = run.plantedLate = true;
                 run.plant = static_cast<std::int32_t>(m_plan.plants.size());
-                const glm::dvec3 where = ankle(side, from) + aims[w(from)].shift;
-                const double above = glm::dot(ankle(side, from), m_up) -
-                                     m_src.sampled.lowest[static_cast<std::size_t>(side)][at(from)];
-                m_plan.plants.push_back(
-                    Plant{.ankle = flat(where, m_up) + m_up * (plantFloor(side) + above),
-                          .rotation = glm::dquat(track(side).rotation[at(from)]),
-                          .poseFrame = static_cast<std::int64_t>(at(from)),
-                          .turnFrame = from});
+                m_plan.plants.push_back(plantInRoom(side, from, aims[w(from)].shift));
             }
+            Plant& plant = m_plan.plants[static_cast<std::size_t>(run.plant)];
+            plant.turnFrame = run.plantedLate ? from : run.first;
+            if (swivels)
+                swivelInPlace(plant, side, run);
             run.endShift = m_plan.plantAt(run.plant, run.end - 1).ankle - ankle(side, run.end - 1);
             const std::int64_t ease = run.plantedLate && comingDown(side, from)
                                           ? std::max(1, m_settings.framesPerBeat / 8)
@@ -554,6 +552,40 @@ private:
         }
         if (changed)
             swingBetweenRuns(side);
+    }
+
+    // Where the foot stands as a turn begins at frame f, as the source foot stood then, but down
+    // on the floor a plant stands on (eased into where the foot is still coming down).
+    Plant plantInRoom(int side, std::int64_t f, const glm::dvec3& shift) const {
+        const glm::dvec3 where = ankle(side, f) + shift;
+        const double above = glm::dot(ankle(side, f), m_up) -
+                             m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)];
+        return Plant{.ankle = flat(where, m_up) + m_up * (plantFloor(side) + above),
+                     .rotation = glm::dquat(track(side).rotation[at(f)]),
+                     .poseFrame = static_cast<std::int64_t>(at(f))};
+    }
+
+    // The plant turns with the body about the point of the foot the capture's foot turned about
+    // over the run (its middle where it did not turn).
+    void swivelInPlace(Plant& plant, int side, const Run& run) const {
+        const FootTrack& t = track(side);
+        const auto r = static_cast<std::size_t>(plant.poseFrame);
+        const glm::dvec3 tip = glm::dvec3(t.toe[r]) - glm::dvec3(t.ankle[r]);
+        const glm::dquat posed = plant.rotation * glm::inverse(glm::dquat(t.rotation[r]));
+        const FootSwivel swivel =
+            footSwivel(t, m_src.measure.contact[side], at(run.first), at(run.end - 1) + 1, m_up);
+        plant.swivels = true;
+        plant.pivotOffset = static_cast<double>(swivel.pivot) * (posed * tip);
+    }
+
+    // The frame before the first of the run at which an inserted turn on both feet turns the
+    // body while both stand; the run's end if none does. (A turn of the capture's on both feet
+    // goes on as it went, the feet round the point between them.)
+    std::int64_t turnsOnBoth(const Run& run) const {
+        for (std::int64_t f = run.first + 1; f < run.end; ++f)
+            if ((m_pivots[w(f)] & 8) != 0 && m_floor[0][w(f)] && m_floor[1][w(f)])
+                return f - 1;
+        return run.end;
     }
 
     // Whether the source foot at frame f is still above the floor a plant stands on (by more than
@@ -776,6 +808,10 @@ Plant WeightPlan::plantAt(std::int32_t k, std::int64_t f) const {
     if (now == then)
         return plant;
     const BodyTurn move = now.inverse().after(then);
+    if (plant.swivels) {
+        plant.ankle = move.apply(plant.ankle + plant.pivotOffset) - plant.pivotOffset;
+        return plant;
+    }
     plant.ankle = move.apply(plant.ankle);
     plant.rotation = move.rotation * plant.rotation;
     return plant;

@@ -39,6 +39,11 @@ struct Plant {
     // -1: the pose turns with the body (the foot a turn pivots on); otherwise the frame whose
     // body turn puts it in the room, where it then stays while the body turns on.
     std::int64_t turnFrame = -1;
+    // Where the foot swivels in place as the body turns (a turn on both feet): from the ankle to
+    // the point it turns about, as the pose stands; that point stays where the body turn at
+    // turnFrame put it while the foot's rotation turns with the body.
+    bool swivels = false;
+    glm::dvec3 pivotOffset{0.0};
     friend bool operator==(const Plant&, const Plant&) = default;
 };
 

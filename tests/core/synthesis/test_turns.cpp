@@ -380,6 +380,10 @@ TEST_CASE("a generated pivot given another amount or sense, deleted or inserted,
     // or sense: written back as edited.
     CHECK(all[0].supportsBack * 100 >= 95 * all[0].edits);
     CHECK(all[0].drift < 0.01);
+    // A hold given a turn: while both feet stand, each swivels in place (a foot that stands
+    // through the turn went round the point between the feet by up to 0.26 leg when the body
+    // turned on both with the feet).
+    CHECK(all[2].drift < 0.02);
 }
 
 TEST_CASE("a turn on a foot goes round the point the capture's foot swivelled about",
