@@ -250,8 +250,12 @@ private:
 
     // Whether the foot comes down where the step starts. A step written where the foot already
     // stands (after a hold or a turn on it) moves nothing: the weight is on that foot already.
+    // At the first frame a step comes down but for a place step on a foot the capture stands on
+    // there: the capture's pelvis motion over it (a lean, going down to kneel) is not travel.
     bool landsAt(const StepSpan& step) const {
-        return step.first == 0 || !m_floor[step.side][w(step.first - 1)];
+        if (step.first == 0)
+            return step.value.direction != Direction::Place || !sourceContact(step.side, 0);
+        return !m_floor[step.side][w(step.first - 1)];
     }
 
     // How far a re-planned step travels: the foot's stride in the source, but no more than the

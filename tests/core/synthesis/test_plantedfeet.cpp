@@ -464,35 +464,73 @@ TEST_CASE(
                            kg::test::footPoints(fx.clip, *resolved), rulesOf(fx)) < 0.01);
 }
 
+namespace {
+
+// How far one foot at the floor slides over ticks [from, to) of `file` after `edit` (made from
+// the notation) is applied as the editor applies it, and how far the capture's does (legs).
+std::pair<double, double> slideAfterEdit(const char* file,
+                                         const std::function<Edit(const Score&)>& edit, int side,
+                                         std::int64_t fromTick, std::int64_t toTick) {
+    Fixture fx(kg::test::sharedPath(std::string("bvh/") + file));
+    Score edited = fx.notation;
+    const std::vector<Edit> edits = editsKeepingWeight(edited, edit(edited)).value();
+    for (const Edit& e : edits)
+        REQUIRE(applyEdit(edited, e).ok());
+    REQUIRE(fx.synthesizer->synthesize(edited).ok());
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    const std::vector<int> foot =
+        kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
+    const kg::test::WeightRules rules = rulesOf(fx);
+    const std::int64_t from = firstFrameAt(fromTick, edited.settings);
+    const std::int64_t to = firstFrameAt(toTick, edited.settings);
+    auto slide = [&](const Clip& clip) {
+        return kg::test::supportFigures(kg::test::positions(clip), foot, from, to, rules).slide;
+    };
+    return {slide(fx.synthesizer->clip()), slide(fx.clip)};
+}
+
+} // namespace
+
 TEST_CASE("a foot the capture turned above stays where it stands when the turn is undone",
           "[synthesis][turns][shared]") {
     if (kg::test::sharedPath("bvh").empty())
         return;
     // The CMU hops' half turn across both support columns from beat 32.75 (in the air, then on
-    // the right foot's landing at beat 33.75) deleted. The capture's right foot hardly swivels as
-    // it lands while the body goes on turning above it; turned back with the body, the foot went
-    // round with it (0.088 leg). Staying where it lands, the leg takes the turn back.
-    Fixture fx(kg::test::sharedPath("bvh/cmu31_01_01_hops_zyx.bvh"));
-    const ColumnKey both{Side::Centre, BodyPart::Support};
-    Score edited = fx.notation;
-    const Symbol* turn = symbolAt(*edited.column(both), 15720);
-    REQUIRE(turn);
-    REQUIRE(turn->value.sign == Sign::Turn);
-    const Symbol* landing = symbolAt(*edited.column({Side::Right, BodyPart::Support}), 16200);
-    REQUIRE(landing);
-    const std::int64_t from = firstFrameAt(landing->start, edited.settings);
-    const std::int64_t to = firstFrameAt(landing->end(), edited.settings);
-    const std::vector<Edit> edits = editsKeepingWeight(edited, DeleteEdit{both, turn->id}).value();
-    for (const Edit& e : edits)
-        REQUIRE(applyEdit(edited, e).ok());
-    REQUIRE(fx.synthesizer->synthesize(edited).ok());
-    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
-    const std::vector<int> right = kg::test::footPoints(fx.clip, *resolved).points[1];
-    const kg::test::WeightRules rules = rulesOf(fx);
-    const double slide = kg::test::supportFigures(kg::test::positions(fx.synthesizer->clip()),
-                                                  right, from, to, rules)
-                             .slide;
-    const double sourceSlide =
-        kg::test::supportFigures(kg::test::positions(fx.clip), right, from, to, rules).slide;
-    CHECK(slide <= sourceSlide + 0.01);
+    // the right foot's landing at beat 33.75, ticks 16200 to 16560) deleted. The capture's right
+    // foot hardly swivels as it lands while the body goes on turning above it; turned back with
+    // the body, the foot went round with it (0.088 leg). Staying where it lands, the leg takes
+    // the turn back.
+    const auto [slide, source] = slideAfterEdit(
+        "cmu31_01_01_hops_zyx.bvh",
+        [](const Score& score) {
+            const ColumnKey both{Side::Centre, BodyPart::Support};
+            const Symbol* turn = symbolAt(*score.column(both), 15720);
+            REQUIRE(turn);
+            REQUIRE(turn->value.sign == Sign::Turn);
+            return Edit{DeleteEdit{both, turn->id}};
+        },
+        1, 16200, 16560);
+    CHECK(slide <= source + 0.01);
+}
+
+TEST_CASE("a place step at the start keeps the capture's lean over the standing foot",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's first hold on the right foot (beats 0 to 7.5) given place/low. The capture's
+    // pelvis moves 1.7 legs over it while both feet stay (the performer goes down to kneel);
+    // taken for travel and cancelled, it offset the body for the rest of the clip, and the right
+    // foot, on the floor from the hold to the long stand at beats 11.25 to 22.75, slid 0.48 leg
+    // there to catch up with it.
+    const auto [slide, source] = slideAfterEdit(
+        "mocapbank_19j_zxy_crlf.bvh",
+        [](const Score& score) {
+            const ColumnKey right{Side::Right, BodyPart::Support};
+            const Symbol* hold = symbolAt(*score.column(right), 0);
+            REQUIRE(hold);
+            REQUIRE(hold->value.sign == Sign::Hold);
+            return Edit{SetValueEdit{right, hold->id, {Direction::Place, Level::Low}}};
+        },
+        1, 5400, 10920);
+    CHECK(slide <= source + 0.01);
 }
