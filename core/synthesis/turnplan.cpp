@@ -63,9 +63,12 @@ public:
             (fast(d) ? fastDegrees : slowDegrees) += kStep;
         // The time a fast degree takes against a slow one: a third, or less where the turn is
         // so slow that a band would take more than an eighth of a beat (2 band r n <= q T).
+        // Where the bands leave no slow degrees (a dwell set to 17.5 degrees or more), a third.
         const double q = framesPerBeat / 8.0;
         const double over = 2.0 * band * m_n - q * fastDegrees;
-        const double ratio = over > 0.0 ? std::min(1.0 / 3.0, q * slowDegrees / over) : 1.0 / 3.0;
+        const double ratio = over > 0.0 && slowDegrees > 0.0
+                                 ? std::min(1.0 / 3.0, q * slowDegrees / over)
+                                 : 1.0 / 3.0;
         double time = 0.0; // in frames at the slow speed of one degree a frame
         for (double d = m_near; d <= m_whole - m_near; d += kStep) {
             m_degrees.push_back(d);

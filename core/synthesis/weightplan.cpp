@@ -517,9 +517,8 @@ private:
 
     // A foot on the floor while the body turns on the other one stays where it stands in the
     // room, planted there: going with the body, it would be dragged round the pivot. A foot on
-    // the floor while an inserted turn turns the body on both swivels in place (about the point
-    // of it the capture's foot turned about, its middle where it did not turn): going with the
-    // body, it would go round the point between the feet.
+    // the floor while an inserted turn turns the body on both swivels in place (about its
+    // middle): going with the body, it would go round the point between the feet.
     void fixInRoom(int side) {
         if (m_plan.turns.empty())
             return;
@@ -540,7 +539,7 @@ private:
             Plant& plant = m_plan.plants[static_cast<std::size_t>(run.plant)];
             plant.turnFrame = run.plantedLate ? from : run.first;
             if (swivels)
-                swivelInPlace(plant, side, run);
+                swivelInPlace(plant, side);
             run.endShift = m_plan.plantAt(run.plant, run.end - 1).ankle - ankle(side, run.end - 1);
             const std::int64_t ease = run.plantedLate && comingDown(side, from)
                                           ? std::max(1, m_settings.framesPerBeat / 8)
@@ -569,17 +568,16 @@ private:
                      .poseFrame = static_cast<std::int64_t>(at(f))};
     }
 
-    // The plant turns with the body about the point of the foot the capture's foot turned about
-    // over the run (its middle where it did not turn).
-    void swivelInPlace(Plant& plant, int side, const Run& run) const {
+    // The plant turns with the body about the middle of the foot: the point an inserted turn
+    // stands on where one foot carries it (a turn the capture did not make has no point of the
+    // foot of its own; two points in one turn would drag the foot from one to the other).
+    void swivelInPlace(Plant& plant, int side) const {
         const FootTrack& t = track(side);
         const auto r = static_cast<std::size_t>(plant.poseFrame);
         const glm::dvec3 tip = glm::dvec3(t.toe[r]) - glm::dvec3(t.ankle[r]);
         const glm::dquat posed = plant.rotation * glm::inverse(glm::dquat(t.rotation[r]));
-        const FootSwivel swivel =
-            footSwivel(t, m_src.measure.contact[side], at(run.first), at(run.end - 1) + 1, m_up);
         plant.swivels = true;
-        plant.pivotOffset = static_cast<double>(swivel.pivot) * (posed * tip);
+        plant.pivotOffset = 0.5 * (posed * tip);
     }
 
     // The frame before the first of the run at which an inserted turn on both feet turns the
