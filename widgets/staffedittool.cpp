@@ -157,14 +157,16 @@ bool StaffEditTool::retimeDraggedStep(std::pair<core::SymbolRef, core::Symbol>& 
     return true;
 }
 
-void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
+// The new span of every dragged symbol at scenePos, from the state at the press: moved as a
+// block kept inside the motion, or the grabbed one stretched by the edge it was taken by.
+std::vector<std::pair<core::SymbolRef, core::Symbol>>
+StaffEditTool::draggedSpans(const QPointF& scenePos, bool free) const {
     const Drag& d = *m_drag;
     const std::int64_t delta = m_scene.tickAtY(scenePos.y()) - d.pressTick;
     const std::int64_t least =
         free ? std::max<std::int64_t>(1, core::frameTick(1, m_scene.score()->settings))
              : m_scene.score()->settings.gridTicks();
     const std::int64_t endTick = d.before.endTick();
-    // The new span of every dragged symbol, from the state at the press.
     std::vector<std::pair<core::SymbolRef, core::Symbol>> placed;
     if (d.grip == static_cast<int>(SymbolItem::Grip::Body)) {
         std::int64_t first = endTick, last = 0; // the selection's span, kept inside the motion
@@ -190,6 +192,12 @@ void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
         symbol.duration = end - start;
         placed.emplace_back(d.grabbed, symbol);
     }
+    return placed;
+}
+
+void StaffEditTool::dragTo(const QPointF& scenePos, bool free) {
+    const Drag& d = *m_drag;
+    std::vector<std::pair<core::SymbolRef, core::Symbol>> placed = draggedSpans(scenePos, free);
     std::vector<core::Edit> otherFoot;
     if (placed.size() == 1 && !retimeDraggedStep(placed.front(), otherFoot))
         return;

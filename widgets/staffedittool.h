@@ -73,6 +73,8 @@ private:
 
     Drag startDrag(const SymbolItem& item, const QPointF& scenePos);
     std::int64_t snapped(std::int64_t tick, bool free) const;
+    std::vector<std::pair<core::SymbolRef, core::Symbol>> draggedSpans(const QPointF& scenePos,
+                                                                       bool free) const;
     void dragTo(const QPointF& scenePos, bool free);
     bool retimeDraggedStep(std::pair<core::SymbolRef, core::Symbol>& placed,
                            std::vector<core::Edit>& otherFoot);

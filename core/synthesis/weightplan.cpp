@@ -572,12 +572,16 @@ private:
     // stands on where one foot carries it (a turn the capture did not make has no point of the
     // foot of its own; two points in one turn would drag the foot from one to the other).
     void swivelInPlace(Plant& plant, int side) const {
+        plant.swivels = true;
+        plant.pivotOffset = 0.5 * plantTip(side, plant);
+    }
+
+    // From the ankle to the foot's tip as the plant poses the foot.
+    glm::dvec3 plantTip(int side, const Plant& plant) const {
         const FootTrack& t = track(side);
         const auto r = static_cast<std::size_t>(plant.poseFrame);
         const glm::dvec3 tip = glm::dvec3(t.toe[r]) - glm::dvec3(t.ankle[r]);
-        const glm::dquat posed = plant.rotation * glm::inverse(glm::dquat(t.rotation[r]));
-        plant.swivels = true;
-        plant.pivotOffset = 0.5 * (posed * tip);
+        return plant.rotation * glm::inverse(glm::dquat(t.rotation[r])) * tip;
     }
 
     // The frame before the first of the run at which an inserted turn on both feet turns the
@@ -625,15 +629,12 @@ private:
     // frame f.
     glm::dvec3 footPivot(int side, std::int64_t f, double share) const {
         const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
-        const FootTrack& t = track(side);
         if (aim.plant >= 0 && aim.weight == 1.0) {
             const Plant& plant = m_plan.plants[static_cast<std::size_t>(aim.plant)];
-            const auto r = static_cast<std::size_t>(plant.poseFrame);
-            const glm::dvec3 tip = glm::dvec3(t.toe[r]) - glm::dvec3(t.ankle[r]);
-            const glm::dquat turned = plant.rotation * glm::inverse(glm::dquat(t.rotation[r]));
-            return plant.ankle + share * (turned * tip);
+            return plant.ankle + share * plantTip(side, plant);
         }
-        return ankle(side, f) + share * (glm::dvec3(t.toe[at(f)]) - ankle(side, f)) + aim.shift;
+        return ankle(side, f) + share * (glm::dvec3(track(side).toe[at(f)]) - ankle(side, f)) +
+               aim.shift;
     }
 
     // Where the foot's ankle is aimed at frame f while on the floor.
