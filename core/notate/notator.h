@@ -16,7 +16,7 @@ namespace kg::core {
 // The version of the rules the notator writes by (docs/notation.md, "The rules' version"): raised
 // whenever a change makes it write another score for the same motion and settings, so that what
 // was notated under other rules (a library's files) is notated again.
-inline constexpr int kNotationRules = 1;
+inline constexpr int kNotationRules = 2;
 
 struct NotatorJob {
     const Clip* clip = nullptr;

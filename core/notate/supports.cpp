@@ -180,6 +180,15 @@ private:
         return f > 0 && m_out.contact[side][f] && !m_out.contact[side][f - 1];
     }
 
+    // The body stands still from frame `f` on for a short run (max(1/8 beat, 2 frames)).
+    bool staysStill(std::size_t f) const {
+        const auto run = static_cast<std::size_t>(std::max<std::int64_t>(beatFrames(0.125), 2));
+        for (std::size_t g = f; g < std::min(f + run, m_frames); ++g)
+            if (!m_out.still[g])
+                return false;
+        return true;
+    }
+
     void findSteps();
     SymbolValue stepValue(int side, std::size_t first, std::size_t end) const;
     void findTurns();
@@ -200,7 +209,7 @@ void Measurer::findSteps() {
         for (int side = 0; side < 2; ++side) {
             if (!touchDown(side, f))
                 continue;
-            if (m_out.still[f] && !m_out.still[f - 1])
+            if (staysStill(f))
                 continue;
             std::size_t end = f + 1;
             while (end < m_frames && m_out.contact[side][end] && !touchDown(0, end) &&

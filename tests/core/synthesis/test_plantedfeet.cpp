@@ -594,3 +594,29 @@ TEST_CASE("a gesture written into a standing leg lifts its foot off the floor",
                             rules.leg);
     CHECK(lowest >= rules.contactHeight);
 }
+
+TEST_CASE("a foot that comes down while the body stands still holds, as it did in the capture",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's left leg pushes off from beat 9.75 (its gesture columns written, the foot on
+    // the floor) until the body stands still at beat 11.25, where both feet hold to beat 22.75.
+    // The thigh's gesture given left_forward/high lifts the foot, which comes down as the stand
+    // begins, a frame into its still run. Read as a place step that the still run did not end,
+    // it lasted to the next touch-down at beat 24.5 and took the travel of the kneel after the
+    // stand (forward/low); the notation now holds a foot that comes down in stillness.
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const ColumnKey thigh{Side::Left, BodyPart::Thigh};
+    const Symbol* symbol = symbolAt(*fx.notation.column(thigh), 4800);
+    REQUIRE(symbol);
+    const Score edited = synthesizedAfter(
+        fx, SetValueEdit{thigh, symbol->id, {Direction::LeftForward, Level::High}});
+    const Score back = fx.notate(fx.synthesizer->clip());
+    for (Side side : {Side::Left, Side::Right}) {
+        const ColumnKey key{side, BodyPart::Support};
+        INFO(columnKeyText(key));
+        CHECK(kg::test::expectedSymbols(edited, *edited.column(key), *fx.notation.column(key),
+                                        edited.endTick()) ==
+              kg::test::actualSymbols(*back.column(key)));
+    }
+}
