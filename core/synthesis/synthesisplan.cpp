@@ -263,7 +263,7 @@ private:
                  m_source.label[static_cast<size_t>(first)],
                  glm::dmat3(1.0),
                  {0, 0, 1}});
-            m_cursor = last;
+            m_cursor = m_stoodUntil = last;
         }
         addHold(end);
     }
@@ -281,7 +281,15 @@ private:
 
     // What a gap holds: what the piece before it reached, or at the start the starting position.
     void holdWhatCameBefore(PlanPiece& hold) const {
-        if (!m_plan.pieces.empty()) {
+        if (m_cursor > 0 && m_cursor == m_stoodUntil) {
+            // Right after the leg stood: it stays as it stood (the source's last frame on the
+            // support), not at a symbol written before the stand. A gesture written into one
+            // column of a standing leg leaves the others where they were.
+            const auto f = static_cast<std::size_t>(m_cursor - 1);
+            hold.value = m_source.label[f];
+            hold.direction = intoSector(m_source.performerDirection[f], m_source.key, hold.value,
+                                        m_conversion, m_settings);
+        } else if (!m_plan.pieces.empty()) {
             const PlanPiece& before = m_plan.pieces.back();
             // The value the piece before showed: its symbol's value (the last symbol of a Source
             // run).
@@ -338,6 +346,7 @@ private:
     const std::int64_t m_frames;
     ColumnPlan m_plan;
     std::int64_t m_cursor = 0;
+    std::int64_t m_stoodUntil = -1; // the end of the last supported stretch copied
     bool m_blendPending = false;
 };
 

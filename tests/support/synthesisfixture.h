@@ -29,6 +29,7 @@ struct Fixture {
     Skeleton skeleton;
     JointMapping mapping;
     Score notation;
+    std::vector<ColumnTrace> traces; // the source's per-frame directions and labels, per column
     std::unique_ptr<Synthesizer> synthesizer;
 
     // `adjust` changes the first notation's settings (a tempo map, say) from the clip's defaults.
@@ -41,9 +42,20 @@ struct Fixture {
         if (adjust)
             adjust(first, clip);
         notation = notateWith(clip, first);
+        FrameLabeller labeller =
+            FrameLabeller::create(clip, skeleton, mapping, notation.settings, true).value();
+        if (labeller.run({}).ok())
+            traces = std::move(labeller.traces());
         synthesizer =
             Synthesizer::create({&clip, &skeleton, &notation, &ConversionTemplate::standard()})
                 .value();
+    }
+    // The source's label of `key` in every frame; nullptr for a column not mapped.
+    const std::vector<SymbolValue>* labels(const ColumnKey& key) const {
+        for (const ColumnTrace& t : traces)
+            if (t.column == key)
+                return &t.label;
+        return nullptr;
     }
     // With the settings the score keeps (the floor measured on the source among them), as the
     // editor notates an edited motion back.
@@ -79,11 +91,48 @@ inline Expected without(const Expected& line,
     return out;
 }
 
-// The edited score as it must notate back: a gap reads as the symbol before it held longer; a
-// gap at the very start holds the starting position (the source's first symbol); a supporting
-// leg's gesture columns stay empty; support columns as they are.
+// `line` where a gap of a leg's `column` follows a stretch on which the leg supports: from the
+// stretch's end to the column's next symbol the leg stays as it stood, with the label the
+// source's frame before the stretch's end has (`labels`, per frame).
+inline Expected standingAfterSupports(const Expected& line, const Score& edited,
+                                      const ScoreColumn& column,
+                                      const std::vector<SymbolValue>& labels) {
+    std::vector<SymbolValue> ticks;
+    for (const auto& [a, b, v] : line)
+        ticks.resize(static_cast<std::size_t>(b), v);
+    const auto end = static_cast<std::int64_t>(ticks.size());
+    for (const auto& [first, last] : kg::test::supportTicks(edited, column.key.side)) {
+        if (last <= 0 || last >= end || symbolAt(column, last))
+            continue;
+        const std::int64_t frame = firstFrameAt(last, edited.settings) - 1;
+        if (frame < 0 || frame >= static_cast<std::int64_t>(labels.size()))
+            continue;
+        std::int64_t next = end;
+        for (const Symbol& s : column.symbols)
+            if (s.start >= last) {
+                next = s.start;
+                break;
+            }
+        for (std::int64_t t = last; t < next; ++t)
+            ticks[static_cast<std::size_t>(t)] = labels[static_cast<std::size_t>(frame)];
+    }
+    Expected out;
+    for (std::int64_t t = 0; t < end; ++t)
+        if (!out.empty() && std::get<2>(out.back()) == ticks[static_cast<std::size_t>(t)])
+            std::get<1>(out.back()) = t + 1;
+        else
+            out.push_back({t, t + 1, ticks[static_cast<std::size_t>(t)]});
+    return out;
+}
+
+// The edited score as it must notate back: a gap reads as the symbol before it held longer, but
+// a gap of a leg's column right after the leg supported as the leg stood (with `labels`, the
+// source's label of the column in every frame); a gap at the very start holds
+// the starting position (the source's first symbol); a supporting leg's gesture columns stay
+// empty; support columns as they are.
 inline Expected expectedSymbols(const Score& edited, const ScoreColumn& column,
-                                const ScoreColumn& source, std::int64_t end) {
+                                const ScoreColumn& source, std::int64_t end,
+                                const std::vector<SymbolValue>* labels = nullptr) {
     Expected out;
     if (column.key.part == BodyPart::Support) {
         for (const Symbol& s : column.symbols)
@@ -113,6 +162,8 @@ inline Expected expectedSymbols(const Score& edited, const ScoreColumn& column,
     std::get<1>(out.back()) = end;
     const bool leg = column.key.part == BodyPart::Thigh || column.key.part == BodyPart::LowerLeg ||
                      column.key.part == BodyPart::Foot;
+    if (leg && labels)
+        out = standingAfterSupports(out, edited, column, *labels);
     return leg ? without(out, kg::test::supportTicks(edited, column.key.side)) : out;
 }
 

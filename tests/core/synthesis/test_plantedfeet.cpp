@@ -209,7 +209,7 @@ bool supportsNotateBack(const Score& edited, const Score& back) {
 // KG_SYNTHESIS_DIAGNOSE: what of an edit does not notate back, the first difference of each
 // column that differs (expected, then notated: start-end value).
 void printMismatch(const std::string& file, const std::string& edit, const Score& edited,
-                   const Score& back, const Score& source) {
+                   const Score& back, const Fixture& fx) {
     std::ostringstream out;
     out << file << ": " << edit << " ->";
     auto text = [](const auto& e) {
@@ -218,7 +218,8 @@ void printMismatch(const std::string& file, const std::string& edit, const Score
     };
     for (const ScoreColumn& column : edited.columns) {
         const auto expected =
-            kg::test::expectedSymbols(edited, column, *source.column(column.key), edited.endTick());
+            kg::test::expectedSymbols(edited, column, *fx.notation.column(column.key),
+                                      edited.endTick(), fx.labels(column.key));
         const auto actual = kg::test::actualSymbols(*back.column(column.key));
         if (expected == actual)
             continue;
@@ -333,13 +334,13 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
             for (const ScoreColumn& column : edited.columns)
                 exact = exact &&
                         kg::test::expectedSymbols(edited, column, *fx.notation.column(column.key),
-                                                  edited.endTick()) ==
+                                                  edited.endTick(), fx.labels(column.key)) ==
                             kg::test::actualSymbols(*back.column(column.key));
             figures.exact += exact ? 1 : 0;
             if (skate > figures.sourceSkate && std::getenv("KG_SKATE_DIAGNOSE"))
                 printSkates(name, describe(edit), result, source, feet, edited, rules);
             if (!exact && std::getenv("KG_SYNTHESIS_DIAGNOSE"))
-                printMismatch(name, describe(edit), edited, back, fx.notation);
+                printMismatch(name, describe(edit), edited, back, fx);
         }
         WARN(name << ": " << figures.edits << " edits (" << figures.supportEdits
                   << " changing the supports); " << figures.exact
@@ -618,5 +619,35 @@ TEST_CASE("a foot that comes down while the body stands still holds, as it did i
         CHECK(kg::test::expectedSymbols(edited, *edited.column(key), *fx.notation.column(key),
                                         edited.endTick()) ==
               kg::test::actualSymbols(*back.column(key)));
+    }
+}
+
+TEST_CASE("a gesture written into one column of a standing leg leaves its other columns as they "
+          "stood",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank stands on both feet from beat 11.25 to 22.75. A foot gesture backward/low
+    // inserted at beat 15.25 frees the left leg for half a beat; its thigh and lower leg columns
+    // are empty there. They held the symbols written before the stand (the thigh forward/middle
+    // at beat 9.75), so the knee swung up in front; a leg that stood stays as it stood.
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const Score edited = synthesizedAfter(
+        fx, InsertEdit{{Side::Left, BodyPart::Foot},
+                       {0, 7320, 240, {Direction::Backward, Level::Low}, std::nullopt}});
+    const Score back = fx.notate(fx.synthesizer->clip());
+    for (BodyPart part : {BodyPart::Thigh, BodyPart::LowerLeg, BodyPart::Foot}) {
+        const ColumnKey key{Side::Left, part};
+        INFO(columnKeyText(key));
+        const auto expected =
+            kg::test::expectedSymbols(edited, *edited.column(key), *fx.notation.column(key),
+                                      edited.endTick(), fx.labels(key));
+        CHECK(expected == kg::test::actualSymbols(*back.column(key)));
+        // The thigh and lower leg over the gesture read as the capture's standing leg did.
+        const Symbol* during = symbolAt(*back.column(key), 7440);
+        REQUIRE(during);
+        if (part != BodyPart::Foot)
+            CHECK(during->value ==
+                  (*fx.labels(key))[static_cast<std::size_t>(firstFrameAt(7320, edited.settings))]);
     }
 }
