@@ -86,21 +86,27 @@ Status freeLeg(const Score& score, Side side, const TickSpan& span, std::vector<
     return Done{};
 }
 
+// The symbol `edit` changes; 0 for an insert.
+std::uint64_t editedId(const Edit& edit) {
+    return std::visit(
+        [](const auto& e) -> std::uint64_t {
+            if constexpr (requires { e.id; })
+                return e.id;
+            else
+                return 0;
+        },
+        edit);
+}
+
 // The value the symbol `edit` writes will have; nullopt as writtenSpan.
 std::optional<SymbolValue> writtenValue(const Score& score, const Edit& edit) {
     if (const auto* e = std::get_if<InsertEdit>(&edit))
         return e->symbol.value;
     if (const auto* e = std::get_if<SetValueEdit>(&edit))
         return e->value;
-    const auto [key, id] = std::visit(
-        [](const auto& e) -> std::pair<ColumnKey, std::uint64_t> {
-            if constexpr (requires { e.id; })
-                return {e.column, e.id};
-            else
-                return {e.column, 0};
-        },
-        edit);
-    const ScoreColumn* column = score.column(key);
+    const ScoreColumn* column =
+        score.column(std::visit([](const auto& e) { return e.column; }, edit));
+    const std::uint64_t id = editedId(edit);
     const Symbol* symbol = column ? findSymbol(*column, id) : nullptr;
     return symbol ? std::optional(symbol->value) : std::nullopt;
 }
@@ -261,6 +267,25 @@ Result<std::optional<StepRetiming>> retimeStep(const Score& score, const ColumnK
     return std::optional<StepRetiming>{std::move(out)};
 }
 
+// A step is read where its foot comes down (docs/supports.md section 2), so one written right
+// after a hold or turn of its own column (the foot still on the floor) or at the very start (the
+// starting position) would read as the weight staying: refused, saying what to write instead.
+Status checkStepHasTouchDown(const Score& score, const ColumnKey& key, std::uint64_t id,
+                             const TickSpan& span) {
+    const std::string step =
+        "a step of the " + legName(key.side) + " foot at beat " + beatText(span.begin);
+    if (span.begin == 0)
+        return refuse(step + " is the starting position: a step begins where the foot comes "
+                             "down, so write a hold there, or the step where the foot lands");
+    for (const Symbol& s : score.column(key)->symbols)
+        if (s.id != id && s.end() == span.begin && !s.value.isDirection())
+            return refuse(step + " follows its " + (s.value.sign == Sign::Turn ? "turn" : "hold") +
+                          " on the floor: the foot must come down for a step, so leave a gap "
+                          "before it (the foot in the air) or keep the " +
+                          (s.value.sign == Sign::Turn ? "turn" : "hold"));
+    return Done{};
+}
+
 Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& requested) {
     const ColumnKey key = std::visit([](const auto& e) { return e.column; }, requested);
     std::vector<Edit> out;
@@ -297,9 +322,13 @@ Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& req
             if (Status s = checkAcrossBoth(key, value, *span); !s)
                 return s.error();
             // A retimed step ends at touch-downs by construction (retimeStep).
-            if (key.side != Side::Centre && value && value->isDirection() && !retimed)
-                if (Status s = checkStepsEndAtTouchDowns(score, key.side, *span); !s)
+            if (key.side != Side::Centre && value && value->isDirection()) {
+                if (Status s = checkStepHasTouchDown(score, key, editedId(edit), *span); !s)
                     return s.error();
+                if (!retimed)
+                    if (Status s = checkStepsEndAtTouchDowns(score, key.side, *span); !s)
+                        return s.error();
+            }
             // The leg (both, for a sign across both) now carries weight: its gestures there go.
             for (const ScoreColumn& column : score.columns)
                 if (isLegGesture(column.key) &&

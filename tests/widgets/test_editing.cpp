@@ -270,13 +270,13 @@ TEST_CASE("the support columns edit as the others, and an edit that leaves no we
     CHECK(findSymbol(*e.score().column(leftSupport), hold.id)->value == SymbolValue::turn(2, true));
     CHECK(staff->toolTipAt(staff->symbolRect({leftSupport, hold.id}).center())
               .startsWith(QStringLiteral("L.support: turn clockwise 1/4, from beat 0")));
-    // + and - change a turn's amount by an eighth; a digit makes it a step.
+    // + and - change a turn's amount by an eighth; a digit makes it a step, but not at the start,
+    // where no step can be read (the starting position): refused, said, kept.
     QTest::keyClick(e.viewport, Qt::Key_Plus);
     CHECK(findSymbol(*e.score().column(leftSupport), hold.id)->value == SymbolValue::turn(3, true));
     QTest::keyClick(e.viewport, Qt::Key_8);
-    CHECK(findSymbol(*e.score().column(leftSupport), hold.id)->value ==
-          SymbolValue{Direction::Forward, Level::Middle});
-    e.undo().undo();
+    CHECK(findSymbol(*e.score().column(leftSupport), hold.id)->value == SymbolValue::turn(3, true));
+    CHECK(e.window.statusBar()->currentMessage().contains(QStringLiteral("starting position")));
     e.undo().undo();
     e.checkUndoRestores();
 

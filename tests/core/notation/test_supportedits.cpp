@@ -289,3 +289,38 @@ TEST_CASE("across both support columns only a turn is written: a step or hold th
             .ok());
     CHECK(score == withTurn);
 }
+
+TEST_CASE("a step needs its foot to come down: at the start or right after its hold, refused",
+          "[supports][edit]") {
+    // The sample stands on both feet from the start (holds to beat 11.75), turns on both, steps
+    // in place at beat 13.75, and turns on the left foot at beat 18.5 before holding on it.
+    Score score = notated(std::string(KG_SOURCE_DIR) + "/resources/sample/kinetograph_sample.bvh");
+    const ScoreColumn& left = *score.column(kLeftSupport);
+    auto idAt = [&](std::int64_t tick) { return symbolAt(left, tick)->id; };
+    REQUIRE(symbolAt(left, 0)->value == SymbolValue::hold());
+    REQUIRE(symbolAt(left, 8880)->value.sign == Sign::Turn);
+    REQUIRE(symbolAt(left, 9000)->value == SymbolValue::hold());
+    const Score before = score;
+    const SymbolValue step{Direction::Forward, Level::Middle};
+    // The first hold given a step: the starting position shows the weight at frame 0, and no
+    // step is read there.
+    Result<std::vector<Edit>> first =
+        applyKeepingWeight(score, SetValueEdit{kLeftSupport, idAt(0), step});
+    REQUIRE_FALSE(first);
+    CHECK_THAT(first.error().message, Catch::Matchers::Contains("starting position"));
+    // The hold after the turn on the left foot given a step: the foot is on the floor already.
+    Result<std::vector<Edit>> afterTurn =
+        applyKeepingWeight(score, SetValueEdit{kLeftSupport, idAt(9000), step});
+    REQUIRE_FALSE(afterTurn);
+    CHECK_THAT(afterTurn.error().message, Catch::Matchers::Contains("follows its turn"));
+    CHECK(score.columns == before.columns);
+    // The first hold shortened to beat 11.25: a step inserted where it ends is refused, one a
+    // quarter beat later (the foot in the air between) is written.
+    REQUIRE(applyKeepingWeight(score, ResizeEdit{kLeftSupport, idAt(0), 0, 5400}));
+    Result<std::vector<Edit>> atHoldEnd =
+        applyKeepingWeight(score, InsertEdit{kLeftSupport, {0, 5400, 240, step, std::nullopt}});
+    REQUIRE_FALSE(atHoldEnd);
+    CHECK_THAT(atHoldEnd.error().message, Catch::Matchers::Contains("follows its hold"));
+    CHECK(applyKeepingWeight(score, InsertEdit{kLeftSupport, {0, 5520, 120, step, std::nullopt}}));
+    CHECK(symbolAt(*score.column(kLeftSupport), 5520)->value == step);
+}

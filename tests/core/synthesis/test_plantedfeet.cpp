@@ -467,11 +467,12 @@ TEST_CASE(
 
 namespace {
 
-// The fixture's notation with `edit` applied as the editor applies it (keeping the weight), and
-// synthesized.
-Score synthesizedAfter(Fixture& fx, const Edit& edit) {
+// The fixture's notation with `edit` applied as the editor applies it (keeping the weight), or
+// as it stands (`asTheEditor` false: what a score file may hold), and synthesized.
+Score synthesizedAfter(Fixture& fx, const Edit& edit, bool asTheEditor = true) {
     Score edited = fx.notation;
-    const std::vector<Edit> edits = editsKeepingWeight(edited, edit).value();
+    const std::vector<Edit> edits =
+        asTheEditor ? editsKeepingWeight(edited, edit).value() : std::vector<Edit>{edit};
     for (const Edit& e : edits)
         REQUIRE(applyEdit(edited, e).ok());
     REQUIRE(fx.synthesizer->synthesize(edited).ok());
@@ -491,9 +492,10 @@ Edit supportEditAt(const Score& score, const ColumnKey& key, std::int64_t tick, 
 // the notation) is applied as the editor applies it, and how far the capture's does (legs).
 std::pair<double, double> slideAfterEdit(const char* file,
                                          const std::function<Edit(const Score&)>& edit, int side,
-                                         std::int64_t fromTick, std::int64_t toTick) {
+                                         std::int64_t fromTick, std::int64_t toTick,
+                                         bool asTheEditor = true) {
     Fixture fx(kg::test::sharedPath(std::string("bvh/") + file));
-    const Score edited = synthesizedAfter(fx, edit(fx.notation));
+    const Score edited = synthesizedAfter(fx, edit(fx.notation), asTheEditor);
     const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
     const std::vector<int> foot =
         kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
@@ -535,14 +537,15 @@ TEST_CASE("a place step at the start keeps the capture's lean over the standing 
     // pelvis moves 1.7 legs over it while both feet stay (the performer goes down to kneel);
     // taken for travel and cancelled, it offset the body for the rest of the clip, and the right
     // foot, on the floor from the hold to the long stand at beats 11.25 to 22.75, slid 0.48 leg
-    // there to catch up with it.
+    // there to catch up with it. The editor now refuses a step at the start (no touch-down is
+    // read there), but a score file may still hold one: applied as it stands.
     const auto [slide, source] = slideAfterEdit(
         "mocapbank_19j_zxy_crlf.bvh",
         [](const Score& score) {
             return supportEditAt(score, {Side::Right, BodyPart::Support}, 0, Sign::Hold,
                                  SymbolValue{Direction::Place, Level::Low});
         },
-        1, 5400, 10920);
+        1, 5400, 10920, false);
     CHECK(slide <= source + 0.01);
 }
 
