@@ -45,8 +45,11 @@ void Synthesizer::placeFeet(std::int64_t frame) {
     const auto mover = static_cast<std::size_t>(m_weight->mover);
     m_translation[mover] += m_weightPlan.shiftAt(frame);
     solveFrom(m_weight->mover);
+    // A foot only lifted clear of the floor is left to keepAboveFloor, which raises the leg's
+    // edited columns first (their labels kept) and solves the leg only for what is missing.
     for (int side = 0; side < 2; ++side)
-        if (!m_weightPlan.follows(side, f))
+        if (!m_weightPlan.follows(side, f) &&
+            !m_weightPlan.onlyLifts(side, frame, m_weight->room.up))
             placeFoot(side, frame);
 }
 
@@ -75,12 +78,16 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
     // Not into the band where a foot reads as on the floor, unless the source foot was there.
     const double band =
         m_weight->measure.floor +
-        1.1 * m_in.sourceNotation->settings.supports.contactHeight * m_weight->measure.leg;
-    const double floorAt = std::min(
-        band, static_cast<double>(m_weight->sampled.lowest[static_cast<std::size_t>(side)][f]));
+        kContactBand * m_in.sourceNotation->settings.supports.contactHeight * m_weight->measure.leg;
+    const double sourceLowest = m_weight->sampled.lowest[static_cast<std::size_t>(side)][f];
+    // A foot the plan lifts clear of the floor (freed where the source stood, docs/supports.md
+    // "Free feet") is at least that high: the lift is planned on the source foot's height, and a
+    // gesture that takes the foot lower would otherwise leave it sliding along the floor.
+    const double floorAt = std::max(std::min(band, sourceLowest), sourceLowest + aim.lift);
     double lowest = lowestFootPoint(side);
     // A foot the weight's plan places is solved anyway: raising a column would be undone.
-    if (lowest < floorAt && m_weightPlan.follows(side, f))
+    if (lowest < floorAt &&
+        (m_weightPlan.follows(side, f) || m_weightPlan.onlyLifts(side, frame, up)))
         lowest = raiseEditedColumns(side, frame, wanted, roomBasis, floorAt);
     const double deficit = floorAt - lowest;
     if (deficit <= 0.0)

@@ -758,7 +758,12 @@ private:
                 need[w(f)] = std::max(
                     0.0, clear - (m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)] +
                                   glm::dot(aims[w(f)].shift, m_up)));
-        const double slope = kLift * m_leg / std::max(1.0, m_settings.framesPerBeat / 8.0);
+        // Rising over an eighth of a beat, but out of the band where a foot reads as on the
+        // floor within a thirtieth of a second at most (a frame at 30 fps): a slow rise left a
+        // gesture's first frames sweeping the foot along the floor.
+        const double slope = std::max(kLift * m_leg / std::max(1.0, m_settings.framesPerBeat / 8.0),
+                                      kContactBand * m_settings.supports.contactHeight * m_leg /
+                                          std::max(1.0, 1.0 / (30.0 * m_edited.source.frameTime)));
         // Nothing at the floor's frames: the envelope is pinned to zero there.
         for (std::int64_t f = m_lo; f < m_hi; ++f)
             if (floor[w(f)])
@@ -766,8 +771,10 @@ private:
         std::vector<double> lift = envelope(need, slope);
         const std::vector<double> distance = framesToFloor(floor);
         for (std::int64_t f = m_lo; f < m_hi; ++f)
-            if (!floor[w(f)] && lift[w(f)] > 0.0)
-                aims[w(f)].shift += m_up * std::min(lift[w(f)], slope * distance[w(f)]);
+            if (!floor[w(f)] && lift[w(f)] > 0.0) {
+                aims[w(f)].lift = std::min(lift[w(f)], slope * distance[w(f)]);
+                aims[w(f)].shift += m_up * aims[w(f)].lift;
+            }
     }
 
     // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
@@ -862,6 +869,14 @@ bool WeightPlan::follows(int side, std::int64_t f) const {
         return true;
     const FootAim aim = aimAt(side, f);
     return aim.plant < 0 && aim.shift == shiftAt(f);
+}
+
+bool WeightPlan::onlyLifts(int side, std::int64_t f, const glm::dvec3& up) const {
+    if (!active())
+        return false;
+    const FootAim aim = aimAt(side, f);
+    return aim.plant < 0 && aim.lift > 0.0 &&
+           glm::length(aim.shift - up * aim.lift - shiftAt(f)) < 1e-9;
 }
 
 bool WeightPlan::sameAt(const WeightPlan& other, std::int64_t f) const {

@@ -66,10 +66,15 @@ struct BodyTurn {
     friend bool operator==(const BodyTurn&, const BodyTurn&) = default;
 };
 
+// Times the contact height: the band over the floor a free foot is kept out of where the source
+// foot was not in it (a foot there reads as on the floor).
+inline constexpr double kContactBand = 1.1;
+
 struct FootAim {
     glm::dvec3 shift{0.0};   // world offset of the foot from its pose after the gestures
     std::int32_t plant = -1; // the plant it stands at (weight 1) or eases toward (weight < 1)
     double weight = 0.0;
+    double lift = 0.0; // of the shift, how far up it lifts a freed foot clear of the floor
     friend bool operator==(const FootAim&, const FootAim&) = default;
 };
 
@@ -100,6 +105,8 @@ struct WeightPlan {
     FootAim aimAt(int side, std::int64_t f) const;
     // Whether the foot goes where the body takes it at frame f (no leg to solve).
     bool follows(int side, std::int64_t f) const;
+    // Whether it would, but for a lift clear of the floor (`up`: the room's up axis).
+    bool onlyLifts(int side, std::int64_t f, const glm::dvec3& up) const;
     // Whether the plans do the same at frame f (an empty plan moves nothing).
     bool sameAt(const WeightPlan& other, std::int64_t f) const;
 };

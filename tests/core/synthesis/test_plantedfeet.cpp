@@ -568,6 +568,31 @@ TEST_CASE("a foot the capture did not turn beside a turn sign stays on its step"
     CHECK(slide <= source + 0.01);
 }
 
+namespace {
+
+// The lowest any point of foot `side` comes over ticks [from, to) after the fixture's last
+// synthesis, in legs above the floor.
+double lowestOverTicks(const Fixture& fx, const Score& edited, int side, std::int64_t from,
+                       std::int64_t to) {
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    const std::vector<int> foot =
+        kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
+    const kg::test::WeightRules rules = rulesOf(fx);
+    const auto result = kg::test::positions(fx.synthesizer->clip());
+    double lowest = 1e300;
+    for (std::int64_t f = firstFrameAt(from, edited.settings);
+         f < firstFrameAt(to, edited.settings); ++f)
+        for (int n : foot)
+            lowest = std::min(
+                lowest, (glm::dot(result[static_cast<std::size_t>(f)][static_cast<std::size_t>(n)],
+                                  rules.up) -
+                         rules.floor) /
+                            rules.leg);
+    return lowest;
+}
+
+} // namespace
+
 TEST_CASE("a gesture written into a standing leg lifts its foot off the floor",
           "[synthesis][shared]") {
     if (kg::test::sharedPath("bvh").empty())
@@ -580,23 +605,26 @@ TEST_CASE("a gesture written into a standing leg lifts its foot off the floor",
     const Score edited = synthesizedAfter(
         fx, InsertEdit{{Side::Left, BodyPart::Foot},
                        {0, 360, 240, {Direction::Right, Level::Middle}, std::nullopt}});
-    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
-    const std::vector<int> foot = kg::test::footPoints(fx.clip, *resolved).points[0];
-    const kg::test::WeightRules rules = rulesOf(fx);
-    const auto result = kg::test::positions(fx.synthesizer->clip());
     // Away from the gesture's ends (an eighth of a beat in from either, where it leaves and
     // comes back to the floor), the foot is clear of it: its lowest point at contact height or
     // more. (Kept on the floor as a push-off, its lowest point was down to 0.04 leg up there.)
-    double lowest = 1e300; // legs above the floor
-    for (std::int64_t f = firstFrameAt(420, edited.settings);
-         f < firstFrameAt(540, edited.settings); ++f)
-        for (int n : foot)
-            lowest = std::min(
-                lowest, (glm::dot(result[static_cast<std::size_t>(f)][static_cast<std::size_t>(n)],
-                                  rules.up) -
-                         rules.floor) /
-                            rules.leg);
-    CHECK(lowest >= rules.contactHeight);
+    CHECK(lowestOverTicks(fx, edited, 0, 420, 540) >= rulesOf(fx).contactHeight);
+}
+
+TEST_CASE("a gesture that takes a crouching leg's foot into the floor lifts it clear",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank crouches on both feet at beat 17.75. The right lower leg given backward/low for
+    // half a beat there frees the leg; from the crouching thigh the template's shin points the
+    // ankle 20 units into the floor, so the lift the plan gives a freed foot (planned on the
+    // source foot's height) left it at the floor, and the foot slid along it through the gesture
+    // (its toe at the capture's height, 0.011 leg, moving at 3 legs a second).
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const Score edited = synthesizedAfter(
+        fx, InsertEdit{{Side::Right, BodyPart::LowerLeg},
+                       {0, 8520, 240, {Direction::Backward, Level::Low}, std::nullopt}});
+    CHECK(lowestOverTicks(fx, edited, 1, 8580, 8700) >= rulesOf(fx).contactHeight);
 }
 
 TEST_CASE("a foot that comes down while the body stands still holds, as it did in the capture",
