@@ -570,10 +570,12 @@ TEST_CASE("a foot the capture did not turn beside a turn sign stays on its step"
 
 namespace {
 
-// The lowest any point of foot `side` comes over ticks [from, to) after the fixture's last
-// synthesis, in legs above the floor.
-double lowestOverTicks(const Fixture& fx, const Score& edited, int side, std::int64_t from,
-                       std::int64_t to) {
+// The lowest any point of mocapbank's foot `side` comes over ticks [from, to) after `edit` is
+// applied as the editor applies it, in legs above the floor; and the contact height.
+std::pair<double, double> lowestAfter(const Edit& edit, int side, std::int64_t from,
+                                      std::int64_t to) {
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const Score edited = synthesizedAfter(fx, edit);
     const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
     const std::vector<int> foot =
         kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
@@ -588,7 +590,7 @@ double lowestOverTicks(const Fixture& fx, const Score& edited, int side, std::in
                                   rules.up) -
                          rules.floor) /
                             rules.leg);
-    return lowest;
+    return {lowest, rules.contactHeight};
 }
 
 } // namespace
@@ -601,14 +603,14 @@ TEST_CASE("a gesture written into a standing leg lifts its foot off the floor",
     // right/middle inserted at beat 0.75 for half a beat frees the leg (the editor cuts the hold
     // there). The capture's foot stays on the floor, with the right foot standing too: read as a
     // push-off, the plan kept the foot on the floor, and the gesture dragged its tip along it.
-    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
-    const Score edited = synthesizedAfter(
-        fx, InsertEdit{{Side::Left, BodyPart::Foot},
-                       {0, 360, 240, {Direction::Right, Level::Middle}, std::nullopt}});
     // Away from the gesture's ends (an eighth of a beat in from either, where it leaves and
     // comes back to the floor), the foot is clear of it: its lowest point at contact height or
     // more. (Kept on the floor as a push-off, its lowest point was down to 0.04 leg up there.)
-    CHECK(lowestOverTicks(fx, edited, 0, 420, 540) >= rulesOf(fx).contactHeight);
+    const auto [lowest, contact] =
+        lowestAfter(InsertEdit{{Side::Left, BodyPart::Foot},
+                               {0, 360, 240, {Direction::Right, Level::Middle}, std::nullopt}},
+                    0, 420, 540);
+    CHECK(lowest >= contact);
 }
 
 TEST_CASE("a gesture that takes a crouching leg's foot into the floor lifts it clear",
@@ -620,11 +622,11 @@ TEST_CASE("a gesture that takes a crouching leg's foot into the floor lifts it c
     // ankle 20 units into the floor, so the lift the plan gives a freed foot (planned on the
     // source foot's height) left it at the floor, and the foot slid along it through the gesture
     // (its toe at the capture's height, 0.011 leg, moving at 3 legs a second).
-    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
-    const Score edited = synthesizedAfter(
-        fx, InsertEdit{{Side::Right, BodyPart::LowerLeg},
-                       {0, 8520, 240, {Direction::Backward, Level::Low}, std::nullopt}});
-    CHECK(lowestOverTicks(fx, edited, 1, 8580, 8700) >= rulesOf(fx).contactHeight);
+    const auto [lowest, contact] =
+        lowestAfter(InsertEdit{{Side::Right, BodyPart::LowerLeg},
+                               {0, 8520, 240, {Direction::Backward, Level::Low}, std::nullopt}},
+                    1, 8580, 8700);
+    CHECK(lowest >= contact);
 }
 
 TEST_CASE("a foot that comes down while the body stands still holds, as it did in the capture",
