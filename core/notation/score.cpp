@@ -32,6 +32,15 @@ const Symbol* symbolAt(const ScoreColumn& column, std::int64_t tick) {
     return tick < it->end() ? &*it : nullptr;
 }
 
+std::span<const Symbol> symbolsOver(const ScoreColumn& column, std::int64_t from, std::int64_t to) {
+    const std::vector<Symbol>& all = column.symbols;
+    const auto first = std::partition_point(all.begin(), all.end(),
+                                            [&](const Symbol& s) { return s.end() <= from; });
+    const auto last =
+        std::partition_point(first, all.end(), [&](const Symbol& s) { return s.start < to; });
+    return {first, last};
+}
+
 const Symbol* findSymbol(const ScoreColumn& column, std::uint64_t id) {
     for (const Symbol& s : column.symbols)
         if (s.id == id)

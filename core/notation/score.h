@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,9 @@ inline bool sameWriting(const Symbol& a, const Symbol& b) {
 // The symbol of `column` covering `tick` (start <= tick < end); null where there is none.
 const Symbol* symbolAt(const ScoreColumn& column, std::int64_t tick);
 const Symbol* findSymbol(const ScoreColumn& column, std::uint64_t id);
+// The symbols of `column` over ticks [from, to), found by halving (a column's symbols are in time
+// order and do not overlap, so their ends are in order too; a score may be long).
+std::span<const Symbol> symbolsOver(const ScoreColumn& column, std::int64_t from, std::int64_t to);
 
 // `notated` (an edited motion notated afresh) with each symbol that equals one of `source`'s in
 // the same column (start, duration and value) taken from `source`, its id and frames with it;

@@ -290,26 +290,15 @@ private:
 
     // Whether the column has a turn sign over ticks [from, to).
     static bool turnDuring(const ScoreColumn& column, std::int64_t from, std::int64_t to) {
-        return std::ranges::any_of(during(column, from, to),
+        return std::ranges::any_of(symbolsOver(column, from, to),
                                    [](const Symbol& s) { return s.value.sign == Sign::Turn; });
-    }
-
-    // The column's symbols over ticks [from, to) (a column's symbols are in time order and do
-    // not overlap, so their ends are in order too): found by halving, the score may be long.
-    static std::span<const Symbol> during(const ScoreColumn& column, std::int64_t from,
-                                          std::int64_t to) {
-        const std::vector<Symbol>& all = column.symbols;
-        const auto first =
-            std::ranges::partition_point(all, [&](const Symbol& s) { return s.end() <= from; });
-        const auto last =
-            std::partition_point(first, all.end(), [&](const Symbol& s) { return s.start < to; });
-        return {first, last};
     }
 
     // The column's symbols over the window's frames.
     std::span<const Symbol> inWindow(const ScoreColumn& column) const {
         const NotationSettings& settings = m_in.edited->settings;
-        return during(column, frameTick(m_in.first, settings), frameTick(m_in.end, settings) + 1);
+        return symbolsOver(column, frameTick(m_in.first, settings),
+                           frameTick(m_in.end, settings) + 1);
     }
 
     // The sign's frames start where the facing has already left its direction by up to the

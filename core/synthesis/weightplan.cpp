@@ -217,10 +217,7 @@ private:
             const ScoreColumn* before = m_source.column(column.key);
             // Only the window's symbols (in time order): the score may be long.
             const std::int64_t from = frameTick(m_lo, m_settings), to = frameTick(m_hi, m_settings);
-            const auto head = std::ranges::partition_point(
-                column.symbols, [&](const Symbol& s) { return s.end() <= from; });
-            for (auto it = head; it != column.symbols.end() && it->start < to; ++it) {
-                const Symbol& s = *it;
+            for (const Symbol& s : symbolsOver(column, from, to)) {
                 const Symbol* was = before ? symbolAt(*before, s.start) : nullptr;
                 if (was && sameWriting(*was, s))
                     continue;
