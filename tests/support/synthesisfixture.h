@@ -101,19 +101,21 @@ inline Expected standingAfterSupports(const Expected& line, const Score& edited,
     for (const auto& [a, b, v] : line)
         ticks.resize(static_cast<std::size_t>(b), v);
     const auto end = static_cast<std::int64_t>(ticks.size());
-    for (const auto& [first, last] : kg::test::supportTicks(edited, column.key.side)) {
-        if (last <= 0 || last >= end || symbolAt(column, last))
+    const auto spans = kg::test::supportTicks(edited, column.key.side);
+    std::vector<char> supported(ticks.size(), 0);
+    for (const auto& [first, last] : spans)
+        for (std::int64_t t = std::max<std::int64_t>(first, 0); t < std::min(last, end); ++t)
+            supported[static_cast<std::size_t>(t)] = 1;
+    for (const auto& [first, last] : spans) {
+        // Only where the leg is freed (the stretch's end is no other support's), in a gap.
+        if (last <= 0 || last >= end || supported[static_cast<std::size_t>(last)] ||
+            symbolAt(column, last))
             continue;
         const std::int64_t frame = firstFrameAt(last, edited.settings) - 1;
         if (frame < 0 || frame >= static_cast<std::int64_t>(labels.size()))
             continue;
-        std::int64_t next = end;
-        for (const Symbol& s : column.symbols)
-            if (s.start >= last) {
-                next = s.start;
-                break;
-            }
-        for (std::int64_t t = last; t < next; ++t)
+        for (std::int64_t t = last;
+             t < end && !supported[static_cast<std::size_t>(t)] && !symbolAt(column, t); ++t)
             ticks[static_cast<std::size_t>(t)] = labels[static_cast<std::size_t>(frame)];
     }
     Expected out;
