@@ -277,12 +277,18 @@ Status checkStepHasTouchDown(const Score& score, const ColumnKey& key, std::uint
     if (span.begin == 0)
         return refuse(step + " is the starting position: a step begins where the foot comes "
                              "down, so write a hold there, or the step where the foot lands");
-    for (const Symbol& s : score.column(key)->symbols)
-        if (s.id != id && s.end() == span.begin && !s.value.isDirection())
-            return refuse(step + " follows its " + (s.value.sign == Sign::Turn ? "turn" : "hold") +
+    const ScoreColumn& column = *score.column(key);
+    auto name = [](const Symbol& s) { return s.value.sign == Sign::Turn ? "turn" : "hold"; };
+    // A hold or turn given a step's value stands on a foot already down, whatever is before it.
+    const Symbol* was = id ? findSymbol(column, id) : nullptr;
+    const bool wasOnTheFloor = was && !was->value.isDirection() && was->start == span.begin;
+    for (const Symbol& s : column.symbols)
+        if (s.id != id && s.end() == span.begin && (!s.value.isDirection() || wasOnTheFloor))
+            return refuse(step + " follows its " +
+                          (s.value.isDirection() ? "step" : std::string(name(s))) +
                           " on the floor: the foot must come down for a step, so leave a gap "
                           "before it (the foot in the air) or keep the " +
-                          (s.value.sign == Sign::Turn ? "turn" : "hold"));
+                          (wasOnTheFloor ? name(*was) : name(s)));
     return Done{};
 }
 

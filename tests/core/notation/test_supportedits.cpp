@@ -313,6 +313,14 @@ TEST_CASE("a step needs its foot to come down: at the start or right after its h
         applyKeepingWeight(score, SetValueEdit{kLeftSupport, idAt(9000), step});
     REQUIRE_FALSE(afterTurn);
     CHECK_THAT(afterTurn.error().message, Catch::Matchers::Contains("follows its turn"));
+    // The turn itself, right after the left foot's place step, given a step: the foot stays down
+    // from that step through the turn, so no step is read there either.
+    REQUIRE(symbolAt(left, 8640)->value.isDirection());
+    Result<std::vector<Edit>> turnToStep =
+        applyKeepingWeight(score, SetValueEdit{kLeftSupport, idAt(8880), step});
+    REQUIRE_FALSE(turnToStep);
+    CHECK_THAT(turnToStep.error().message, Catch::Matchers::Contains("follows its step") &&
+                                               Catch::Matchers::Contains("keep the turn"));
     CHECK(score.columns == before.columns);
     // The first hold shortened to beat 11.25: a step inserted where it ends is refused, one a
     // quarter beat later (the foot in the air between) is written.

@@ -556,17 +556,19 @@ TEST_CASE("a foot the capture did not turn beside a turn sign stays on its step"
     if (kg::test::sharedPath("bvh").empty())
         return;
     // The PyMO walk's eighth turn on the left foot at beat 3 (ticks 1440 to 1560, the quarter
-    // beat the foot is on the floor after its step) given a step left/low. The capture turned
-    // the body over frames on either side of the sign, while the left foot stood on its step
-    // before it without turning; the turn undone there took the foot round with the body (0.107
-    // leg beyond the capture's slide). Standing on its step, the leg takes the turn back.
+    // beat the foot is on the floor after its step) given a step left/low, as a score file may
+    // hold it (the editor now refuses a step where the foot stays down from its step before).
+    // The capture turned the body over frames on either side of the sign, while the left foot
+    // stood on its step before it without turning; the turn undone there took the foot round
+    // with the body (0.107 leg beyond the capture's slide). Standing on its step, the leg takes
+    // the turn back.
     const auto [slide, source] = slideAfterEdit(
         "pymo_av8walk_xyz_120fps.bvh",
         [](const Score& score) {
             return supportEditAt(score, {Side::Left, BodyPart::Support}, 1440, Sign::Turn,
                                  SymbolValue{Direction::Left, Level::Low});
         },
-        0, 840, 1440);
+        0, 840, 1440, false);
     CHECK(slide <= source + 0.01);
 }
 
