@@ -89,11 +89,60 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
     if (lowest < floorAt &&
         (m_weightPlan.follows(side, f) || m_weightPlan.onlyLifts(side, frame, up)))
         lowest = raiseEditedColumns(side, frame, wanted, roomBasis, floorAt);
+    // A foot that lands next frame away from where the gesture has it (its columns raised) would
+    // sweep onto its spot along the floor: it waits over the spot instead, clear of the band, and
+    // comes straight down.
+    if (aim.landsNext && carriedDistance(side, frame, aim.shift) > skatingStep()) {
+        waitOverLanding(side, frame + 1, band);
+        return;
+    }
     const double deficit = floorAt - lowest;
     if (deficit <= 0.0)
         return;
     solveLeg(side, m_position[static_cast<std::size_t>(leg.ankle)] + up * deficit,
              glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]));
+}
+
+// The leg solved for the foot as it will stand at `landing` (the capture's foot with the plan's
+// shift, or its plant), raised until its lowest point is at `band`.
+void Synthesizer::waitOverLanding(int side, std::int64_t landing, double band) {
+    const auto l = static_cast<std::size_t>(landing);
+    const glm::dvec3& up = m_weight->room.up;
+    const FootAim next = m_weightPlan.aimAt(side, landing);
+    const FootTrack& track = m_weight->feet[static_cast<std::size_t>(side)];
+    glm::dvec3 ankle = glm::dvec3(track.ankle[l]) + next.shift;
+    glm::dquat rotation = glm::dquat(track.rotation[l]);
+    double lowest =
+        m_weight->sampled.lowest[static_cast<std::size_t>(side)][l] + glm::dot(next.shift, up);
+    if (next.plant >= 0) {
+        const Plant plant = m_weightPlan.plantAt(next.plant, landing);
+        lowest += glm::dot(plant.ankle - ankle, up);
+        ankle = plant.ankle;
+        rotation = plant.rotation;
+    }
+    solveLeg(side, ankle + up * std::max(0.0, band - lowest), rotation);
+}
+
+// How far the foot is, horizontally, from where the source foot was at this frame as the
+// weight's plan moves it (`shift`): the farther of the ankle's and the tip's distances.
+double Synthesizer::carriedDistance(int side, std::int64_t frame, const glm::dvec3& shift) const {
+    const auto f = static_cast<std::size_t>(frame);
+    const SupportLeg& leg = m_weight->sampled.leg(side);
+    const FootTrack& track = m_weight->feet[static_cast<std::size_t>(side)];
+    const glm::dvec3& up = m_weight->room.up;
+    auto flat = [&](const glm::dvec3& d) { return glm::length(d - up * glm::dot(d, up)); };
+    const glm::dvec3 ankle = m_position[static_cast<std::size_t>(leg.ankle)];
+    glm::dvec3 tip = m_position[static_cast<std::size_t>(leg.toe)];
+    for (int n : leg.footPoints)
+        if (glm::length(m_position[static_cast<std::size_t>(n)] - ankle) > glm::length(tip - ankle))
+            tip = m_position[static_cast<std::size_t>(n)];
+    return std::max(flat(ankle - glm::dvec3(track.ankle[f]) - shift),
+                    flat(tip - glm::dvec3(track.toe[f]) - shift));
+}
+
+// How far a foot moves in one frame at the speed that reads as skating (0.5 leg/s).
+double Synthesizer::skatingStep() const {
+    return 0.5 * m_in.sourceNotation->source.frameTime * m_weight->measure.leg;
 }
 
 double Synthesizer::lowestFootPoint(int side) const {

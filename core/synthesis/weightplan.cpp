@@ -124,8 +124,10 @@ public:
             fixInRoom(side);
         planLevels();
         planReach();
-        for (int side = 0; side < 2; ++side)
+        for (int side = 0; side < 2; ++side) {
             liftFreedFoot(side);
+            markLandings(side);
+        }
         m_plan.rootShift.resize(n);
         for (std::size_t f = 0; f < n; ++f)
             m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
@@ -774,6 +776,15 @@ private:
             }
     }
 
+    // The last free frame before each frame on the floor (the synthesis holds a carried foot
+    // over its landing there). The window's last frame has none: the source's own after it.
+    void markLandings(int side) {
+        const std::vector<char>& floor = m_floor[side];
+        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        for (std::int64_t f = m_lo; f + 1 < m_hi; ++f)
+            aims[w(f)].landsNext = !floor[w(f)] && floor[w(f + 1)];
+    }
+
     // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
     // against the body's new travel) below half again the contact speed.
     bool wouldTouch(int side, std::int64_t f) const {
@@ -879,15 +890,19 @@ bool WeightPlan::onlyLifts(int side, std::int64_t f, const glm::dvec3& up) const
 bool WeightPlan::sameAt(const WeightPlan& other, std::int64_t f) const {
     if (shiftAt(f) != other.shiftAt(f) || turnAt(f) != other.turnAt(f))
         return false;
-    for (int side = 0; side < 2; ++side) {
-        const FootAim x = aimAt(side, f);
-        const FootAim y = other.aimAt(side, f);
-        if (x.shift != y.shift || x.weight != y.weight || (x.plant < 0) != (y.plant < 0))
+    auto sameAim = [&](int side, std::int64_t g) {
+        const FootAim x = aimAt(side, g);
+        const FootAim y = other.aimAt(side, g);
+        if (x.shift != y.shift || x.weight != y.weight || (x.plant < 0) != (y.plant < 0) ||
+            x.landsNext != y.landsNext)
             return false;
-        if (x.plant >= 0 && !(plants[static_cast<std::size_t>(x.plant)] ==
-                              other.plants[static_cast<std::size_t>(y.plant)]))
+        return x.plant < 0 || plants[static_cast<std::size_t>(x.plant)] ==
+                                  other.plants[static_cast<std::size_t>(y.plant)];
+    };
+    for (int side = 0; side < 2; ++side)
+        // A foot held over its landing is posed from the next frame's aim.
+        if (!sameAim(side, f) || (aimAt(side, f).landsNext && !sameAim(side, f + 1)))
             return false;
-    }
     return true;
 }
 

@@ -75,6 +75,9 @@ struct FootAim {
     std::int32_t plant = -1; // the plant it stands at (weight 1) or eases toward (weight < 1)
     double weight = 0.0;
     double lift = 0.0; // of the shift, how far up it lifts a freed foot clear of the floor
+    // The last frame of a gesture the edit wrote before the foot lands: the foot waits over its
+    // landing, clear of the floor, so that it comes down rather than sweeps in along the floor.
+    bool landsNext = false;
     friend bool operator==(const FootAim&, const FootAim&) = default;
 };
 

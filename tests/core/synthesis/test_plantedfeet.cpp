@@ -574,27 +574,39 @@ TEST_CASE("a foot the capture did not turn beside a turn sign stays on its step"
 
 namespace {
 
-// The lowest any point of mocapbank's foot `side` comes over ticks [from, to) after `edit` is
-// applied as the editor applies it, in legs above the floor; and the contact height.
+// Mocapbank's motion after `edit` is applied as the editor applies it: the result's positions,
+// the source's, the points of foot `side`, the rules of the weight figures, the edited score.
+struct FootAfterEdit {
+    kg::test::Positions result, source;
+    std::vector<int> foot;
+    kg::test::WeightRules rules;
+    Score edited;
+    std::int64_t frameAt(std::int64_t tick) const { return firstFrameAt(tick, edited.settings); }
+};
+
+FootAfterEdit footAfter(const Edit& edit, int side) {
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    FootAfterEdit out;
+    out.edited = synthesizedAfter(fx, edit);
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    out.foot = kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
+    out.rules = rulesOf(fx);
+    out.result = kg::test::positions(fx.synthesizer->clip());
+    out.source = kg::test::positions(fx.clip);
+    return out;
+}
+
+// The lowest any point of mocapbank's foot `side` comes over ticks [from, to) after `edit`, in
+// legs above the floor; and the contact height.
 std::pair<double, double> lowestAfter(const Edit& edit, int side, std::int64_t from,
                                       std::int64_t to) {
-    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
-    const Score edited = synthesizedAfter(fx, edit);
-    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
-    const std::vector<int> foot =
-        kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
-    const kg::test::WeightRules rules = rulesOf(fx);
-    const auto result = kg::test::positions(fx.synthesizer->clip());
+    const FootAfterEdit after = footAfter(edit, side);
     double lowest = 1e300;
-    for (std::int64_t f = firstFrameAt(from, edited.settings);
-         f < firstFrameAt(to, edited.settings); ++f)
-        for (int n : foot)
-            lowest = std::min(
-                lowest, (glm::dot(result[static_cast<std::size_t>(f)][static_cast<std::size_t>(n)],
-                                  rules.up) -
-                         rules.floor) /
-                            rules.leg);
-    return {lowest, rules.contactHeight};
+    for (std::int64_t f = after.frameAt(from); f < after.frameAt(to); ++f)
+        lowest = std::min(lowest, kg::test::lowestOf(after.result[static_cast<std::size_t>(f)],
+                                                     after.foot, after.rules) /
+                                      after.rules.leg);
+    return {lowest, after.rules.contactHeight};
 }
 
 } // namespace
@@ -631,6 +643,33 @@ TEST_CASE("a gesture that takes a crouching leg's foot into the floor lifts it c
                                {0, 8520, 240, {Direction::Backward, Level::Low}, std::nullopt}},
                     1, 8580, 8700);
     CHECK(lowest >= contact);
+}
+
+TEST_CASE("a foot a gesture carries away comes down onto its spot rather than sweeping in",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's right leg stands from beat 11.25 to 22.75. A lower leg gesture left_forward/low
+    // inserted at beat 14.25 for half a beat frees it; the foot stands again from the gesture's
+    // end (frame 222). The gesture's last frame had the foot half a leg away, so it swept onto
+    // its spot along the floor in one frame (18 legs a second within contact height). It now
+    // waits over the spot, clear of the floor, in the gesture's last frame: neither that frame
+    // nor the landing skates.
+    const FootAfterEdit after =
+        footAfter(InsertEdit{{Side::Right, BodyPart::LowerLeg},
+                             {0, 6840, 240, {Direction::LeftForward, Level::Low}, std::nullopt}},
+                  1);
+    const std::int64_t landing = after.frameAt(7080);
+    for (std::int64_t f = landing - 1; f <= landing + 1; ++f) {
+        INFO("frame " << f);
+        CHECK_FALSE(
+            kg::test::skatesAt(after.result, after.foot, static_cast<std::size_t>(f), after.rules));
+    }
+    // The landing is the capture's standing foot, as it was.
+    CHECK(kg::test::lowestOf(after.result[static_cast<std::size_t>(landing)], after.foot,
+                             after.rules) ==
+          Approx(kg::test::lowestOf(after.source[static_cast<std::size_t>(landing)], after.foot,
+                                    after.rules)));
 }
 
 TEST_CASE("a foot that comes down while the body stands still holds, as it did in the capture",
