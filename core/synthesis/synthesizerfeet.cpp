@@ -92,7 +92,9 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
     // A foot that lands next frame away from where the gesture has it (its columns raised) would
     // sweep onto its spot along the floor: it waits over the spot instead, clear of the band, and
     // comes straight down.
-    if (aim.landsNext && carriedDistance(side, frame, aim.shift) > skatingStep()) {
+    if (m_weightPlan.landsNext(side, frame) &&
+        frame + 1 < static_cast<std::int64_t>(m_in.source->frameCount) &&
+        carriedDistance(side, frame, aim.shift) > skatingStep()) {
         waitOverLanding(side, frame + 1, band);
         return;
     }

@@ -124,10 +124,8 @@ public:
             fixInRoom(side);
         planLevels();
         planReach();
-        for (int side = 0; side < 2; ++side) {
+        for (int side = 0; side < 2; ++side)
             liftFreedFoot(side);
-            markLandings(side);
-        }
         m_plan.rootShift.resize(n);
         for (std::size_t f = 0; f < n; ++f)
             m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
@@ -776,15 +774,6 @@ private:
             }
     }
 
-    // The last free frame before each frame on the floor (the synthesis holds a carried foot
-    // over its landing there). The window's last frame has none: the source's own after it.
-    void markLandings(int side) {
-        const std::vector<char>& floor = m_floor[side];
-        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
-        for (std::int64_t f = m_lo; f + 1 < m_hi; ++f)
-            aims[w(f)].landsNext = !floor[w(f)] && floor[w(f + 1)];
-    }
-
     // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
     // against the body's new travel) below half again the contact speed.
     bool wouldTouch(int side, std::int64_t f) const {
@@ -894,20 +883,31 @@ bool WeightPlan::sameAt(const WeightPlan& other, std::int64_t f) const {
         const FootAim x = aimAt(side, g);
         const FootAim y = other.aimAt(side, g);
         if (x.shift != y.shift || x.weight != y.weight || (x.plant < 0) != (y.plant < 0) ||
-            x.landsNext != y.landsNext)
+            landsNext(side, g) != other.landsNext(side, g))
             return false;
         return x.plant < 0 || plants[static_cast<std::size_t>(x.plant)] ==
                                   other.plants[static_cast<std::size_t>(y.plant)];
     };
     for (int side = 0; side < 2; ++side)
         // A foot held over its landing is posed from the next frame's aim.
-        if (!sameAim(side, f) || (aimAt(side, f).landsNext && !sameAim(side, f + 1)))
+        if (!sameAim(side, f) || (landsNext(side, f) && !sameAim(side, f + 1)))
             return false;
     return true;
 }
 
+bool WeightPlan::landsNext(int side, std::int64_t f) const {
+    return std::ranges::binary_search(landings[static_cast<std::size_t>(side)], f);
+}
+
 WeightPlan planWeight(const WeightPlanInput& input) {
-    return Planner(input).run();
+    WeightPlan plan = Planner(input).run();
+    const NotationSettings& settings = input.edited->settings;
+    for (int side = 0; side < 2; ++side)
+        for (const TickSpan& span :
+             supportedSpans(*input.edited, side == 0 ? Side::Left : Side::Right))
+            if (const std::int64_t landing = firstFrameAt(span.begin, settings); landing > 0)
+                plan.landings[static_cast<std::size_t>(side)].push_back(landing - 1);
+    return plan;
 }
 
 std::vector<std::pair<std::int64_t, std::int64_t>>
