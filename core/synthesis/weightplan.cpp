@@ -124,8 +124,10 @@ public:
             fixInRoom(side);
         planLevels();
         planReach();
-        for (int side = 0; side < 2; ++side)
+        for (int side = 0; side < 2; ++side) {
             liftFreedFoot(side);
+            markLandings(side);
+        }
         m_plan.rootShift.resize(n);
         for (std::size_t f = 0; f < n; ++f)
             m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
@@ -774,6 +776,15 @@ private:
             }
     }
 
+    // The window's frames before a frame on the floor (the last, f + 1 past the window, is the
+    // source's: its supports are from there on).
+    void markLandings(int side) {
+        const std::vector<char>& floor = m_floor[side];
+        std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
+        for (std::int64_t f = m_lo; f + 1 < m_hi; ++f)
+            aims[w(f)].landsNext = !floor[w(f)] && floor[w(f + 1)];
+    }
+
     // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
     // against the body's new travel) below half again the contact speed.
     bool wouldTouch(int side, std::int64_t f) const {
@@ -896,17 +907,15 @@ bool WeightPlan::sameAt(const WeightPlan& other, std::int64_t f) const {
 }
 
 bool WeightPlan::landsNext(int side, std::int64_t f) const {
-    return std::ranges::binary_search(landings[static_cast<std::size_t>(side)], f);
+    if (active() && f >= first && f + 1 < windowEnd())
+        return aimAt(side, f).landsNext;
+    return sourceLandings &&
+           std::ranges::binary_search((*sourceLandings)[static_cast<std::size_t>(side)], f);
 }
 
 WeightPlan planWeight(const WeightPlanInput& input) {
     WeightPlan plan = Planner(input).run();
-    const NotationSettings& settings = input.edited->settings;
-    for (int side = 0; side < 2; ++side)
-        for (const TickSpan& span :
-             supportedSpans(*input.edited, side == 0 ? Side::Left : Side::Right))
-            if (const std::int64_t landing = firstFrameAt(span.begin, settings); landing > 0)
-                plan.landings[static_cast<std::size_t>(side)].push_back(landing - 1);
+    plan.sourceLandings = &input.source->landings;
     return plan;
 }
 

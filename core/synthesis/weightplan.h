@@ -74,7 +74,8 @@ struct FootAim {
     glm::dvec3 shift{0.0};   // world offset of the foot from its pose after the gestures
     std::int32_t plant = -1; // the plant it stands at (weight 1) or eases toward (weight < 1)
     double weight = 0.0;
-    double lift = 0.0; // of the shift, how far up it lifts a freed foot clear of the floor
+    double lift = 0.0;      // of the shift, how far up it lifts a freed foot clear of the floor
+    bool landsNext = false; // the foot lands on the next frame
     friend bool operator==(const FootAim&, const FootAim&) = default;
 };
 
@@ -88,10 +89,8 @@ struct WeightPlan {
     std::vector<Plant> plants;
     std::vector<BodyTurn> turns; // per window frame; empty: the body turns as in the source
     BodyTurn turnAfter;          // the body's turn after the window
-    // Per foot (0 left), the frames after which it lands, sorted: the frame before each of its
-    // supported spans of the edited score begins (a foot a gesture carried away waits over its
-    // landing there). Kept by an empty plan too.
-    std::array<std::vector<std::int64_t>, 2> landings;
+    // Outside the window the supports are the source's: where the source's feet land.
+    const std::array<std::vector<std::int64_t>, 2>* sourceLandings = nullptr;
 
     bool active() const { return !rootShift.empty(); }
     // The frame after the window (0 for an empty plan).
@@ -111,7 +110,8 @@ struct WeightPlan {
     bool follows(int side, std::int64_t f) const;
     // Whether it would, but for a lift clear of the floor (`up`: the room's up axis).
     bool onlyLifts(int side, std::int64_t f, const glm::dvec3& up) const;
-    // Whether the foot lands on the frame after f.
+    // Whether the foot lands on the frame after f (a foot a gesture carried away waits over its
+    // landing at f).
     bool landsNext(int side, std::int64_t f) const;
     // Whether the plans do the same at frame f (an empty plan moves nothing).
     bool sameAt(const WeightPlan& other, std::int64_t f) const;

@@ -4,6 +4,7 @@
 
 #include "bvh/skeleton.h"
 #include "kinematics/forwardkinematics.h"
+#include "notation/supportspans.h"
 
 #include <algorithm>
 #include <cmath>
@@ -172,6 +173,15 @@ FootSwivel footSwivel(const FootTrack& track, const std::vector<char>& contact, 
         return {.pivot = 0.5f, .degrees = degreesInAll};
     return {.pivot = static_cast<float>(std::clamp(-across / along, 0.0, 1.0)),
             .degrees = degreesInAll};
+}
+
+std::array<std::vector<std::int64_t>, 2> landingFrames(const Score& score) {
+    std::array<std::vector<std::int64_t>, 2> out;
+    for (int side = 0; side < 2; ++side)
+        for (const TickSpan& span : supportedSpans(score, side == 0 ? Side::Left : Side::Right))
+            if (const std::int64_t landing = firstFrameAt(span.begin, score.settings); landing > 0)
+                out[static_cast<std::size_t>(side)].push_back(landing - 1);
+    return out;
 }
 
 } // namespace kg::core

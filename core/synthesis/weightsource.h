@@ -7,6 +7,7 @@
 
 #include "mapping/resolvedmapping.h"
 #include "notate/supports.h"
+#include "notation/score.h"
 
 #include <array>
 #include <glm/gtc/quaternion.hpp>
@@ -34,7 +35,13 @@ struct WeightSource {
         clearance{}; // median height of the lowest point above the floor in contact
     int mover = -1;  // the node whose position channels carry the body (no rotated ancestor)
     bool moverTurns = false; // it has three rotation channels too: an edited turn can turn it
+    // Per foot, the frames after which it lands in the source's score (sorted): the frame before
+    // each supported span begins. Set by the synthesizer, which has the score.
+    std::array<std::vector<std::int64_t>, 2> landings;
 };
+
+// The frames after which each foot lands in `score` (see WeightSource::landings).
+std::array<std::vector<std::int64_t>, 2> landingFrames(const Score& score);
 
 struct WeightSourceInput {
     const Clip* clip = nullptr;
