@@ -107,8 +107,10 @@ Status Synthesizer::prepare() {
                                         .mapping = &*resolved,
                                         .settings = settings,
                                         .facing = &m_in.sourceNotation->facing});
-    if (m_weight)
+    if (m_weight) {
         m_weight->landings = landingFrames(*m_in.sourceNotation);
+        m_weightPlan.sourceLandings = &m_weight->landings; // before any edit of the supports
+    }
     m_frames = m_in.source->frames;
     const std::size_t nodes = m_in.skeleton->size();
     m_local.resize(nodes);

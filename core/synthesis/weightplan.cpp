@@ -94,10 +94,11 @@ struct Run {
 
 class Planner {
 public:
-    explicit Planner(const WeightPlanInput& in)
+    // `leastEnd`: the window reaches at least that frame.
+    Planner(const WeightPlanInput& in, std::int64_t leastEnd)
         : m_src(*in.source), m_source(*in.sourceNotation), m_edited(*in.edited),
           m_settings(in.edited->settings), m_frames(in.edited->source.frames), m_up(m_src.room.up),
-          m_leg(m_src.measure.leg) {}
+          m_leg(m_src.measure.leg), m_leastEnd(leastEnd) {}
 
     WeightPlan run() {
         if (sameSupports(m_source, m_edited))
@@ -132,8 +133,13 @@ public:
         for (std::size_t f = 0; f < n; ++f)
             m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
         m_plan.after = m_travel.back();
+        m_pastPlants = endPastPlants();
         return std::move(m_plan);
     }
+
+    // Where the window must end instead (kMargin beats past the support a foot is planted in at
+    // its last frame), or 0 when no foot is.
+    std::int64_t pastPlants() const { return m_pastPlants; }
 
 private:
     // The frames planned: the ticks where the support columns differ, and kMargin beats around
@@ -161,8 +167,9 @@ private:
         const int fpb = m_settings.framesPerBeat;
         m_lo = std::clamp<std::int64_t>(firstFrameAt(low, m_settings) - kMargin * fpb, 0,
                                         m_frames - 1);
-        m_hi = std::clamp<std::int64_t>(firstFrameAt(high, m_settings) + kMargin * fpb, m_lo + 1,
-                                        m_frames);
+        m_hi = std::clamp<std::int64_t>(
+            std::max(firstFrameAt(high, m_settings) + kMargin * fpb, m_leastEnd), m_lo + 1,
+            m_frames);
     }
     // A window frame's index in the window's arrays.
     std::size_t w(std::int64_t f) const {
@@ -785,6 +792,32 @@ private:
             aims[w(f)].landsNext = !floor[w(f)] && floor[w(f + 1)];
     }
 
+    // A plant that runs past the window would end there, where the foot goes back to the
+    // source's with the body's offset: wherever the capture's foot moved meanwhile (a hop the
+    // source's score writes as a turn on the feet), it jumps there. Where that jump is 0.01 leg
+    // or more, the window is widened to take the foot's support, and kMargin beats after it, in
+    // (a free foot then goes from its plant to wherever it lands next); not to the clip's end,
+    // where the frames after an edit must still be the capture's with the body moved.
+    std::int64_t endPastPlants() const {
+        std::int64_t end = 0;
+        const std::int64_t lastFrame = m_hi - 1;
+        const std::int64_t last = frameTick(lastFrame, m_settings);
+        for (int side = 0; side < 2; ++side) {
+            const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)].back();
+            if (aim.plant < 0 || aim.weight < 1.0)
+                continue; // not standing on a plant
+            const glm::dvec3 jump =
+                m_plan.plantAt(aim.plant, lastFrame).ankle - ankle(side, lastFrame) - m_plan.after;
+            if (glm::length(flat(jump, m_up)) < 0.01 * m_leg)
+                continue;
+            for (const TickSpan& span : supportedSpans(m_edited, sideKey(side)))
+                if (span.begin <= last && last < span.end)
+                    end = std::max(end, firstFrameAt(span.end, m_settings) +
+                                            kMargin * m_settings.framesPerBeat);
+        }
+        return end > m_hi && end < m_frames ? end : 0;
+    }
+
     // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
     // against the body's new travel) below half again the contact speed.
     bool wouldTouch(int side, std::int64_t f) const {
@@ -831,6 +864,7 @@ private:
     std::array<std::vector<Run>, 2> m_runs;
     std::vector<std::uint8_t> m_pivots; // per window frame, the feet turns pivot on (turnplan.h)
     WeightPlan m_plan;
+    std::int64_t m_leastEnd = 0, m_pastPlants = 0;
 };
 
 } // namespace
@@ -914,7 +948,15 @@ bool WeightPlan::landsNext(int side, std::int64_t f) const {
 }
 
 WeightPlan planWeight(const WeightPlanInput& input) {
-    WeightPlan plan = Planner(input).run();
+    std::int64_t leastEnd = 0;
+    WeightPlan plan;
+    for (;;) {
+        Planner planner(input, leastEnd);
+        plan = planner.run();
+        if (planner.pastPlants() <= leastEnd)
+            break;
+        leastEnd = planner.pastPlants();
+    }
     plan.sourceLandings = &input.source->landings;
     return plan;
 }

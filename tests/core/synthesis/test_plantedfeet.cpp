@@ -531,6 +531,27 @@ TEST_CASE("a foot the capture turned above stays where it stands when the turn i
     CHECK(slide <= source + 0.01);
 }
 
+TEST_CASE("a foot planted past the frames the weight's plan takes stays planted to the end of "
+          "its support",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The CMU hops' left step at beat 30.5 given right_backward/middle. The left foot is then on
+    // the floor (in the score) to beat 37: the step, a hold, a turn across both that the score
+    // writes on the feet and the next step at beat 34.5, though the capture's foot hops 0.37 leg
+    // inside it. The plan's frames ended four beats after the step, at beat 36: the foot, planted
+    // where the re-planned step put it, went back to the capture's with the body's offset there
+    // and jumped (0.49 leg). The plan now takes in the whole support the foot stands in.
+    const auto [slide, source] = slideAfterEdit(
+        "cmu31_01_01_hops_zyx.bvh",
+        [](const Score& score) {
+            return supportEditAt(score, {Side::Left, BodyPart::Support}, 14640, Sign::Direction,
+                                 SymbolValue{Direction::RightBackward, Level::Middle});
+        },
+        0, 16560, 17760);
+    CHECK(slide <= source + 0.01);
+}
+
 TEST_CASE("a place step at the start keeps the capture's lean over the standing foot",
           "[synthesis][shared]") {
     if (kg::test::sharedPath("bvh").empty())
