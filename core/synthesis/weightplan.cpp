@@ -133,13 +133,13 @@ public:
         for (std::size_t f = 0; f < n; ++f)
             m_plan.rootShift[f] = m_travel[f] + m_up * (m_rise[f] + m_lower[f]);
         m_plan.after = m_travel.back();
-        m_pastPlants = endPastPlants();
+        m_pastStanding = endPastStandingFeet();
         return std::move(m_plan);
     }
 
-    // Where the window must end instead (kMargin beats past the support a foot is planted in at
-    // its last frame), or 0 when no foot is.
-    std::int64_t pastPlants() const { return m_pastPlants; }
+    // Where the window must end instead (kMargin beats past the support a foot stands in at its
+    // last frame, away from where the frames after the window have it), or 0 when none does.
+    std::int64_t pastStanding() const { return m_pastStanding; }
 
 private:
     // The frames planned: the ticks where the support columns differ, and kMargin beats around
@@ -792,22 +792,24 @@ private:
             aims[w(f)].landsNext = !floor[w(f)] && floor[w(f + 1)];
     }
 
-    // A plant that runs past the window would end there, where the foot goes back to the
-    // source's with the body's offset: wherever the capture's foot moved meanwhile (a hop the
-    // source's score writes as a turn on the feet), it jumps there. Where that jump is 0.01 leg
-    // or more, the window is widened to take the foot's support, and kMargin beats after it, in
-    // (a free foot then goes from its plant to wherever it lands next); not to the clip's end,
-    // where the frames after an edit must still be the capture's with the body moved.
-    std::int64_t endPastPlants() const {
+    // A foot that stands past the window goes back there to the source's foot with the body's
+    // offset: wherever its plant is, or the offset it stands with (the body's where it landed),
+    // it jumps there by the difference. Where that is 0.01 leg or more, the window is widened to
+    // take the foot's support, and kMargin beats after it, in (a free foot then goes from where it
+    // stood to wherever it lands next); not to the clip's end, where the frames after an edit
+    // must still be the capture's with the body moved.
+    std::int64_t endPastStandingFeet() const {
         std::int64_t end = 0;
         const std::int64_t lastFrame = m_hi - 1;
         const std::int64_t last = frameTick(lastFrame, m_settings);
         for (int side = 0; side < 2; ++side) {
             const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)].back();
-            if (aim.plant < 0 || aim.weight < 1.0)
-                continue; // not standing on a plant
-            const glm::dvec3 jump =
-                m_plan.plantAt(aim.plant, lastFrame).ankle - ankle(side, lastFrame) - m_plan.after;
+            if (!m_floor[side][w(lastFrame)] || (aim.plant >= 0 && aim.weight < 1.0))
+                continue; // in the air
+            const glm::dvec3 stands =
+                aim.plant >= 0 ? m_plan.plantAt(aim.plant, lastFrame).ankle - ankle(side, lastFrame)
+                               : aim.shift;
+            const glm::dvec3 jump = stands - m_plan.after;
             if (glm::length(flat(jump, m_up)) < 0.01 * m_leg)
                 continue;
             for (const TickSpan& span : supportedSpans(m_edited, sideKey(side)))
@@ -864,7 +866,7 @@ private:
     std::array<std::vector<Run>, 2> m_runs;
     std::vector<std::uint8_t> m_pivots; // per window frame, the feet turns pivot on (turnplan.h)
     WeightPlan m_plan;
-    std::int64_t m_leastEnd = 0, m_pastPlants = 0;
+    std::int64_t m_leastEnd = 0, m_pastStanding = 0;
 };
 
 } // namespace
@@ -953,9 +955,9 @@ WeightPlan planWeight(const WeightPlanInput& input) {
     for (;;) {
         Planner planner(input, leastEnd);
         plan = planner.run();
-        if (planner.pastPlants() <= leastEnd)
+        if (planner.pastStanding() <= leastEnd)
             break;
-        leastEnd = planner.pastPlants();
+        leastEnd = planner.pastStanding();
     }
     plan.sourceLandings = &input.source->landings;
     return plan;

@@ -531,25 +531,36 @@ TEST_CASE("a foot the capture turned above stays where it stands when the turn i
     CHECK(slide <= source + 0.01);
 }
 
-TEST_CASE("a foot planted past the frames the weight's plan takes stays planted to the end of "
-          "its support",
+TEST_CASE("a foot standing past the frames the weight's plan takes stays where it stands to the "
+          "end of its support",
           "[synthesis][shared]") {
     if (kg::test::sharedPath("bvh").empty())
         return;
-    // The CMU hops' left step at beat 30.5 given right_backward/middle. The left foot is then on
-    // the floor (in the score) to beat 37: the step, a hold, a turn across both that the score
-    // writes on the feet and the next step at beat 34.5, though the capture's foot hops 0.37 leg
-    // inside it. The plan's frames ended four beats after the step, at beat 36: the foot, planted
-    // where the re-planned step put it, went back to the capture's with the body's offset there
-    // and jumped (0.49 leg). The plan now takes in the whole support the foot stands in.
-    const auto [slide, source] = slideAfterEdit(
-        "cmu31_01_01_hops_zyx.bvh",
-        [](const Score& score) {
-            return supportEditAt(score, {Side::Left, BodyPart::Support}, 14640, Sign::Direction,
-                                 SymbolValue{Direction::RightBackward, Level::Middle});
-        },
-        0, 16560, 17760);
-    CHECK(slide <= source + 0.01);
+    // The CMU hops' left foot is on the floor (in the score) from beat 30.5 to 37: a step, a
+    // hold, a turn across both that the score writes on the feet and the next step at beat 34.5,
+    // though the capture's foot hops 0.37 leg inside it. The plan's frames ended four beats after
+    // an edited step, where the foot went back to the capture's with the body's offset: it jumped
+    // there. The plan now takes in the whole support the foot stands in.
+    auto slideOfLeftFoot = [](Side side, std::int64_t tick, SymbolValue value) {
+        return slideAfterEdit(
+            "cmu31_01_01_hops_zyx.bvh",
+            [=](const Score& score) {
+                return supportEditAt(
+                    score, {side, BodyPart::Support}, tick,
+                    symbolAt(*score.column({side, BodyPart::Support}), tick)->value.sign, value);
+            },
+            0, 16560, 17760);
+    };
+    // The left step at beat 30.5 given right_backward/middle: the foot, planted where the
+    // re-planned step put it, jumped 0.49 leg.
+    const auto [planted, source] =
+        slideOfLeftFoot(Side::Left, 14640, {Direction::RightBackward, Level::Middle});
+    CHECK(planted <= source + 0.01);
+    // The right foot's hold at beat 32 given left_backward/low: the left foot, going with the
+    // body as it was where it landed, jumped to the body's new offset (0.26 leg).
+    const auto [following, same] =
+        slideOfLeftFoot(Side::Right, 15360, {Direction::LeftBackward, Level::Low});
+    CHECK(following <= same + 0.01);
 }
 
 TEST_CASE("a place step at the start keeps the capture's lean over the standing foot",
