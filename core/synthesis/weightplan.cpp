@@ -14,13 +14,13 @@ namespace kg::core {
 namespace {
 
 constexpr double kRadians = std::numbers::pi / 180.0;
-constexpr double kHighPitch = 50.0;    // degrees below horizontal of a foot planted high
-constexpr double kLowBend = 55.0;      // degrees of knee bend of a leg lowered for `low`
-constexpr double kMiddleBend = 15.0;   // ... and raised for `middle` from a source that was low
-constexpr double kReach = 0.995;       // of the leg's length: nearer straight the knee flips
-constexpr double kLift = 0.15;         // legs of the lowest point above the floor of a freed foot
-constexpr double kSettle = 2.0;        // legs per second the pelvis lowers ahead of a far foot
-constexpr double kLongestStride = 0.6; // legs a re-planned step travels at most
+constexpr double kHighPitch = 50.0;       // degrees below horizontal of a foot planted high
+constexpr double kLowBend = 55.0;         // degrees of knee bend of a leg lowered for `low`
+constexpr double kMiddleBend = 15.0;      // ... and raised for `middle` from a source that was low
+constexpr double kReach = 0.995;          // of the leg's length: nearer straight the knee flips
+constexpr double kLiftOverContact = 0.02; // legs a freed foot clears the contact height by
+constexpr double kSettle = 2.0;           // legs per second the pelvis lowers ahead of a far foot
+constexpr double kLongestStride = 0.6;    // legs a re-planned step travels at most
 constexpr double kDoubleSupportStride = 0.3; // ... while the other foot stays on the floor
 constexpr double kClearance = 0.01;  // legs: the most a plant's lowest point is above the floor
 constexpr std::int64_t kMargin = 4;  // beats planned around the supports' changes
@@ -753,12 +753,13 @@ private:
 
     // A foot the score frees where the source's score had it on the floor, or that its shift
     // would bring to the floor, is lifted clear of it: its
-    // lowest point kLift legs up, rising and settling over an eighth of a beat at the swing's ends.
+    // lowest point kLiftOverContact legs over the contact height, rising and settling over an
+    // eighth of a beat at the swing's ends.
     void liftFreedFoot(int side) {
         const std::vector<char>& floor = m_floor[side];
         std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
         std::vector<double> need(static_cast<std::size_t>(m_hi - m_lo), 0.0);
-        const double clear = m_src.measure.floor + kLift * m_leg;
+        const double clear = m_src.measure.floor + liftHeight();
         for (std::int64_t f = m_lo; f < m_hi; ++f)
             if (!floor[w(f)] && (m_sourceFloor[side][w(f)] || wouldTouch(side, f)))
                 need[w(f)] = std::max(
@@ -767,7 +768,7 @@ private:
         // Rising over an eighth of a beat, but out of the band where a foot reads as on the
         // floor within a thirtieth of a second at most (a frame at 30 fps): a slow rise left a
         // gesture's first frames sweeping the foot along the floor.
-        const double slope = std::max(kLift * m_leg / std::max(1.0, m_settings.framesPerBeat / 8.0),
+        const double slope = std::max(liftHeight() / std::max(1.0, m_settings.framesPerBeat / 8.0),
                                       kContactBand * m_settings.supports.contactHeight * m_leg /
                                           std::max(1.0, 1.0 / (30.0 * m_edited.source.frameTime)));
         // Nothing at the floor's frames: the envelope is pinned to zero there.
@@ -820,6 +821,13 @@ private:
         return end > m_hi && end < m_frames ? end : 0;
     }
 
+    // How high over the floor a freed foot's lowest point is lifted: clear of the contact height
+    // (0.15 leg until 2026-12-24, which took a lower leg given `low` across into `middle` where the
+    // plan lifted the foot by solving the leg).
+    double liftHeight() const {
+        return (m_settings.supports.contactHeight + kLiftOverContact) * m_leg;
+    }
+
     // Whether a free foot would read as on the floor: low, and slowed by its shift (a swing
     // against the body's new travel) below half again the contact speed.
     bool wouldTouch(int side, std::int64_t f) const {
@@ -828,7 +836,7 @@ private:
         const std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
         const double low = m_src.sampled.lowest[static_cast<std::size_t>(side)][at(f)] +
                            glm::dot(aims[w(f)].shift, m_up) - m_src.measure.floor;
-        if (low >= kLift * m_leg)
+        if (low >= liftHeight())
             return false;
         const std::int64_t a = std::max(m_lo, f - 1), b = std::min(m_hi - 1, f + 1);
         const glm::dvec3 moved =
