@@ -752,9 +752,8 @@ private:
     }
 
     // A foot the score frees where the source's score had it on the floor, or that its shift
-    // would bring to the floor, is lifted clear of it: its
-    // lowest point kLiftOverContact legs over the contact height, rising and settling over an
-    // eighth of a beat at the swing's ends.
+    // would bring to the floor, is lifted clear of it: its lowest point to liftHeight(), rising
+    // and settling over an eighth of a beat at the swing's ends.
     void liftFreedFoot(int side) {
         const std::vector<char>& floor = m_floor[side];
         std::vector<FootAim>& aims = m_plan.feet[static_cast<std::size_t>(side)];
