@@ -50,6 +50,8 @@ public:
     const std::vector<double>& frames() const { return m_frames; }
     // The frames the last synthesize() or update() computed rather than copied, as ranges.
     const std::vector<std::pair<std::int64_t, std::int64_t>>& touched() const { return m_touched; }
+    // The frame after those the weight's plan covers (0 where the supports are the source's).
+    std::int64_t plannedUntil() const { return m_weightPlan.windowEnd(); }
     // The synthesized clip: the source with these frames.
     Clip clip() const;
 

@@ -796,8 +796,7 @@ private:
     // offset: wherever its plant is, or the offset it stands with (the body's where it landed),
     // it jumps there by the difference. Where that is 0.01 leg or more, the window is widened to
     // take the foot's support, and kMargin beats after it, in (a free foot then goes from where it
-    // stood to wherever it lands next); not to the clip's end, where the frames after an edit
-    // must still be the capture's with the body moved.
+    // stood to wherever it lands next), to the clip's end if the support lasts that long.
     std::int64_t endPastStandingFeet() const {
         std::int64_t end = 0;
         const std::int64_t lastFrame = m_hi - 1;
@@ -817,7 +816,7 @@ private:
                     end = std::max(end, firstFrameAt(span.end, m_settings) +
                                             kMargin * m_settings.framesPerBeat);
         }
-        return end > m_hi && end < m_frames ? end : 0;
+        return end > m_hi ? std::min(end, m_frames) : 0;
     }
 
     // How high over the floor a freed foot's lowest point is lifted: clear of the contact height

@@ -563,6 +563,29 @@ TEST_CASE("a foot standing past the frames the weight's plan takes stays where i
     CHECK(following <= same + 0.01);
 }
 
+TEST_CASE("a foot standing to the end of the clip past the plan's frames does not jump",
+          "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's first hold on the left foot (beats 0 to 7.5) given a quarter turn: the body
+    // stays turned, and a foot the turn planted stands (in the score) until the clip's end. The
+    // plan's frames ended four beats after the turn (frame 173), where that foot went back to the
+    // capture's with the body turned and jumped 58 units in one frame. The plan now runs on to
+    // the clip's end: no foot point moves faster from one frame to the next than the capture's
+    // fastest.
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const ColumnKey key{Side::Left, BodyPart::Support};
+    const Symbol* hold = symbolAt(*fx.notation.column(key), 0);
+    REQUIRE(hold);
+    REQUIRE(hold->value.sign == Sign::Hold);
+    synthesizedAfter(fx, SetValueEdit{key, hold->id, SymbolValue::turn(2, true)});
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    const kg::test::FootPoints feet = kg::test::footPoints(fx.clip, *resolved);
+    const kg::test::WeightRules rules = rulesOf(fx);
+    CHECK(kg::test::fastestFootPoint(kg::test::positions(fx.synthesizer->clip()), feet, rules) <=
+          kg::test::fastestFootPoint(kg::test::positions(fx.clip), feet, rules));
+}
+
 TEST_CASE("a place step at the start keeps the capture's lean over the standing foot",
           "[synthesis][shared]") {
     if (kg::test::sharedPath("bvh").empty())

@@ -228,8 +228,11 @@ TurnFigures changeEveryTurn(const std::string& name, const Clip& clip, const Sco
                 const std::size_t stride = clip.channelCount();
                 const std::size_t rootChannels = clip.nodes.front().channels.size();
                 // (Where the clip ends within the frames the weight is planned over, 4 beats
-                // after the turn, the legs may be solved there: not counted.)
-                const bool planned = turn.end() + 5 * kTicksPerBeat >= notation.endTick();
+                // after the turn or to the end of a support a foot stands in past them, the legs
+                // may be solved there: not counted.)
+                const bool planned =
+                    turn.end() + 5 * kTicksPerBeat >= notation.endTick() ||
+                    synthesizer.plannedUntil() >= static_cast<std::int64_t>(clip.frameCount);
                 figures.restAfter +=
                     planned || std::equal(clip.frames.end() - static_cast<long>(stride) +
                                               static_cast<long>(rootChannels),
