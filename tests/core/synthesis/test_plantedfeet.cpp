@@ -574,11 +574,8 @@ TEST_CASE("a foot standing to the end of the clip past the plan's frames does no
     // the clip's end: no foot point moves faster from one frame to the next than the capture's
     // fastest.
     Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
-    const ColumnKey key{Side::Left, BodyPart::Support};
-    const Symbol* hold = symbolAt(*fx.notation.column(key), 0);
-    REQUIRE(hold);
-    REQUIRE(hold->value.sign == Sign::Hold);
-    synthesizedAfter(fx, SetValueEdit{key, hold->id, SymbolValue::turn(2, true)});
+    synthesizedAfter(fx, supportEditAt(fx.notation, {Side::Left, BodyPart::Support}, 0, Sign::Hold,
+                                       SymbolValue::turn(2, true)));
     const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
     const kg::test::FootPoints feet = kg::test::footPoints(fx.clip, *resolved);
     const kg::test::WeightRules rules = rulesOf(fx);
