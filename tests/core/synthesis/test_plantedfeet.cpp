@@ -779,3 +779,35 @@ TEST_CASE("a gesture written into one column of a standing leg leaves its other 
                   (*fx.labels(key))[static_cast<std::size_t>(firstFrameAt(7320, edited.settings))]);
     }
 }
+
+TEST_CASE("a free foot the weight's plan leaves where the capture had it moves as captured",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's right step at beat 10.75 shortened to three quarters of a beat: the plan's
+    // frames start four beats before it, at beat 6.75, where the right foot swings down to its
+    // landing at beat 7, low and slow as the capture's was. It was lifted clear there as a foot
+    // that would touch the floor, though nothing moved it from the capture's: its thigh read
+    // `right_forward/low` a quarter beat early. A foot the plan leaves exactly where the capture
+    // had it is left as it was.
+    Fixture fx(kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh"));
+    const ColumnKey right{Side::Right, BodyPart::Support};
+    const Symbol* step = symbolAt(*fx.notation.column(right), 5160);
+    REQUIRE(step);
+    const Score edited =
+        synthesizedAfter(fx, ResizeEdit{right, step->id, step->start, step->duration * 3 / 4});
+    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
+    const std::vector<int> foot = kg::test::footPoints(fx.clip, *resolved).points[1];
+    const auto result = kg::test::positions(fx.synthesizer->clip());
+    const auto source = kg::test::positions(fx.clip);
+    for (std::int64_t f = firstFrameAt(3240, edited.settings);
+         f < firstFrameAt(3360, edited.settings); ++f)
+        for (int point : foot)
+            CHECK(result[static_cast<std::size_t>(f)][static_cast<std::size_t>(point)] ==
+                  source[static_cast<std::size_t>(f)][static_cast<std::size_t>(point)]);
+    const Score back = fx.notate(fx.synthesizer->clip());
+    const Symbol* thigh = symbolAt(*back.column({Side::Right, BodyPart::Thigh}), 3240);
+    REQUIRE(thigh);
+    CHECK(thigh->start == 3000);
+    CHECK(thigh->end() == 3360);
+}
