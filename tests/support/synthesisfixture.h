@@ -127,11 +127,32 @@ inline Expected standingAfterSupports(const Expected& line, const Score& edited,
     return out;
 }
 
+// `symbols` with every `place/middle` replaced by the source's symbols over its ticks: a gesture
+// written place/middle keeps the source's direction (conventions.md section 8), so the capture's
+// labels come back there.
+inline std::vector<Symbol> sourceForPlaceMiddle(const std::vector<Symbol>& symbols,
+                                                const ScoreColumn& source) {
+    const SymbolValue placeMiddle{Direction::Place, Level::Middle};
+    std::vector<Symbol> out;
+    for (const Symbol& s : symbols) {
+        if (s.value != placeMiddle) {
+            out.push_back(s);
+            continue;
+        }
+        for (const Symbol& from : source.symbols) {
+            const std::int64_t a = std::max(s.start, from.start), b = std::min(s.end(), from.end());
+            if (a < b)
+                out.push_back(Symbol{0, a, b - a, from.value, std::nullopt});
+        }
+    }
+    return out;
+}
+
 // The edited score as it must notate back: a gap reads as the symbol before it held longer, but
 // a gap of a leg's column right after the leg supported as the leg stood (with `labels`, the
 // source's label of the column in every frame); a gap at the very start holds
 // the starting position (the source's first symbol); a supporting leg's gesture columns stay
-// empty; support columns as they are.
+// empty; place/middle as the source's symbols there; support columns as they are.
 inline Expected expectedSymbols(const Score& edited, const ScoreColumn& column,
                                 const ScoreColumn& source, std::int64_t end,
                                 const std::vector<SymbolValue>* labels = nullptr) {
@@ -149,7 +170,7 @@ inline Expected expectedSymbols(const Score& edited, const ScoreColumn& column,
             out.push_back({a, b, v});
     };
     std::int64_t cursor = 0;
-    for (const Symbol& s : column.symbols) {
+    for (const Symbol& s : sourceForPlaceMiddle(column.symbols, source)) {
         if (s.start > cursor) {
             if (out.empty())
                 append(0, s.start, first);
