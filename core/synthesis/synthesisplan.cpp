@@ -274,7 +274,10 @@ private:
         PlanPiece hold{PlanPiece::Kind::Hold,         m_cursor, end, {}, glm::dmat3(1.0),
                        m_source.performerDirection[0]};
         settlePending(); // the held direction is the one the piece before reaches
+        const bool afterStanding = m_cursor > 0 && m_cursor == m_stoodUntil;
         holdWhatCameBefore(hold);
+        if (!afterStanding && readsAs(hold.first, hold.end, hold.value))
+            hold.kind = PlanPiece::Kind::Source; // the capture holds it there already
         add(hold);
         m_cursor = end;
     }
@@ -320,7 +323,8 @@ private:
         auto same =
             std::lower_bound(m_sourceSymbols.begin(), m_sourceSymbols.end(), s.start,
                              [](const Symbol& o, std::int64_t start) { return o.start < start; });
-        const bool unchanged = same != m_sourceSymbols.end() && sameWriting(*same, s);
+        const bool unchanged = (same != m_sourceSymbols.end() && sameWriting(*same, s)) ||
+                               readsAs(first, end, s.value);
         std::optional<glm::dvec3> templ = m_conversion.direction(m_source.key, s.value);
         if (unchanged || !templ || end <= first) {
             add({PlanPiece::Kind::Source, first, end, s.value, glm::dmat3(1.0), {0, 0, 1}});
@@ -333,6 +337,25 @@ private:
             add({PlanPiece::Kind::Target, first, end, s.value, turn, *templ});
         }
         m_cursor = std::max(m_cursor, end);
+    }
+
+    // Whether the source's frames [first, end) already read as `value`, every one of them: a
+    // symbol given another length or place that the capture's motion there already shows needs
+    // no new motion (turned onto its sector's centre, a resting limb would move). After a piece
+    // that is not the source's the first frame must also lie well inside the sector, or the
+    // blend from that piece could leave the label it had there (hysteresis).
+    bool readsAs(std::int64_t first, std::int64_t end, const SymbolValue& value) const {
+        if (end <= first)
+            return false;
+        const bool afterSource = m_plan.pieces.empty() || isSource(m_plan.pieces.back());
+        if (!afterSource &&
+            !wellInside(m_source.performerDirection[static_cast<std::size_t>(first)], value,
+                        m_settings, m_settings.hysteresisDegrees + 2.0))
+            return false;
+        for (std::int64_t f = first; f < end; ++f)
+            if (!(m_source.label[static_cast<std::size_t>(f)] == value))
+                return false;
+        return true;
     }
 
     const ColumnSource& m_source;

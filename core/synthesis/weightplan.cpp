@@ -840,7 +840,8 @@ private:
         // A foot the plan leaves where the capture had it moves as captured: lifting it changed
         // a swing four beats from the edit (the PyMO walk's right thigh, a quarter beat early).
         if (glm::length(aims[w(a)].shift) + glm::length(aims[w(f)].shift) +
-                glm::length(aims[w(b)].shift) < 1e-9)
+                glm::length(aims[w(b)].shift) <
+            1e-9)
             return false;
         const glm::dvec3 moved =
             ankle(side, b) + aims[w(b)].shift - ankle(side, a) - aims[w(a)].shift;

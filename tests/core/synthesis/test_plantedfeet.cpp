@@ -811,3 +811,21 @@ TEST_CASE("a free foot the weight's plan leaves where the capture had it moves a
     CHECK(thigh->start == 3000);
     CHECK(thigh->end() == 3360);
 }
+
+TEST_CASE("a gesture given another length that the capture already shows moves nothing",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's left lower leg reads place/low from beat 24.5 to 26.5 while its foot rests on
+    // the floor beside the right one's step. Shortened by a quarter beat, the symbol was made
+    // anew from the sector's centre: the resting shin turned onto it and the foot skated along
+    // the floor at up to 2 leg/s through the whole symbol. The capture's frames there already
+    // read as the symbol (and as the gap after it, held), so they stay the capture's.
+    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const ColumnKey shin{Side::Left, BodyPart::LowerLeg};
+    const Symbol* symbol = symbolAt(*fx.notation.column(shin), 11760);
+    REQUIRE(symbol);
+    REQUIRE(symbol->value == SymbolValue{Direction::Place, Level::Low});
+    synthesizedAfter(fx, ResizeEdit{shin, symbol->id, symbol->start, symbol->duration - 120});
+    CHECK(fx.synthesizer->frames() == fx.clip.frames);
+}
