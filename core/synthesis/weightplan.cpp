@@ -23,6 +23,7 @@ constexpr double kSettle = 2.0;           // legs per second the pelvis lowers a
 constexpr double kLongestStride = 0.6;    // legs a re-planned step travels at most
 constexpr double kDoubleSupportStride = 0.3; // ... while the other foot stays on the floor
 constexpr double kClearance = 0.01;  // legs: the most a plant's lowest point is above the floor
+constexpr double kPlantSlack = 0.05; // legs out of reach a step keeps the source foot's spot by
 constexpr std::int64_t kMargin = 4;  // beats planned around the supports' changes
 constexpr double kMostLowered = 1.0; // legs: beyond, a foot out of reach stays out of reach
 
@@ -450,14 +451,19 @@ private:
         // under the hip); another contact stands as the source foot stood, moved with the body,
         // or under its hip.
         auto movedHipAt = [&](std::int64_t f) { return hip(side, f) + m_travel[w(f)]; };
+        // Over the step's own frames: a run that goes on after it (a turn or hold on the foot)
+        // would put the foot under the middle of a path too long to reach across.
+        const std::int64_t from = step ? std::max(first, step->first) : first;
+        const std::int64_t to = step ? std::min(end, std::max(step->end, from + 1)) : end;
+        const glm::dvec3 underHip = 0.5 * (movedHipAt(from) + movedHipAt(to - 1));
         glm::dvec3 where = sourceAnkle + offset;
-        if ((step && step->travels) || !overlaps) {
-            // Over the step's own frames: a run that goes on after it (a turn or hold on the
-            // foot) would put the foot under the middle of a path too long to reach across.
-            const std::int64_t from = step ? std::max(first, step->first) : first;
-            const std::int64_t to = step ? std::min(end, std::max(step->end, from + 1)) : end;
-            where = 0.5 * (movedHipAt(from) + movedHipAt(to - 1));
-        }
+        // Where the source foot stood is out of reach over the step's frames (a step moved
+        // earlier or made longer, while the hip goes on as captured), the pelvis would have to
+        // sink to reach it: it lands under the middle of the hip's path instead.
+        if ((step && step->travels) || !overlaps ||
+            (step && farther(side, where, from, to) >
+                         farther(side, underHip, from, to) + kPlantSlack * m_leg))
+            where = underHip;
         const double floor = plantFloor(side);
         double heightAboveLowest = glm::dot(sourceAnkle, m_up) -
                                    m_src.sampled.lowest[static_cast<std::size_t>(side)][at(r)];
@@ -479,6 +485,21 @@ private:
         where = flat(where, m_up) + m_up * (floor + heightAboveLowest);
         return Plant{
             .ankle = where, .rotation = rotation, .poseFrame = static_cast<std::int64_t>(at(r))};
+    }
+
+    // How far out of the leg's reach, horizontally, a foot standing at `where` is from the hip
+    // (moved by the travel) at the farthest of frames [from, to).
+    double farther(int side, const glm::dvec3& where, std::int64_t from, std::int64_t to) const {
+        const double reach = kReach * (m_src.thigh[static_cast<std::size_t>(side)] +
+                                       m_src.shin[static_cast<std::size_t>(side)]);
+        double most = 0.0;
+        for (std::int64_t f = from; f < to; ++f) {
+            const glm::dvec3 d = hip(side, f) + m_travel[w(f)] - where;
+            const double height = glm::dot(d, m_up);
+            const double allowed = std::sqrt(std::max(0.0, reach * reach - height * height));
+            most = std::max(most, glm::length(flat(d, m_up)) - allowed);
+        }
+        return most;
     }
 
     // The height a plant's lowest point stands at: the source's own clearance in contact, but no

@@ -68,6 +68,8 @@ struct FileFigures {
     double worstSkate = 0, sourceSkate = 0, skateSum = 0;
     double sourceFastest = 0; // legs per second, the fastest any foot point moves in the source
     int faster = 0;           // edits in which a foot point moves faster than that
+    double sink = 0;          // legs, the farthest the root goes below the capture's
+    int sunk = 0;             // edits in which it goes 0.3 leg or more below (a level asks 0.2)
     std::string worstSlideAt, worstFloorAt, worstBelowAt; // which edit, for the message
 };
 
@@ -146,6 +148,15 @@ void measurePlaced(FileFigures& out, const std::vector<std::vector<glm::dvec3>>&
             out.slide = std::max(out.slide, f.slide);
             out.offFloor = std::max(out.offFloor, f.offFloor);
         }
+}
+
+// How far the root (the first node) goes below the source's, in legs, over all frames.
+double rootSink(const kg::test::Positions& result, const kg::test::Positions& source,
+                const kg::test::WeightRules& rules) {
+    double sink = 0;
+    for (std::size_t f = 0; f < result.size(); ++f)
+        sink = std::max(sink, glm::dot(source[f][0] - result[f][0], rules.up) / rules.leg);
+    return sink;
 }
 
 // How much deeper than the source any foot goes below the floor, in legs, over all frames.
@@ -317,6 +328,9 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
             if (below > figures.below)
                 figures.worstBelowAt = describe(edit);
             figures.below = std::max(figures.below, below);
+            const double sink = rootSink(result, source, rules);
+            figures.sink = std::max(figures.sink, sink);
+            figures.sunk += sink >= 0.3 ? 1 : 0;
             const double skate = kg::test::skateRatio(result, feet, rules);
             figures.worstSkate = std::max(figures.worstSkate, skate);
             figures.skateSum += skate;
@@ -355,9 +369,10 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
                   << " of them of a support column); edits over the bars: slide " << figures.sliding
                   << ", floor " << figures.offTheFloor << ", below " << figures.underTheFloor
                   << "; a foot point faster than any in the source (" << figures.sourceFastest
-                  << " leg/s) in " << figures.faster << " edits\n worst slide: "
-                  << figures.worstSlideAt << "\n worst floor: " << figures.worstFloorAt
-                  << "\n worst below: " << figures.worstBelowAt);
+                  << " leg/s) in " << figures.faster << " edits; the root at most " << figures.sink
+                  << " leg below the capture's, 0.3 leg or more in " << figures.sunk
+                  << " edits\n worst slide: " << figures.worstSlideAt << "\n worst floor: "
+                  << figures.worstFloorAt << "\n worst below: " << figures.worstBelowAt);
         // The bars of issue 13 as far as they hold today (docs/supports.md section 7 names the
         // edits that still break them): no supporting foot placed more than 0.02 leg from the
         // floor, none takes a foot 0.01 leg deeper under the floor than the capture's; at most 2
@@ -828,4 +843,22 @@ TEST_CASE("a gesture given another length that the capture already shows moves n
     REQUIRE(symbol->value == SymbolValue{Direction::Place, Level::Low});
     synthesizedAfter(fx, ResizeEdit{shin, symbol->id, symbol->start, symbol->duration - 120});
     CHECK(fx.synthesizer->frames() == fx.clip.frames);
+}
+
+TEST_CASE("a step moved earlier lands where the leg reaches it rather than sinking the body",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's last right step (beat 16.5) moved half a beat earlier: the foot is down a
+    // beat and a half while the hip goes on as captured. Planted where the capture's foot stood
+    // half a beat later, it was 0.9 leg from the hip as the weight arrived, and the pelvis sank
+    // a whole leg to reach it. It now lands under the middle of the hip's path over the step.
+    Fixture fx(kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh"));
+    const ColumnKey right{Side::Right, BodyPart::Support};
+    const Symbol* step = symbolAt(*fx.notation.column(right), 7920);
+    REQUIRE(step);
+    synthesizedAfter(fx, MoveEdit{right, step->id, -240});
+    const kg::test::WeightRules rules = rulesOf(fx);
+    CHECK(rootSink(kg::test::positions(fx.synthesizer->clip()), kg::test::positions(fx.clip),
+                   rules) < 0.5);
 }
