@@ -178,7 +178,7 @@ private:
             turn.end = std::clamp(s.source->end, turn.first + 1, m_in.end);
             turn.signFirst = firstFrameAt(s.start, m_in.edited->settings);
             turn.signEnd = firstFrameAt(s.end(), m_in.edited->settings);
-            widen(turn, signedDegrees(s.value) > 0.0 ? 1.0 : -1.0);
+            widen(turn, signedDegrees(s.value) > 0.0 ? 1.0 : -1.0, changed);
             turn.stillBefore = stillFeet(turn.first, std::min(turn.signFirst, turn.end));
             turn.stillAfter = stillFeet(std::max(turn.signEnd, turn.first) - 1, turn.end);
             turn.profile = profileOf(turn, signedDegrees(s.value));
@@ -305,8 +305,10 @@ private:
     // notator's dwell, and end where it is that near the next: the capture's turn goes on
     // either side, turning the same way, until the facing is on the direction itself (up to a
     // quarter beat). Those frames belong to the turn too, or a turn given the other sense
-    // would start late and end early.
-    void widen(ChangedTurn& turn, double sense) const {
+    // would start late and end early. A deleted turn is widened after its sign only (`before`
+    // false): before it the feet still hold while the body turns less than the dwell, and
+    // turning that back swivelled them round the point between them (the hops' half turn).
+    void widen(ChangedTurn& turn, double sense, bool before) const {
         const std::vector<float>& raw = m_in.source->sampled.rawFacing;
         const std::vector<std::uint8_t>& facing = m_in.sourceNotation->facing;
         auto at = [&](std::int64_t f) {
@@ -315,7 +317,7 @@ private:
         auto direction = [&](std::int64_t f) { return 45.0 * facing[static_cast<std::size_t>(f)]; };
         const std::int64_t most = std::max(1, m_in.edited->settings.framesPerBeat / 4);
         const double start = direction(turn.first), end = direction(turn.end - 1);
-        for (std::int64_t k = 0; k < most && turn.first > m_in.first + 1 &&
+        for (std::int64_t k = 0; before && k < most && turn.first > m_in.first + 1 &&
                                  degreesFromTo(at(turn.first - 1), at(turn.first)) * sense > 0.0 &&
                                  degreesFromTo(start, at(turn.first - 1)) * sense > 0.0;
              ++k)

@@ -862,3 +862,20 @@ TEST_CASE("a step moved earlier lands where the leg reaches it rather than sinki
     CHECK(rootSink(kg::test::positions(fx.synthesizer->clip()), kg::test::positions(fx.clip),
                    rules) < 0.5);
 }
+
+TEST_CASE("a deleted turn leaves the feet that hold before its sign where they stand",
+          "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The CMU hops' half turn across both feet at beat 32.75, deleted. Before its sign both feet
+    // hold while the capture's body starts to turn; turning that back too swivelled the feet
+    // round the point between them, and the left one slid 0.0104 leg beyond the capture's.
+    const auto [slide, source] = slideAfterEdit(
+        "cmu31_01_01_hops_zyx.bvh",
+        [](const Score& score) {
+            return supportEditAt(score, {Side::Centre, BodyPart::Support}, 15720, Sign::Turn,
+                                 std::nullopt);
+        },
+        0, 15360, 15720);
+    CHECK(slide <= source + 0.01);
+}
