@@ -169,7 +169,8 @@ private:
                 continue;
             const bool changed = now && now->start == s.start && now->duration == s.duration &&
                                  now->value.sign == Sign::Turn;
-            if (!changed && edited && turnDuring(*edited, s.start, s.end()))
+            if (!changed && edited &&
+                (turnDuring(*edited, s.start, s.end()) || movedTo(*edited, *source, s)))
                 continue;
             ChangedTurn turn{.column = source->key.side,
                              .first = std::clamp(s.source->first, m_in.first, m_in.end - 1),
@@ -261,7 +262,7 @@ private:
         for (const Symbol& s : inWindow(*edited)) {
             if (s.value.sign != Sign::Turn)
                 continue;
-            if (source && turnDuring(*source, s.start, s.end()))
+            if (source && (turnDuring(*source, s.start, s.end()) || movedTo(*source, *edited, s)))
                 continue; // the same, changed (collect() has it), moved or stretched
             const NotationSettings& settings = m_in.edited->settings;
             const std::int64_t a =
@@ -286,6 +287,20 @@ private:
             turn.profile.back() = 1.0;
             m_turns.push_back(std::move(turn));
         }
+    }
+
+    // Whether `column` has `turn` moved clear of its ticks, from where `other` (the same
+    // column of the other score) has none: the same turn, starting no farther from it than the
+    // longer of the two lasts (the editor carries a turn along with the step before it).
+    static bool movedTo(const ScoreColumn& column, const ScoreColumn& other, const Symbol& turn) {
+        const std::int64_t reach = turn.duration;
+        return std::ranges::any_of(
+            symbolsOver(column, turn.start - reach - 1, turn.end() + reach + 1),
+            [&](const Symbol& s) {
+                return s.value == turn.value &&
+                       std::abs(s.start - turn.start) <= std::max(s.duration, turn.duration) &&
+                       !turnDuring(other, s.start, s.end());
+            });
     }
 
     // Whether the column has a turn sign over ticks [from, to).

@@ -879,3 +879,22 @@ TEST_CASE("a deleted turn leaves the feet that hold before its sign where they s
         0, 15360, 15720);
     CHECK(slide <= source + 0.01);
 }
+
+TEST_CASE("a turn the editor carries past its old ticks keeps the capture's turn",
+          "[synthesis][turns][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's left step at beat 9.75 moved a quarter beat later: the editor carries the
+    // right foot's quarter turn before it along, just clear of its old ticks. Read as a turn
+    // deleted there and another inserted on the landing, the body turned back and round again
+    // on the left foot as it came down, which slid 0.14 leg beyond the capture's. A turn moved
+    // keeps the capture's turn, as one that still overlaps its ticks does.
+    const auto [slide, source] = slideAfterEdit(
+        "pymo_av8walk_xyz_120fps.bvh",
+        [](const Score& score) {
+            const ColumnKey left{Side::Left, BodyPart::Support};
+            return Edit{MoveEdit{left, symbolAt(*score.column(left), 4680)->id, 120}};
+        },
+        0, 4800, 5160);
+    CHECK(slide <= source + 0.01);
+}
