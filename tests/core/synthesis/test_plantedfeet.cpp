@@ -375,16 +375,16 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
                   << figures.worstFloorAt << "\n worst below: " << figures.worstBelowAt);
         // The bars of issue 13 as far as they hold today (docs/supports.md section 7 names the
         // edits that still break them): no supporting foot placed more than 0.02 leg from the
-        // floor, none takes a foot 0.01 leg deeper under the floor than the capture's; at most 2
-        // edits in 100 let a foot slide 0.01 leg more than the capture's; at least 3 edits in 5
-        // notate back exactly in every column; the foot-skate ratio over all edits at most 1.05
-        // times the source's (below it in three files, 1.03 times it in mocapbank's: an edit of
-        // a free leg's gesture may sweep the foot fast near the floor).
+        // floor, none takes a foot 0.01 leg deeper under the floor than the capture's, none lets
+        // a foot slide 0.01 leg more than the capture's; at least 7 edits in 10 notate back
+        // exactly in every column; the foot-skate ratio over all edits at most 1.02 times the
+        // source's (below it in three files, 1.01 times it in mocapbank's: an edit of a free
+        // leg's gesture may sweep the foot fast near the floor).
         CHECK(figures.offTheFloor == 0);
-        CHECK(figures.sliding * 50 <= figures.edits);
+        CHECK(figures.sliding == 0);
         CHECK(figures.underTheFloor == 0);
-        CHECK(figures.exact * 5 >= figures.edits * 3);
-        CHECK(figures.skateSum / figures.edits <= 1.05 * figures.sourceSkate);
+        CHECK(figures.exact * 10 >= figures.edits * 7);
+        CHECK(figures.skateSum / figures.edits <= 1.02 * figures.sourceSkate);
         total += figures.edits;
     }
     CHECK(total >= 1000);
