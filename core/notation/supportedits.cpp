@@ -42,11 +42,12 @@ std::optional<TickSpan> writtenSpan(const Score& score, const Edit& edit) {
     return std::nullopt;
 }
 
-// The edits that clear [span) of `column`: symbols inside deleted,
-// those across an edge shortened, one across both split in two.
-void clearSpan(const ScoreColumn& column, const TickSpan& span, std::vector<Edit>& out) {
+// The edits that clear [span) of `column` (of the symbols of sign `only`, if given): symbols
+// inside deleted, those across an edge shortened, one across both split in two.
+void clearSpan(const ScoreColumn& column, const TickSpan& span, std::vector<Edit>& out,
+               std::optional<Sign> only = std::nullopt) {
     for (const Symbol& s : column.symbols) {
-        if (s.end() <= span.begin || s.start >= span.end)
+        if (s.end() <= span.begin || s.start >= span.end || (only && s.value.sign != *only))
             continue;
         const bool before = s.start<span.begin, after = s.end()> span.end;
         if (!before && !after) {
@@ -188,6 +189,31 @@ Status checkAcrossBoth(const ColumnKey& key, const std::optional<SymbolValue>& v
                   what + " in each foot's column instead");
 }
 
+// A hold never stands where a turn on both feet does (docs/supports.md section 2, from the
+// spec's rule for holds): a hold of one foot written where such a turn stands is refused,
+// saying so (the turn is not cut under it); a turn on both feet written over the feet's holds
+// cuts them there. Steps may go on under a turn on both feet, as the notator writes them.
+Status checkHoldsBesideTurnOnBoth(const Score& score, const ColumnKey& key,
+                                  const std::optional<SymbolValue>& value, const TickSpan& span,
+                                  std::vector<Edit>& out) {
+    if (!value)
+        return Done{};
+    if (key.side != Side::Centre && value->sign == Sign::Hold) {
+        const ScoreColumn* both = score.column({Side::Centre, BodyPart::Support});
+        for (const Symbol& s :
+             both ? symbolsOver(*both, span.begin, span.end) : std::span<const Symbol>{})
+            if (s.value.sign == Sign::Turn)
+                return refuse("a turn on both feet stands from beat " + beatText(s.start) + " to " +
+                              beatText(s.end()) + ": the " + legName(key.side) +
+                              " foot cannot hold inside it; move or shorten the turn first");
+    }
+    if (key.side == Side::Centre && value->sign == Sign::Turn)
+        for (Side side : {Side::Left, Side::Right})
+            if (const ScoreColumn* column = score.column({side, BodyPart::Support}))
+                clearSpan(*column, span, out, Sign::Hold);
+    return Done{};
+}
+
 // The other foot's step held longer (`longer`) over what follows it in its column: a turn on
 // that foot there (the pivot after its push-off) starts at the step's new end instead, so the
 // body still turns as it did: shortened where it lasts past that end, else moved on whole (less
@@ -326,6 +352,8 @@ Result<std::vector<Edit>> editsKeepingWeight(const Score& score, const Edit& req
         } else if (key.part == BodyPart::Support) {
             const std::optional<SymbolValue> value = writtenValue(score, edit);
             if (Status s = checkAcrossBoth(key, value, *span); !s)
+                return s.error();
+            if (Status s = checkHoldsBesideTurnOnBoth(score, key, value, *span, out); !s)
                 return s.error();
             // A retimed step ends at touch-downs by construction (retimeStep).
             if (key.side != Side::Centre && value && value->isDirection()) {

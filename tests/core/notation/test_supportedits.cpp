@@ -332,3 +332,34 @@ TEST_CASE("a step needs its foot to come down: at the start or right after its h
     CHECK(applyKeepingWeight(score, InsertEdit{kLeftSupport, {0, 5520, 120, step, std::nullopt}}));
     CHECK(symbolAt(*score.column(kLeftSupport), 5520)->value == step);
 }
+
+TEST_CASE("a hold never stands where a turn on both feet does: refused inside it, cut under one",
+          "[supports][edit][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank holds on both feet from the start to beat 7.5, where it turns on both feet.
+    Score score = notated(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+    const ColumnKey both{Side::Centre, BodyPart::Support};
+    const Symbol* hold = symbolAt(*score.column(kLeftSupport), 0);
+    const Symbol* turn = symbolAt(*score.column(both), 3600);
+    REQUIRE(hold);
+    REQUIRE(hold->value.sign == Sign::Hold);
+    REQUIRE(hold->end() == 3600);
+    REQUIRE(turn);
+    REQUIRE(turn->value.sign == Sign::Turn);
+    // The hold moved half a beat later would stand inside the turn: refused, nothing changed (it
+    // read back as ending where the turn starts).
+    const Score before = score;
+    Result<std::vector<Edit>> refused =
+        applyKeepingWeight(score, MoveEdit{kLeftSupport, hold->id, 240});
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().message.find("cannot hold inside it") != std::string::npos);
+    CHECK(score == before);
+    // The turn moved half a beat earlier: both feet's holds end where it now starts.
+    REQUIRE(applyKeepingWeight(score, MoveEdit{both, turn->id, -240}).ok());
+    for (Side side : {Side::Left, Side::Right}) {
+        const Symbol* cut = symbolAt(*score.column({side, BodyPart::Support}), 0);
+        REQUIRE(cut);
+        CHECK(cut->end() == 3360);
+    }
+}
