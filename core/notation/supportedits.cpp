@@ -294,8 +294,9 @@ Result<std::optional<StepRetiming>> retimeStep(const Score& score, const ColumnK
 }
 
 // A step is read where its foot comes down (docs/supports.md section 2), so one written right
-// after a hold or turn of its own column (the foot still on the floor) or at the very start (the
-// starting position) would read as the weight staying: refused, saying what to write instead.
+// after a hold, turn or step of its own column (the foot still on the floor) or at the very start
+// (the starting position) would read as the weight staying: refused, saying what to write
+// instead.
 Status checkStepHasTouchDown(const Score& score, const ColumnKey& key, std::uint64_t id,
                              const TickSpan& span) {
     const std::string step =
@@ -304,17 +305,20 @@ Status checkStepHasTouchDown(const Score& score, const ColumnKey& key, std::uint
         return refuse(step + " is the starting position: a step begins where the foot comes "
                              "down, so write a hold there, or the step where the foot lands");
     const ScoreColumn& column = *score.column(key);
-    auto name = [](const Symbol& s) { return s.value.sign == Sign::Turn ? "turn" : "hold"; };
+    auto name = [](const Symbol& s) {
+        return s.value.isDirection() ? "step" : (s.value.sign == Sign::Turn ? "turn" : "hold");
+    };
     // A hold or turn given a step's value stands on a foot already down, whatever is before it.
     const Symbol* was = id ? findSymbol(column, id) : nullptr;
     const bool wasOnTheFloor = was && !was->value.isDirection() && was->start == span.begin;
     for (const Symbol& s : column.symbols)
-        if (s.id != id && s.end() == span.begin && (!s.value.isDirection() || wasOnTheFloor))
-            return refuse(step + " follows its " +
-                          (s.value.isDirection() ? "step" : std::string(name(s))) +
+        if (s.id != id && s.end() == span.begin)
+            return refuse(step + " follows its " + name(s) +
                           " on the floor: the foot must come down for a step, so leave a gap "
-                          "before it (the foot in the air) or keep the " +
-                          (wasOnTheFloor ? name(*was) : name(s)));
+                          "before it (the foot in the air) or " +
+                          (wasOnTheFloor || !s.value.isDirection()
+                               ? std::string("keep the ") + name(wasOnTheFloor ? *was : s)
+                               : std::string("let the step before it go on")));
     return Done{};
 }
 

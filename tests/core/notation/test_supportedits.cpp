@@ -290,7 +290,8 @@ TEST_CASE("across both support columns only a turn is written: a step or hold th
     CHECK(score == withTurn);
 }
 
-TEST_CASE("a step needs its foot to come down: at the start or right after its hold, refused",
+TEST_CASE("a step needs its foot to come down: at the start or right after its hold or step, "
+          "refused",
           "[supports][edit]") {
     // The sample stands on both feet from the start (holds to beat 11.75), turns on both, steps
     // in place at beat 13.75, and turns on the left foot at beat 18.5 before holding on it.
@@ -331,6 +332,14 @@ TEST_CASE("a step needs its foot to come down: at the start or right after its h
     CHECK_THAT(atHoldEnd.error().message, Catch::Matchers::Contains("follows its hold"));
     CHECK(applyKeepingWeight(score, InsertEdit{kLeftSupport, {0, 5520, 120, step, std::nullopt}}));
     CHECK(symbolAt(*score.column(kLeftSupport), 5520)->value == step);
+    // Another step right after that one: the foot is still down, so no touch-down is read there.
+    const Score withStep = score;
+    Result<std::vector<Edit>> afterStep =
+        applyKeepingWeight(score, InsertEdit{kLeftSupport, {0, 5640, 120, step, std::nullopt}});
+    REQUIRE_FALSE(afterStep);
+    CHECK_THAT(afterStep.error().message, Catch::Matchers::Contains("follows its step") &&
+                                              Catch::Matchers::Contains("let the step before"));
+    CHECK(score.columns == withStep.columns);
 }
 
 TEST_CASE("a hold never stands where a turn on both feet does: refused inside it, cut under one",
