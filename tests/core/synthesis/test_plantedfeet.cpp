@@ -532,18 +532,26 @@ TEST_CASE("a foot the capture turned above stays where it stands when the turn i
     if (kg::test::sharedPath("bvh").empty())
         return;
     // The CMU hops' half turn across both support columns from beat 32.75 (in the air, then on
-    // the right foot's landing at beat 33.75, ticks 16200 to 16560) deleted. The capture's right
-    // foot hardly swivels as it lands while the body goes on turning above it; turned back with
-    // the body, the foot went round with it (0.088 leg). Staying where it lands, the leg takes
-    // the turn back.
-    const auto [slide, source] = slideAfterEdit(
-        "cmu31_01_01_hops_zyx.bvh",
-        [](const Score& score) {
-            return supportEditAt(score, {Side::Centre, BodyPart::Support}, 15720, Sign::Turn,
-                                 std::nullopt);
-        },
-        1, 16200, 16560);
-    CHECK(slide <= source + 0.01);
+    // the right foot's landing at beat 33.75, ticks 16200 to 16560) deleted.
+    auto slideOf = [](int side, std::int64_t from, std::int64_t to) {
+        return slideAfterEdit(
+            "cmu31_01_01_hops_zyx.bvh",
+            [](const Score& score) {
+                return supportEditAt(score, {Side::Centre, BodyPart::Support}, 15720, Sign::Turn,
+                                     std::nullopt);
+            },
+            side, from, to);
+    };
+    // The capture's right foot hardly swivels as it lands while the body goes on turning above
+    // it; turned back with the body, the foot went round with it (0.088 leg). Staying where it
+    // lands, the leg takes the turn back.
+    const auto [landing, source] = slideOf(1, 16200, 16560);
+    CHECK(landing <= source + 0.01);
+    // Before the sign both feet hold while the capture's body starts to turn; turning that back
+    // too swivelled them round the point between them: the left one slid 0.0104 leg beyond the
+    // capture's. A deleted turn is widened after its sign only.
+    const auto [holding, held] = slideOf(0, 15360, 15720);
+    CHECK(holding <= held + 0.01);
 }
 
 TEST_CASE("a foot standing past the frames the weight's plan takes stays where it stands to the "
@@ -641,26 +649,34 @@ TEST_CASE("a foot the capture did not turn beside a turn sign stays on its step"
 
 namespace {
 
-// Mocapbank's motion after `edit` is applied as the editor applies it: the result's positions,
-// the source's, the points of foot `side`, the rules of the weight figures, the edited score.
+// The motion of `file` after `edit` (made from its notation) is applied as the editor applies
+// it: the result's positions, the source's, the points of foot `side`, the rules of the weight
+// figures, the edited score and the result notated back.
 struct FootAfterEdit {
     kg::test::Positions result, source;
     std::vector<int> foot;
     kg::test::WeightRules rules;
-    Score edited;
+    Score edited, back;
     std::int64_t frameAt(std::int64_t tick) const { return firstFrameAt(tick, edited.settings); }
 };
 
-FootAfterEdit footAfter(const Edit& edit, int side) {
-    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
+FootAfterEdit footAfter(const char* file, const std::function<Edit(const Score&)>& edit, int side) {
+    Fixture fx(kg::test::sharedPath(std::string("bvh/") + file));
     FootAfterEdit out;
-    out.edited = synthesizedAfter(fx, edit);
+    out.edited = synthesizedAfter(fx, edit(fx.notation));
+    out.back = fx.notate(fx.synthesizer->clip());
     const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
     out.foot = kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
     out.rules = rulesOf(fx);
     out.result = kg::test::positions(fx.synthesizer->clip());
     out.source = kg::test::positions(fx.clip);
     return out;
+}
+
+// Mocapbank's, after `edit`.
+FootAfterEdit footAfter(const Edit& edit, int side) {
+    return footAfter(
+        "mocapbank_19j_zxy_crlf.bvh", [&](const Score&) { return edit; }, side);
 }
 
 // The lowest any point of mocapbank's foot `side` comes over ticks [from, to) after `edit`, in
@@ -805,23 +821,20 @@ TEST_CASE("a free foot the weight's plan leaves where the capture had it moves a
     // that would touch the floor, though nothing moved it from the capture's: its thigh read
     // `right_forward/low` a quarter beat early. A foot the plan leaves exactly where the capture
     // had it is left as it was.
-    Fixture fx(kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh"));
-    const ColumnKey right{Side::Right, BodyPart::Support};
-    const Symbol* step = symbolAt(*fx.notation.column(right), 5160);
-    REQUIRE(step);
-    const Score edited =
-        synthesizedAfter(fx, ResizeEdit{right, step->id, step->start, step->duration * 3 / 4});
-    const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
-    const std::vector<int> foot = kg::test::footPoints(fx.clip, *resolved).points[1];
-    const auto result = kg::test::positions(fx.synthesizer->clip());
-    const auto source = kg::test::positions(fx.clip);
-    for (std::int64_t f = firstFrameAt(3240, edited.settings);
-         f < firstFrameAt(3360, edited.settings); ++f)
-        for (int point : foot)
-            CHECK(result[static_cast<std::size_t>(f)][static_cast<std::size_t>(point)] ==
-                  source[static_cast<std::size_t>(f)][static_cast<std::size_t>(point)]);
-    const Score back = fx.notate(fx.synthesizer->clip());
-    const Symbol* thigh = symbolAt(*back.column({Side::Right, BodyPart::Thigh}), 3240);
+    const FootAfterEdit after = footAfter(
+        "pymo_av8walk_xyz_120fps.bvh",
+        [](const Score& score) {
+            const ColumnKey right{Side::Right, BodyPart::Support};
+            const Symbol* step = symbolAt(*score.column(right), 5160);
+            REQUIRE(step);
+            return Edit{ResizeEdit{right, step->id, step->start, step->duration * 3 / 4}};
+        },
+        1);
+    for (std::int64_t f = after.frameAt(3240); f < after.frameAt(3360); ++f)
+        for (int point : after.foot)
+            CHECK(after.result[static_cast<std::size_t>(f)][static_cast<std::size_t>(point)] ==
+                  after.source[static_cast<std::size_t>(f)][static_cast<std::size_t>(point)]);
+    const Symbol* thigh = symbolAt(*after.back.column({Side::Right, BodyPart::Thigh}), 3240);
     REQUIRE(thigh);
     CHECK(thigh->start == 3000);
     CHECK(thigh->end() == 3360);
@@ -861,23 +874,6 @@ TEST_CASE("a step moved earlier lands where the leg reaches it rather than sinki
     const kg::test::WeightRules rules = rulesOf(fx);
     CHECK(rootSink(kg::test::positions(fx.synthesizer->clip()), kg::test::positions(fx.clip),
                    rules) < 0.5);
-}
-
-TEST_CASE("a deleted turn leaves the feet that hold before its sign where they stand",
-          "[synthesis][turns][shared]") {
-    if (kg::test::sharedPath("bvh").empty())
-        return;
-    // The CMU hops' half turn across both feet at beat 32.75, deleted. Before its sign both feet
-    // hold while the capture's body starts to turn; turning that back too swivelled the feet
-    // round the point between them, and the left one slid 0.0104 leg beyond the capture's.
-    const auto [slide, source] = slideAfterEdit(
-        "cmu31_01_01_hops_zyx.bvh",
-        [](const Score& score) {
-            return supportEditAt(score, {Side::Centre, BodyPart::Support}, 15720, Sign::Turn,
-                                 std::nullopt);
-        },
-        0, 15360, 15720);
-    CHECK(slide <= source + 0.01);
 }
 
 TEST_CASE("a turn the editor carries past its old ticks keeps the capture's turn",
