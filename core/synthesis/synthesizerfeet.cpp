@@ -83,7 +83,13 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
     // A foot the plan lifts clear of the floor (freed where the source stood, docs/supports.md
     // "Free feet") is at least that high: the lift is planned on the source foot's height, and a
     // gesture that takes the foot lower would otherwise leave it sliding along the floor.
-    const double floorAt = std::max(std::min(band, sourceLowest), sourceLowest + aim.lift);
+    double floorAt = std::max(std::min(band, sourceLowest), sourceLowest + aim.lift);
+    // A foot the capture rests on the floor (in contact, though the score has the leg free: the
+    // weight on the other foot) that the edited leg carries away from where the capture's was
+    // is lifted clear of the band too: it would be dragged along the floor.
+    if (m_weight->measure.contact[static_cast<std::size_t>(side)][f] && legMoved(wanted, side) &&
+        carriedDistance(side, frame, aim.shift) > skatingStep())
+        floorAt = std::max(floorAt, band);
     double lowest = lowestFootPoint(side);
     // A foot the weight's plan places is solved anyway: raising a column would be undone.
     if (lowest < floorAt &&

@@ -377,14 +377,13 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
         // edits that still break them): no supporting foot placed more than 0.02 leg from the
         // floor, none takes a foot 0.01 leg deeper under the floor than the capture's, none lets
         // a foot slide 0.01 leg more than the capture's; at least 7 edits in 10 notate back
-        // exactly in every column; the foot-skate ratio over all edits at most 1.02 times the
-        // source's (below it in three files, 1.01 times it in mocapbank's: an edit of a free
-        // leg's gesture may sweep the foot fast near the floor).
+        // exactly in every column; the foot-skate ratio over all edits no higher than the
+        // source's.
         CHECK(figures.offTheFloor == 0);
         CHECK(figures.sliding == 0);
         CHECK(figures.underTheFloor == 0);
         CHECK(figures.exact * 10 >= figures.edits * 7);
-        CHECK(figures.skateSum / figures.edits <= 1.02 * figures.sourceSkate);
+        CHECK(figures.skateSum / figures.edits <= figures.sourceSkate);
         total += figures.edits;
     }
     CHECK(total >= 1000);
@@ -893,4 +892,30 @@ TEST_CASE("a turn the editor carries past its old ticks keeps the capture's turn
         },
         0, 4800, 5160);
     CHECK(slide <= source + 0.01);
+}
+
+TEST_CASE("a gesture that carries away a foot the capture rests on the floor lifts it",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's left thigh from beat 9.75, forward/middle, given left_forward/middle: the
+    // capture's foot still rests on the floor there (the weight on the right foot, the leg
+    // written as a gesture), and the edit swept it sideways along the floor at up to 9 legs a
+    // second. A foot the edited leg carries away from where the capture's rests is lifted clear.
+    const ColumnKey thigh{Side::Left, BodyPart::Thigh};
+    const FootAfterEdit after = footAfter(
+        "mocapbank_19j_zxy_crlf.bvh",
+        [&](const Score& score) {
+            const Symbol* symbol = symbolAt(*score.column(thigh), 4680);
+            REQUIRE(symbol);
+            return Edit{SetValueEdit{thigh, symbol->id, {Direction::LeftForward, Level::Middle}}};
+        },
+        0);
+    int skating = 0, captured = 0;
+    for (std::int64_t f = after.frameAt(4680); f < after.frameAt(5400); ++f) {
+        const auto frame = static_cast<std::size_t>(f);
+        skating += kg::test::skatesAt(after.result, after.foot, frame, after.rules) ? 1 : 0;
+        captured += kg::test::skatesAt(after.source, after.foot, frame, after.rules) ? 1 : 0;
+    }
+    CHECK(skating <= captured);
 }
