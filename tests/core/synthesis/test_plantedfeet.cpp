@@ -244,6 +244,53 @@ void printMismatch(const std::string& file, const std::string& edit, const Score
     std::printf("%s\n", out.str().c_str());
 }
 
+// Adds one edit's plausibility figures (slide, floor, depth, sink, skate) to the file's.
+void addPlausibility(FileFigures& figures, const kg::test::Positions& result,
+                     const kg::test::Positions& source, const kg::test::FootPoints& feet,
+                     const Score& edited, const kg::test::WeightRules& rules,
+                     const std::string& name, const Edit& edit) {
+    const double slideBefore = figures.slide, floorBefore = figures.offFloor;
+    FileFigures one;
+    measurePlaced(one, result, source, feet, edited, rules);
+    figures.sliding += one.slide >= 0.01 ? 1 : 0;
+    if (one.slide >= 0.01 && std::getenv("KG_SLIDE_DIAGNOSE"))
+        std::printf("slide %s: %s %.3f leg at %s\n", name.c_str(), describe(edit).c_str(),
+                    one.slide, one.worstSlideAt.c_str());
+    figures.offTheFloor += one.offFloor >= 0.02 ? 1 : 0;
+    figures.checkedSupports += one.checkedSupports;
+    figures.slide = std::max(figures.slide, one.slide);
+    figures.offFloor = std::max(figures.offFloor, one.offFloor);
+    if (one.slide > slideBefore)
+        figures.worstSlideAt = one.worstSlideAt;
+    if (one.offFloor > floorBefore)
+        figures.worstFloorAt = one.worstFloorAt;
+    if (figures.slide > slideBefore)
+        figures.worstSlideAt = describe(edit) + " at " + figures.worstSlideAt;
+    if (figures.offFloor > floorBefore)
+        figures.worstFloorAt = describe(edit) + " at " + figures.worstFloorAt;
+    const double below = deeperThanSource(result, source, feet, rules);
+    figures.underTheFloor += below >= 0.01 ? 1 : 0;
+    if (below > figures.below)
+        figures.worstBelowAt = describe(edit);
+    figures.below = std::max(figures.below, below);
+    const double sink = rootSink(result, source, rules);
+    figures.sink = std::max(figures.sink, sink);
+    figures.sunk += sink >= 0.3 ? 1 : 0;
+    const double skate = kg::test::skateRatio(result, feet, rules);
+    figures.worstSkate = std::max(figures.worstSkate, skate);
+    figures.skateSum += skate;
+    const double fastest = kg::test::fastestFootPoint(result, feet, rules);
+    figures.faster += fastest > figures.sourceFastest ? 1 : 0;
+    figures.skatier += skate > figures.sourceSkate ? 1 : 0;
+    figures.skatierSupport +=
+        skate > figures.sourceSkate &&
+                std::visit([](const auto& e) { return e.column.part == BodyPart::Support; }, edit)
+            ? 1
+            : 0;
+    if (skate > figures.sourceSkate && std::getenv("KG_SKATE_DIAGNOSE"))
+        printSkates(name, describe(edit), result, source, feet, edited, rules);
+}
+
 } // namespace
 
 TEST_CASE("random edits of gestures and supports keep the weight physical", "[synthesis][shared]") {
@@ -304,45 +351,7 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
             CHECK(sameAsWhole);
             const Clip clip = fx.synthesizer->clip();
             const auto result = kg::test::positions(clip);
-            const double slideBefore = figures.slide, floorBefore = figures.offFloor;
-            FileFigures one;
-            measurePlaced(one, result, source, feet, edited, rules);
-            figures.sliding += one.slide >= 0.01 ? 1 : 0;
-            if (one.slide >= 0.01 && std::getenv("KG_SLIDE_DIAGNOSE"))
-                std::printf("slide %s: %s %.3f leg at %s\n", name.c_str(), describe(edit).c_str(),
-                            one.slide, one.worstSlideAt.c_str());
-            figures.offTheFloor += one.offFloor >= 0.02 ? 1 : 0;
-            figures.checkedSupports += one.checkedSupports;
-            figures.slide = std::max(figures.slide, one.slide);
-            figures.offFloor = std::max(figures.offFloor, one.offFloor);
-            if (one.slide > slideBefore)
-                figures.worstSlideAt = one.worstSlideAt;
-            if (one.offFloor > floorBefore)
-                figures.worstFloorAt = one.worstFloorAt;
-            if (figures.slide > slideBefore)
-                figures.worstSlideAt = describe(edit) + " at " + figures.worstSlideAt;
-            if (figures.offFloor > floorBefore)
-                figures.worstFloorAt = describe(edit) + " at " + figures.worstFloorAt;
-            const double below = deeperThanSource(result, source, feet, rules);
-            figures.underTheFloor += below >= 0.01 ? 1 : 0;
-            if (below > figures.below)
-                figures.worstBelowAt = describe(edit);
-            figures.below = std::max(figures.below, below);
-            const double sink = rootSink(result, source, rules);
-            figures.sink = std::max(figures.sink, sink);
-            figures.sunk += sink >= 0.3 ? 1 : 0;
-            const double skate = kg::test::skateRatio(result, feet, rules);
-            figures.worstSkate = std::max(figures.worstSkate, skate);
-            figures.skateSum += skate;
-            const double fastest = kg::test::fastestFootPoint(result, feet, rules);
-            figures.faster += fastest > figures.sourceFastest ? 1 : 0;
-            figures.skatier += skate > figures.sourceSkate ? 1 : 0;
-            figures.skatierSupport +=
-                skate > figures.sourceSkate &&
-                        std::visit([](const auto& e) { return e.column.part == BodyPart::Support; },
-                                   edit)
-                    ? 1
-                    : 0;
+            addPlausibility(figures, result, source, feet, edited, rules, name, edit);
             const Score back = fx.notate(clip);
             bool exact = supportsNotateBack(edited, back);
             for (const ScoreColumn& column : edited.columns)
@@ -351,8 +360,6 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
                                                   edited.endTick(), fx.labels(column.key)) ==
                             kg::test::actualSymbols(*back.column(column.key));
             figures.exact += exact ? 1 : 0;
-            if (skate > figures.sourceSkate && std::getenv("KG_SKATE_DIAGNOSE"))
-                printSkates(name, describe(edit), result, source, feet, edited, rules);
             if (!exact && std::getenv("KG_SYNTHESIS_DIAGNOSE"))
                 printMismatch(name, describe(edit), edited, back, fx);
         }
