@@ -701,6 +701,20 @@ FootAfterEdit footAfter(const char* file, const std::function<Edit(const Score&)
     return out;
 }
 
+// The motion of `file` after an edit of the notation's symbol of `key` covering `tick`.
+FootAfterEdit footAfterEditOf(const char* file, const ColumnKey& key, std::int64_t tick,
+                              const std::function<Edit(const ColumnKey&, const Symbol&)>& edit,
+                              int side) {
+    return footAfter(
+        file,
+        [&](const Score& score) {
+            const Symbol* symbol = symbolAt(*score.column(key), tick);
+            REQUIRE(symbol);
+            return edit(key, *symbol);
+        },
+        side);
+}
+
 // Mocapbank's, after `edit`.
 FootAfterEdit footAfter(const Edit& edit, int side) {
     return footAfter(
@@ -849,13 +863,10 @@ TEST_CASE("a free foot the weight's plan leaves where the capture had it moves a
     // that would touch the floor, though nothing moved it from the capture's: its thigh read
     // `right_forward/low` a quarter beat early. A foot the plan leaves exactly where the capture
     // had it is left as it was.
-    const FootAfterEdit after = footAfter(
-        "pymo_av8walk_xyz_120fps.bvh",
-        [](const Score& score) {
-            const ColumnKey right{Side::Right, BodyPart::Support};
-            const Symbol* step = symbolAt(*score.column(right), 5160);
-            REQUIRE(step);
-            return Edit{ResizeEdit{right, step->id, step->start, step->duration * 3 / 4}};
+    const FootAfterEdit after = footAfterEditOf(
+        "pymo_av8walk_xyz_120fps.bvh", {Side::Right, BodyPart::Support}, 5160,
+        [](const ColumnKey& key, const Symbol& step) {
+            return Edit{ResizeEdit{key, step.id, step.start, step.duration * 3 / 4}};
         },
         1);
     for (std::int64_t f = after.frameAt(3240); f < after.frameAt(3360); ++f)
@@ -877,13 +888,14 @@ TEST_CASE("a gesture given another length that the capture already shows moves n
     // anew from the sector's centre: the resting shin turned onto it and the foot skated along
     // the floor at up to 2 leg/s through the whole symbol. The capture's frames there already
     // read as the symbol (and as the gap after it, held), so they stay the capture's.
-    Fixture fx(kg::test::sharedPath("bvh/mocapbank_19j_zxy_crlf.bvh"));
-    const ColumnKey shin{Side::Left, BodyPart::LowerLeg};
-    const Symbol* symbol = symbolAt(*fx.notation.column(shin), 11760);
-    REQUIRE(symbol);
-    REQUIRE(symbol->value == SymbolValue{Direction::Place, Level::Low});
-    synthesizedAfter(fx, ResizeEdit{shin, symbol->id, symbol->start, symbol->duration - 120});
-    CHECK(fx.synthesizer->frames() == fx.clip.frames);
+    const FootAfterEdit after = footAfterEditOf(
+        "mocapbank_19j_zxy_crlf.bvh", {Side::Left, BodyPart::LowerLeg}, 11760,
+        [](const ColumnKey& key, const Symbol& shin) {
+            REQUIRE(shin.value == SymbolValue{Direction::Place, Level::Low});
+            return Edit{ResizeEdit{key, shin.id, shin.start, shin.duration - 120}};
+        },
+        0);
+    CHECK(after.result == after.source);
 }
 
 TEST_CASE("a step moved earlier lands where the leg reaches it rather than sinking the body",
@@ -894,14 +906,13 @@ TEST_CASE("a step moved earlier lands where the leg reaches it rather than sinki
     // beat and a half while the hip goes on as captured. Planted where the capture's foot stood
     // half a beat later, it was 0.9 leg from the hip as the weight arrived, and the pelvis sank
     // a whole leg to reach it. It now lands under the middle of the hip's path over the step.
-    Fixture fx(kg::test::sharedPath("bvh/pymo_av8walk_xyz_120fps.bvh"));
-    const ColumnKey right{Side::Right, BodyPart::Support};
-    const Symbol* step = symbolAt(*fx.notation.column(right), 7920);
-    REQUIRE(step);
-    synthesizedAfter(fx, MoveEdit{right, step->id, -240});
-    const kg::test::WeightRules rules = rulesOf(fx);
-    CHECK(rootSink(kg::test::positions(fx.synthesizer->clip()), kg::test::positions(fx.clip),
-                   rules) < 0.5);
+    const FootAfterEdit after = footAfterEditOf(
+        "pymo_av8walk_xyz_120fps.bvh", {Side::Right, BodyPart::Support}, 7920,
+        [](const ColumnKey& key, const Symbol& step) {
+            return Edit{MoveEdit{key, step.id, -240}};
+        },
+        1);
+    CHECK(rootSink(after.result, after.source, after.rules) < 0.5);
 }
 
 TEST_CASE("a turn the editor carries past its old ticks keeps the capture's turn",
@@ -931,13 +942,10 @@ TEST_CASE("a gesture that carries away a foot the capture rests on the floor lif
     // capture's foot still rests on the floor there (the weight on the right foot, the leg
     // written as a gesture), and the edit swept it sideways along the floor at up to 9 legs a
     // second. A foot the edited leg carries away from where the capture's rests is lifted clear.
-    const ColumnKey thigh{Side::Left, BodyPart::Thigh};
-    const FootAfterEdit after = footAfter(
-        "mocapbank_19j_zxy_crlf.bvh",
-        [&](const Score& score) {
-            const Symbol* symbol = symbolAt(*score.column(thigh), 4680);
-            REQUIRE(symbol);
-            return Edit{SetValueEdit{thigh, symbol->id, {Direction::LeftForward, Level::Middle}}};
+    const FootAfterEdit after = footAfterEditOf(
+        "mocapbank_19j_zxy_crlf.bvh", {Side::Left, BodyPart::Thigh}, 4680,
+        [](const ColumnKey& key, const Symbol& thigh) {
+            return Edit{SetValueEdit{key, thigh.id, {Direction::LeftForward, Level::Middle}}};
         },
         0);
     int skating = 0, captured = 0;
