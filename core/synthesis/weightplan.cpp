@@ -455,8 +455,11 @@ private:
         // would put the foot under the middle of a path too long to reach across.
         const std::int64_t from = step ? std::max(first, step->first) : first;
         const std::int64_t to = step ? std::min(end, std::max(step->end, from + 1)) : end;
-        const glm::dvec3 underHip = 0.5 * (movedHipAt(from) + movedHipAt(to - 1));
         glm::dvec3 where = sourceAnkle + offset;
+        // (At the source ankle's height, as `where` is, for farther() below; the plant's height
+        // is set after.)
+        const glm::dvec3 underHip = flat(0.5 * (movedHipAt(from) + movedHipAt(to - 1)), m_up) +
+                                    m_up * glm::dot(where, m_up);
         // Where the source foot stood is out of reach over the step's frames (a step moved
         // earlier or made longer, while the hip goes on as captured), the pelvis would have to
         // sink to reach it: it lands under the middle of the hip's path instead.
