@@ -274,7 +274,10 @@ private:
         settlePending(); // the held direction is the one the piece before reaches
         const bool afterStanding = m_cursor > 0 && m_cursor == m_stoodUntil;
         holdWhatCameBefore(hold);
-        if (!afterStanding && readsAs(hold.first, hold.end, hold.value))
+        // After a stand, copied only where the capture's leg is free too: a copy of its standing
+        // leg would put the foot down where the score lifts it.
+        if (readsAs(hold.first, hold.end, hold.value) &&
+            (!afterStanding || sourceLegFree(hold.first, hold.end)))
             hold.kind = PlanPiece::Kind::Source; // the capture holds it there already
         add(hold);
         m_cursor = end;
@@ -354,6 +357,12 @@ private:
             if (!(m_source.label[static_cast<std::size_t>(f)] == value))
                 return false;
         return true;
+    }
+
+    bool sourceLegFree(std::int64_t first, std::int64_t end) const {
+        const std::vector<char>& stands = m_source.legStands;
+        return stands.empty() ||
+               std::none_of(stands.begin() + first, stands.begin() + end, [](char c) { return c; });
     }
 
     const ColumnSource& m_source;

@@ -49,6 +49,9 @@ struct ColumnSource {
     ColumnKey key;
     std::vector<glm::dvec3> performerDirection; // per frame
     std::vector<SymbolValue> label;             // per frame: the source's label (with hysteresis)
+    // Per frame, for a leg's gesture column: whether the source's leg supports there (its
+    // notation's support column or a sign across both); empty for other columns.
+    std::vector<char> legStands;
     // The source's own largest change of angular velocity from one frame to the next (second
     // difference of the direction): a blend whose ends stay below it moves off as gently as the
     // capture itself does.

@@ -47,6 +47,22 @@ std::vector<TickSpan> supportedFor(const Score& edited, const ColumnKey& key) {
     return supportedSpans(edited, key.side);
 }
 
+// Per frame of `frames`: whether `key`'s leg supports in `notation` (empty if `key` is no leg
+// gesture column).
+std::vector<char> legStandsOf(const Score& notation, const ColumnKey& key, std::size_t frames) {
+    std::vector<char> stands;
+    if (!isLegGesture(key))
+        return stands;
+    stands.assign(frames, 0);
+    const auto count = static_cast<std::int64_t>(frames);
+    for (const TickSpan& span : supportedSpans(notation, key.side))
+        for (std::int64_t f =
+                 std::max<std::int64_t>(firstFrameAt(span.begin, notation.settings), 0);
+             f < std::min(firstFrameAt(span.end, notation.settings), count); ++f)
+            stands[static_cast<std::size_t>(f)] = 1;
+    return stands;
+}
+
 // Whether an edit of `edited` changes what `column` does: its own column, or a support column
 // of its side (or across both) for a leg gesture column.
 bool reaches(const ColumnKey& edited, const ColumnKey& column) {
@@ -176,6 +192,7 @@ Status Synthesizer::measureSource() {
         c.source.key = c.key;
         c.source.performerDirection = std::move(trace->performerDirection);
         c.source.label = std::move(trace->label);
+        c.source.legStands = legStandsOf(*m_in.sourceNotation, c.key, c.source.label.size());
         const std::vector<glm::dvec3>& d = c.source.performerDirection;
         for (std::size_t f = 2; f < d.size(); ++f)
             c.source.largestChange =

@@ -1011,3 +1011,29 @@ TEST_CASE("a planted foot rolls onto its toe as the capture's did, so the pelvis
     // as the capture's heel rose (0.04 leg; 0.08 with the body re-timed to the step since).
     CHECK(sinkAfterStepMoved("pymo_av8walk_xyz_120fps.bvh", Side::Right, 3360, -120) < 0.1);
 }
+
+TEST_CASE("a gesture deleted after a stand leaves the leg as captured where the capture reads so",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank's left thigh, free from beat 24.5 after the leg stood, reads place/low for two
+    // beats. Deleted, its gap holds the leg as it stood; held still while the capture's leg moved
+    // on, the foot came down a quarter beat in and read as a support. The capture's frames there
+    // read as the held value with its leg free, so they are the capture's.
+    const ColumnKey thigh{Side::Left, BodyPart::Thigh};
+    const FootAfterEdit after = footAfterEditOf(
+        "mocapbank_19j_zxy_crlf.bvh", thigh, 11760,
+        [](const ColumnKey& key, const Symbol& symbol) {
+            REQUIRE(symbol.value == SymbolValue{Direction::Place, Level::Low});
+            return Edit{DeleteEdit{key, symbol.id}};
+        },
+        0);
+    for (const ColumnKey& key : {thigh, ColumnKey{Side::Left, BodyPart::LowerLeg}}) {
+        const auto read = symbolsOver(*after.back.column(key), 11760, 12720);
+        REQUIRE(read.size() == 1);
+        CHECK(read.front().start <= 11760);
+        CHECK(read.front().end() >= 12720);
+        CHECK(read.front().value == SymbolValue{Direction::Place, Level::Low});
+    }
+    CHECK(after.result == after.source);
+}
