@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kRadians = std::numbers::pi / 180.0;
 constexpr double kHighPitch = 50.0;       // degrees below horizontal of a foot planted high
+constexpr double kFlatterMargin = 7.0;    // degrees under the raised foot's threshold for `middle`
 constexpr double kLowBend = 55.0;         // degrees of knee bend of a leg lowered for `low`
 constexpr double kMiddleBend = 15.0;      // ... and raised for `middle` from a source that was low
 constexpr double kReach = 0.995;          // of the leg's length: nearer straight the knee flips
@@ -422,6 +423,13 @@ private:
         return step && step->changed && !step->retimed && step->value.level == Level::High &&
                sourceReading(*step).level != Level::High;
     }
+    // A step changed to `middle` whose source frames read `high`: the foot stood pitched steeper
+    // than the raised foot's threshold (a skeleton whose foot points down even when flat, such
+    // as the Bandai walk's), so the plant is turned flatter about its tip.
+    bool wantsFlatter(const StepSpan* step) const {
+        return step && step->changed && !step->retimed && step->value.level == Level::Middle &&
+               sourceReading(*step).level == Level::High;
+    }
 
     void planFoot(int side) {
         std::vector<Run>& runs = m_runs[static_cast<std::size_t>(side)];
@@ -449,8 +457,8 @@ private:
         Run run{.first = first, .end = end};
         const StepSpan* step = firstStepIn(side, first, end);
         const glm::dvec3 offset = m_travel[w(step ? step->end : first)];
-        if (sourceStandsThrough(side, first, end) && !wantsHigh(step) && !(step && step->travels) &&
-            !retimedOver(first, end)) {
+        if (sourceStandsThrough(side, first, end) && !wantsHigh(step) && !wantsFlatter(step) &&
+            !(step && step->travels) && !retimedOver(first, end)) {
             run.startShift = run.endShift = offset;
             return run;
         }
@@ -513,20 +521,15 @@ private:
         const double floor = plantFloor(side);
         double heightAboveLowest = glm::dot(sourceAnkle, m_up) -
                                    m_src.sampled.lowest[static_cast<std::size_t>(side)][at(r)];
+        const double flatter = m_settings.supports.raisedFoot - kFlatterMargin;
         if (wantsHigh(step)) {
             // Onto the ball of the foot: turned about the toe until it points kHighPitch down.
-            const glm::dvec3 across = glm::cross(m_up, flat(toe, m_up));
-            if (glm::length(across) > 1e-12) {
-                const double pitch =
-                    std::asin(std::clamp(-glm::dot(glm::normalize(toe), m_up), -1.0, 1.0));
-                const glm::dquat tilt =
-                    glm::angleAxis(kHighPitch * kRadians - pitch, glm::normalize(across));
-                const glm::dvec3 turned = tilt * toe;
-                where += toe - turned;
-                toe = turned;
-                rotation = tilt * rotation;
-            }
+            pitchAboutToe(where, toe, rotation, kHighPitch);
             heightAboveLowest = -glm::dot(toe, m_up); // the toe is the lowest point
+        } else if (wantsFlatter(step) && pitchOf(toe) > flatter) {
+            const double below = heightAboveLowest + glm::dot(toe, m_up); // the toe's, over it
+            pitchAboutToe(where, toe, rotation, flatter);
+            heightAboveLowest = below - glm::dot(toe, m_up);
         }
         where = flat(where, m_up) + m_up * (floor + heightAboveLowest);
         Plant plant{
@@ -534,6 +537,26 @@ private:
         if (!wantsHigh(step))
             rollLikeSource(plant, side, first, end, toe);
         return plant;
+    }
+
+    // Degrees below horizontal that `toe` (from the ankle) points.
+    double pitchOf(const glm::dvec3& toe) const {
+        return std::asin(std::clamp(-glm::dot(glm::normalize(toe), m_up), -1.0, 1.0)) / kRadians;
+    }
+
+    // The foot (its ankle `where`, `toe` from it, `rotation`) turned about its toe until it points
+    // `degrees` below horizontal; the toe stays where it is.
+    void pitchAboutToe(glm::dvec3& where, glm::dvec3& toe, glm::dquat& rotation,
+                       double degrees) const {
+        const glm::dvec3 across = glm::cross(m_up, flat(toe, m_up));
+        if (glm::length(across) <= 1e-12)
+            return;
+        const glm::dquat tilt =
+            glm::angleAxis((degrees - pitchOf(toe)) * kRadians, glm::normalize(across));
+        const glm::dvec3 turned = tilt * toe;
+        where += toe - turned;
+        toe = turned;
+        rotation = tilt * rotation;
     }
 
     // The source foot's heel-up angle at frame f: how far above its tip its ankle is, in degrees.

@@ -1037,3 +1037,21 @@ TEST_CASE("a gesture deleted after a stand leaves the leg as captured where the 
     }
     CHECK(after.result == after.source);
 }
+
+TEST_CASE("a step made middle where the capture's foot stood pitched steeply reads middle",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The Bandai walk's foot points 35 to 50 degrees down even when it stands flat (its foot
+    // joint is high above its toes), so all its steps read high. Its right step at beat 10.75
+    // given left/middle kept the capture's pose and read left/high; planted turned about its tip
+    // to 7 degrees under the raised foot's threshold, it reads as written.
+    const ColumnKey right{Side::Right, BodyPart::Support};
+    const SymbolValue leftMiddle{Direction::Left, Level::Middle};
+    const FootAfterEdit after =
+        footAfterSetting("bandai2_walk_elderly_004_allpos.bvh", right, 5160, leftMiddle);
+    const Symbol* step = symbolAt(*after.back.column(right), 5160);
+    REQUIRE(step);
+    CHECK(step->start == 5160);
+    CHECK(step->value == leftMiddle);
+}
