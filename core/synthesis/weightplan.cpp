@@ -124,6 +124,7 @@ public:
         findSteps();
         planTravel();
         planJumps();
+        planStillLandings();
         for (int side = 0; side < 2; ++side)
             planFoot(side);
         if (m_src.moverTurns)
@@ -138,7 +139,8 @@ public:
         }
         m_plan.rootShift.resize(n);
         for (std::size_t f = 0; f < n; ++f)
-            m_plan.rootShift[f] = m_travel[f] + m_retimed[f] + m_up * (m_rise[f] + m_lower[f]);
+            m_plan.rootShift[f] =
+                m_travel[f] + m_retimed[f] + m_still[f] + m_up * (m_rise[f] + m_lower[f]);
         m_plan.after = m_travel.back();
         m_pastStanding = endPastStandingFeet();
         return std::move(m_plan);
@@ -375,6 +377,51 @@ private:
 
     // A gap in both columns that has frames the source stood on: a ballistic arc of the pelvis
     // from the last frame on the floor to the first, under gravity scaled by leg / 0.9 m.
+    // A foot that comes down to a hold (the edit lifted it and gives it back its hold) takes no
+    // weight: the pelvis stands still from just before it lands for half a beat and a short run
+    // (a touch-down the body moves over would read as a step, docs/supports.md section 2), then
+    // catches up with the capture's over a beat. Horizontal only, and the pelvis alone: the
+    // feet on the floor stay where they are.
+    void planStillLandings() {
+        m_still.assign(static_cast<std::size_t>(m_hi - m_lo), glm::dvec3(0.0));
+        const std::int64_t fpb = m_settings.framesPerBeat;
+        const std::int64_t still = fpb / 2 + std::max<std::int64_t>(2, fpb / 8) + 2;
+        for (int side = 0; side < 2; ++side) {
+            const ScoreColumn* column = m_edited.column({sideKey(side), BodyPart::Support});
+            if (!column)
+                continue;
+            for (const Symbol& s :
+                 symbolsOver(*column, frameTick(m_lo, m_settings), frameTick(m_hi, m_settings))) {
+                const std::int64_t a = firstFrameAt(s.start, m_settings);
+                if (s.value != SymbolValue::hold() || a - 2 < m_lo || a >= m_hi ||
+                    m_floor[side][w(a - 1)] || !m_floor[side][w(a)] || sourceLanding(side, a))
+                    continue;
+                holdPelvis(a - 2, std::min(m_hi, a + still), fpb);
+            }
+        }
+    }
+
+    // Whether the capture's foot comes down at frame a too (its own touch-down: the capture's
+    // body already does what its notation says there).
+    bool sourceLanding(int side, std::int64_t a) const {
+        return !m_sourceFloor[side][w(a - 1)] && m_sourceFloor[side][w(a)];
+    }
+
+    // The pelvis held where it is at `first` over [first, end), then eased back to where the
+    // capture's is over `ease` frames.
+    void holdPelvis(std::int64_t first, std::int64_t end, std::int64_t ease) {
+        auto moved = [&](std::int64_t f) {
+            return flat(pelvis(f) + bodyShift(f) + m_still[w(f)], m_up);
+        };
+        const glm::dvec3 at = moved(first);
+        for (std::int64_t f = first; f < end; ++f)
+            m_still[w(f)] += at - moved(f);
+        const glm::dvec3 left = m_still[w(end - 1)];
+        for (std::int64_t f = end; f < std::min(m_hi, end + ease); ++f)
+            m_still[w(f)] +=
+                left * (1.0 - smooth(static_cast<double>(f - end + 1) / static_cast<double>(ease)));
+    }
+
     void planJumps() {
         const double gravity = 9.81 * m_leg / 0.9;
         const double dt = m_edited.source.frameTime;
@@ -813,7 +860,7 @@ private:
         return ankle(side, f) + aim.shift;
     }
     glm::dvec3 movedHip(int side, std::int64_t f) const {
-        return hip(side, f) + bodyShift(f) + m_up * (m_rise[w(f)] + m_lower[w(f)]);
+        return hip(side, f) + bodyShift(f) + m_still[w(f)] + m_up * (m_rise[w(f)] + m_lower[w(f)]);
     }
     // How high the hip must be above the ankle for a knee bend of `bend` degrees.
     double hipHeightFor(int side, std::int64_t f, double bend) const {
@@ -869,7 +916,7 @@ private:
     bool followsBody(int side, std::int64_t f) const {
         const FootAim& aim = m_plan.feet[static_cast<std::size_t>(side)][w(f)];
         return aim.plant < 0 && aim.shift == bodyShift(f) && m_rise[w(f)] == 0.0 &&
-               m_lower[w(f)] == 0.0;
+               m_lower[w(f)] == 0.0 && m_still[w(f)] == glm::dvec3(0.0);
     }
 
     // max over g of need[g] - slope * |f - g|: a tent of the given slope under every need.
@@ -1006,8 +1053,9 @@ private:
     std::vector<glm::dvec3> m_travel;  // horizontal offset of the body
     std::vector<glm::dvec3> m_retimed; // ... and its re-timing, which the feet do not take
     Retiming m_retiming;
-    std::vector<double> m_rise;  // a jump's arc above the source
-    std::vector<double> m_lower; // the pelvis's change for levels and reach
+    std::vector<glm::dvec3> m_still; // the pelvis held still where a foot comes down to a hold
+    std::vector<double> m_rise;      // a jump's arc above the source
+    std::vector<double> m_lower;     // the pelvis's change for levels and reach
     std::array<std::vector<Run>, 2> m_runs;
     std::vector<std::uint8_t> m_pivots; // per window frame, the feet turns pivot on (turnplan.h)
     WeightPlan m_plan;

@@ -1055,3 +1055,32 @@ TEST_CASE("a step made middle where the capture's foot stood pitched steeply rea
     CHECK(step->start == 5160);
     CHECK(step->value == leftMiddle);
 }
+
+TEST_CASE("a foot that comes back down to its hold takes no weight: it reads as a hold again",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // Mocapbank stands on both feet to beat 7.5 while its pelvis sways (0.25 leg/s). A gesture
+    // of the right foot from beat 4.75 for half a beat frees the leg there; the foot then comes
+    // back down to the rest of its hold. Landing while the body moved on, it read as a step
+    // (left/middle), and the left foot's hold ended there as its weight went over. The pelvis
+    // stands still as the foot lands, for half a beat, and both holds read back.
+    const ColumnKey foot{Side::Right, BodyPart::Foot};
+    const FootAfterEdit after = footAfter(
+        "mocapbank_19j_zxy_crlf.bvh",
+        [&](const Score&) {
+            return Edit{InsertEdit{foot, Symbol{0, 2280, 240,
+                                                SymbolValue{Direction::LeftForward, Level::Middle},
+                                                std::nullopt}}};
+        },
+        1);
+    for (const Side side : {Side::Left, Side::Right}) {
+        const ColumnKey support{side, BodyPart::Support};
+        const Symbol* written = symbolAt(*after.edited.column(support), 3000);
+        const Symbol* read = symbolAt(*after.back.column(support), 3000);
+        REQUIRE(written);
+        REQUIRE(read);
+        CHECK(written->value == SymbolValue::hold());
+        CHECK(sameWriting(*read, *written));
+    }
+}
