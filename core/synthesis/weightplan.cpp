@@ -15,7 +15,8 @@ namespace kg::core {
 namespace {
 
 constexpr double kRadians = std::numbers::pi / 180.0;
-constexpr double kHighPitch = 50.0;       // degrees below horizontal of a foot planted high
+constexpr double kHighPitch = 50.0; // degrees below horizontal of a foot planted high
+constexpr double kBendMargin = 5.0; // degrees a planned knee bend keeps from the level's boundary
 constexpr double kFlatterMargin = 7.0;    // degrees under the raised foot's threshold for `middle`
 constexpr double kLowBend = 55.0;         // degrees of knee bend of a leg lowered for `low`
 constexpr double kMiddleBend = 15.0;      // ... and raised for `middle` from a source that was low
@@ -876,7 +877,8 @@ private:
     // and last fifth.
     void planLevels() {
         for (const StepSpan& step : m_steps) {
-            if (!step.changed || step.retimed || sourceReading(step).level == step.value.level)
+            if (!step.changed || step.retimed ||
+                (sourceReading(step).level == step.value.level && bendReadsAs(step)))
                 continue;
             const double bend = step.value.level == Level::Low ? kLowBend : kMiddleBend;
             const double edge = std::max(1.0, 0.2 * static_cast<double>(step.end - step.first));
@@ -888,6 +890,27 @@ private:
                 m_lower[w(f)] += ramp * (hipHeightFor(step.side, f, bend) - now);
             }
         }
+    }
+
+    // Whether the knee's bend over `step`, as the plan has the hip and the ankle so far (the
+    // median of the frames' bends for their hip-to-ankle distances), reads as the step's level
+    // with kBendMargin to spare: a step re-planned to travel elsewhere changes how far the hip
+    // is from the planted foot, and with it the knee's bend the level is read from.
+    bool bendReadsAs(const StepSpan& step) const {
+        const double a = m_src.thigh[static_cast<std::size_t>(step.side)];
+        const double b = m_src.shin[static_cast<std::size_t>(step.side)];
+        std::vector<double> bends;
+        for (std::int64_t f = step.first; f < step.end; ++f) {
+            const double d = glm::length(movedHip(step.side, f) - standingAnkle(step.side, f));
+            const double c = std::clamp((d * d - a * a - b * b) / (2.0 * a * b), -1.0, 1.0);
+            bends.push_back(std::acos(c) / kRadians);
+        }
+        if (bends.empty())
+            return true;
+        std::nth_element(bends.begin(), bends.begin() + bends.size() / 2, bends.end());
+        const double bend = bends[bends.size() / 2], threshold = m_settings.supports.bentKnee;
+        return step.value.level == Level::Low ? bend > threshold + kBendMargin
+                                              : bend < threshold - kBendMargin;
     }
 
     // Where a foot on the floor is out of the leg's reach, the pelvis lowers, and smoothly: it

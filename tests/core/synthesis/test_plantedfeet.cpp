@@ -1084,3 +1084,22 @@ TEST_CASE("a foot that comes back down to its hold takes no weight: it reads as 
         CHECK(sameWriting(*read, *written));
     }
 }
+
+TEST_CASE("a step re-planned to travel elsewhere keeps its level where the knee would bend past it",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's right step at beat 10.75, right_forward/middle, given right/middle: it
+    // travels anew and is planted under the hip's path, nearer the hip than the capture's foot
+    // was, and the knee bent past 35 degrees for most of it (read right/low). The capture's
+    // frames read middle too, so no level was planned; the pelvis now rises as for a step made
+    // middle wherever the plan's own knee bend would read another level.
+    const ColumnKey right{Side::Right, BodyPart::Support};
+    const SymbolValue rightMiddle{Direction::Right, Level::Middle};
+    const FootAfterEdit after =
+        footAfterSetting("pymo_av8walk_xyz_120fps.bvh", right, 5160, rightMiddle);
+    const Symbol* step = symbolAt(*after.back.column(right), 5160);
+    REQUIRE(step);
+    CHECK(step->start == 5160);
+    CHECK(step->value == rightMiddle);
+}
