@@ -730,6 +730,15 @@ FootAfterEdit footAfterSetting(const char* file, const ColumnKey& key, std::int6
         key.side == Side::Left ? 0 : 1);
 }
 
+// Whether `side`'s step of `file` at `tick`, given `value`, notates back as a step from there
+// with that value.
+bool stepReadsBackAsSet(const char* file, Side side, std::int64_t tick, const SymbolValue& value) {
+    const ColumnKey key{side, BodyPart::Support};
+    const FootAfterEdit after = footAfterSetting(file, key, tick, value);
+    const Symbol* step = symbolAt(*after.back.column(key), tick);
+    return step && step->start == tick && step->value == value;
+}
+
 // How far the root of `file` goes below the capture's (rootSink) after its step of `side`'s
 // support column at `tick` is moved by `delta` ticks.
 double sinkAfterStepMoved(const char* file, Side side, std::int64_t tick, std::int64_t delta) {
@@ -1046,14 +1055,8 @@ TEST_CASE("a step made middle where the capture's foot stood pitched steeply rea
     // joint is high above its toes), so all its steps read high. Its right step at beat 10.75
     // given left/middle kept the capture's pose and read left/high; planted turned about its tip
     // to 7 degrees under the raised foot's threshold, it reads as written.
-    const ColumnKey right{Side::Right, BodyPart::Support};
-    const SymbolValue leftMiddle{Direction::Left, Level::Middle};
-    const FootAfterEdit after =
-        footAfterSetting("bandai2_walk_elderly_004_allpos.bvh", right, 5160, leftMiddle);
-    const Symbol* step = symbolAt(*after.back.column(right), 5160);
-    REQUIRE(step);
-    CHECK(step->start == 5160);
-    CHECK(step->value == leftMiddle);
+    CHECK(stepReadsBackAsSet("bandai2_walk_elderly_004_allpos.bvh", Side::Right, 5160,
+                             {Direction::Left, Level::Middle}));
 }
 
 TEST_CASE("a foot that comes back down to its hold takes no weight: it reads as a hold again",
@@ -1094,12 +1097,6 @@ TEST_CASE("a step re-planned to travel elsewhere keeps its level where the knee 
     // was, and the knee bent past 35 degrees for most of it (read right/low). The capture's
     // frames read middle too, so no level was planned; the pelvis now rises as for a step made
     // middle wherever the plan's own knee bend would read another level.
-    const ColumnKey right{Side::Right, BodyPart::Support};
-    const SymbolValue rightMiddle{Direction::Right, Level::Middle};
-    const FootAfterEdit after =
-        footAfterSetting("pymo_av8walk_xyz_120fps.bvh", right, 5160, rightMiddle);
-    const Symbol* step = symbolAt(*after.back.column(right), 5160);
-    REQUIRE(step);
-    CHECK(step->start == 5160);
-    CHECK(step->value == rightMiddle);
+    CHECK(stepReadsBackAsSet("pymo_av8walk_xyz_120fps.bvh", Side::Right, 5160,
+                             {Direction::Right, Level::Middle}));
 }
