@@ -90,6 +90,7 @@ private:
     // The leg's edited gesture columns, then its unedited foot column, raised within their
     // sectors toward the foot's lowest point being at `floorAt` (synthesizerfeet.cpp); returns
     // the lowest point's height.
+    double liftedToward(int side, std::int64_t frame, double band) const;
     double raiseLegColumns(int side, std::int64_t frame, const Wanted& wanted,
                            const PerformerBasis& roomBasis, double floorAt);
     double lowestFootPoint(int side) const;

@@ -89,7 +89,7 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
     // is lifted clear of the band too: it would be dragged along the floor.
     if (m_weight->measure.contact[static_cast<std::size_t>(side)][f] && legMoved(wanted, side) &&
         carriedDistance(side, frame, aim.shift) > skatingStep())
-        floorAt = std::max(floorAt, band);
+        floorAt = std::max(floorAt, liftedToward(side, frame, band));
     double lowest = lowestFootPoint(side);
     // A foot the weight's plan places is solved anyway: raising a column would be undone.
     if (lowest < floorAt &&
@@ -109,6 +109,30 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
         return;
     solveLeg(side, m_position[static_cast<std::size_t>(leg.ankle)] + up * deficit,
              glm::quat_cast(m_world[static_cast<std::size_t>(leg.ankle)]));
+}
+
+// How high a foot the edited leg carries away from where the capture rests it is lifted at
+// `frame`: to `band`, but over a thirtieth of a second from the first frame it is carried (so
+// fast a foot reads as off the floor): lifted there at once, a push-off's foot jumped up in one
+// frame at 120 fps (38 leg/s).
+double Synthesizer::liftedToward(int side, std::int64_t frame, double band) const {
+    const auto frames =
+        std::max<std::int64_t>(1, std::llround(1.0 / (30.0 * m_in.source->frameTime)));
+    const std::vector<char>& contact = m_weight->measure.contact[static_cast<std::size_t>(side)];
+    const Side key = side == 0 ? Side::Left : Side::Right;
+    std::int64_t since = 0;
+    for (; since + 1 < frames && frame - since - 1 >= 0; ++since) {
+        const std::int64_t g = frame - since - 1;
+        const bool moved = std::ranges::any_of(m_columns, [&](const Column& c) {
+            return c.key.side == key && isLegGesture(c.key) && c.plan.wanted(g, c.source);
+        });
+        if (!moved || !contact[static_cast<std::size_t>(g)])
+            break;
+    }
+    const double sourceLowest =
+        m_weight->sampled.lowest[static_cast<std::size_t>(side)][static_cast<std::size_t>(frame)];
+    const double share = static_cast<double>(since + 1) / static_cast<double>(frames);
+    return sourceLowest + (band - sourceLowest) * std::min(1.0, share);
 }
 
 // The leg solved for the foot as it will stand at `landing` (the capture's foot with the plan's

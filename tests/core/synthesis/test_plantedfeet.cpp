@@ -1100,3 +1100,23 @@ TEST_CASE("a step re-planned to travel elsewhere keeps its level where the knee 
     CHECK(stepReadsBackAsSet("pymo_av8walk_xyz_120fps.bvh", Side::Right, 5160,
                              {Direction::Right, Level::Middle}));
 }
+
+TEST_CASE("a foot a gesture carries off a push-off rises over a thirtieth of a second, not a frame",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk (120 fps): the left shin given left_forward/low at beat 12.75, where the
+    // capture's foot still pushes off the floor. The foot must not read as on the floor once the
+    // gesture moves it; lifted clear of the contact band at once, it rose 0.076 leg in one frame.
+    const FootAfterEdit after =
+        footAfterSetting("pymo_av8walk_xyz_120fps.bvh", {Side::Left, BodyPart::LowerLeg}, 6120,
+                         {Direction::LeftForward, Level::Low});
+    double steepest = 0.0;
+    for (std::int64_t f = after.frameAt(6120) - 2; f < after.frameAt(6120) + 10; ++f) {
+        const auto i = static_cast<std::size_t>(f);
+        steepest =
+            std::max(steepest, kg::test::lowestOf(after.result[i + 1], after.foot, after.rules) -
+                                   kg::test::lowestOf(after.result[i], after.foot, after.rules));
+    }
+    CHECK(steepest < 0.04 * after.rules.leg);
+}
