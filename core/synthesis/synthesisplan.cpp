@@ -21,12 +21,17 @@ constexpr double kLifeDegrees = 10.0;
 
 glm::dvec3 intoSector(const glm::dvec3& d, const ColumnKey& key, const SymbolValue& value,
                       const ConversionTemplate& conversion, const NotationSettings& settings) {
+    return intoSectorBy(d, key, value, conversion, settings, settings.hysteresisDegrees + 2.0, 10);
+}
+
+glm::dvec3 intoSectorBy(const glm::dvec3& d, const ColumnKey& key, const SymbolValue& value,
+                        const ConversionTemplate& conversion, const NotationSettings& settings,
+                        double margin, int steps) {
     const std::optional<glm::dvec3> centre = conversion.direction(key, value);
     if (!centre)
         return d;
-    const double margin = settings.hysteresisDegrees + 2.0;
-    for (int step = 0; step <= 10; ++step) {
-        const glm::dvec3 moved = slerp(d, *centre, step / 10.0);
+    for (int step = 0; step <= steps; ++step) {
+        const glm::dvec3 moved = slerp(d, *centre, step / static_cast<double>(steps));
         if (wellInside(moved, value, settings, margin))
             return moved;
     }

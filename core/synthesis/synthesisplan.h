@@ -27,6 +27,12 @@ bool wellInside(const glm::dvec3& d, const SymbolValue& value, const NotationSet
 // boundary would let hysteresis keep whatever label came before); `d` without a template.
 glm::dvec3 intoSector(const glm::dvec3& d, const ColumnKey& key, const SymbolValue& value,
                       const ConversionTemplate& conversion, const NotationSettings& settings);
+// `d` moved toward the template direction of `value`, a `steps`-th of the way at a time, until
+// it lies `margin` degrees inside the sector (a negative margin: at most that far outside, where
+// hysteresis keeps the label once it is read); the template direction if no step does.
+glm::dvec3 intoSectorBy(const glm::dvec3& d, const ColumnKey& key, const SymbolValue& value,
+                        const ConversionTemplate& conversion, const NotationSettings& settings,
+                        double margin, int steps);
 
 // A stretch of frames [first, end) of one column that is treated one way.
 struct PlanPiece {

@@ -193,8 +193,12 @@ Synthesizer::SectorsTurned Synthesizer::keepLegSectors(int side, std::int64_t fr
             continue;
         if (only.turned() && !(thigh ? only.thigh : only.shin))
             continue;
-        turnToward(column, glm::normalize(basis.toWorld(intoSector(
-                               d, column.key, value, *column.plan.conversion, settings))));
+        // Only as far as the label needs (within the hysteresis of the sector's boundary, a
+        // fortieth of the way to its centre at a time): the frames around were not solved, and
+        // a turn well into the sector made the leg jump there for this frame alone.
+        turnToward(column, glm::normalize(basis.toWorld(
+                               intoSectorBy(d, column.key, value, *column.plan.conversion, settings,
+                                            -(settings.hysteresisDegrees - 1.0), 40))));
         (thigh ? turned.thigh : turned.shin) = true;
     }
     if (turned.turned())

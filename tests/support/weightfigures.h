@@ -147,4 +147,51 @@ inline double skateRatio(const Positions& positions, const FootPoints& feet,
     return static_cast<double>(skating) / (2.0 * static_cast<double>(positions.size()));
 }
 
+// The legs' segments (thigh, lower leg, foot of each leg) as (proximal, distal) node pairs.
+inline std::vector<std::pair<int, int>> legSegments(const core::ResolvedMapping& mapping) {
+    std::vector<std::pair<int, int>> out;
+    for (const core::ResolvedMapping::Segment& s : mapping.segments)
+        if (core::isLegGesture(s.column))
+            out.emplace_back(s.proximal, s.distal);
+    return out;
+}
+
+struct LegJump {
+    double degrees = 0;
+    std::size_t frame = 0;
+    int proximal = -1; // the segment's proximal node
+    int over = 0;      // how many frames x segments jump by more than the threshold asked
+};
+
+// The largest jump of a leg segment out and back in one frame: how far its direction is from
+// halfway between the frames either side of it, where that is more than those two are apart. A
+// smooth movement, however fast, passes near halfway (and a sudden turn that stays is not out
+// and back); a leg that jumps for a single frame does not. Captures have at most a few degrees.
+inline LegJump largestLegJump(const Positions& positions,
+                              const std::vector<std::pair<int, int>>& segments,
+                              double threshold = 1e300) {
+    LegJump largest;
+    for (const auto& [from, to] : segments) {
+        auto direction = [&](std::size_t f) {
+            const glm::dvec3 d = positions[f][static_cast<std::size_t>(to)] -
+                                 positions[f][static_cast<std::size_t>(from)];
+            return glm::length(d) > 0 ? d / glm::length(d) : d;
+        };
+        for (std::size_t f = 1; f + 1 < positions.size(); ++f) {
+            const glm::dvec3 before = direction(f - 1), after = direction(f + 1);
+            if (glm::length(before + after) < 1e-9)
+                continue;
+            const double off = std::acos(
+                std::clamp(glm::dot(direction(f), glm::normalize(before + after)), -1.0, 1.0));
+            const double apart = std::acos(std::clamp(glm::dot(before, after), -1.0, 1.0));
+            const double degrees = off * 180.0 / 3.14159265358979323846;
+            if (off > apart && degrees > threshold)
+                ++largest.over;
+            if (off > apart && degrees > largest.degrees)
+                largest = {degrees, f, from, largest.over};
+        }
+    }
+    return largest;
+}
+
 } // namespace kg::test

@@ -70,6 +70,10 @@ struct FileFigures {
     int faster = 0;           // edits in which a foot point moves faster than that
     double sink = 0;          // legs, the farthest the root goes below the capture's
     int sunk = 0;             // edits in which it goes 0.3 leg or more below (a level asks 0.2)
+    double sourceJump = 0;    // degrees, a leg segment's largest one-frame jump in the source
+    double jump = 0;          // ... in any edit
+    int jumpy = 0;            // edits with a jump over 5 degrees and twice the source's
+    int jumps = 0;            // frames x leg segments with such a jump, over all edits
     std::string worstSlideAt, worstFloorAt, worstBelowAt; // which edit, for the message
 };
 
@@ -315,6 +319,22 @@ bool updatesAsAWhole(Fixture& fx, const Score& edited, const std::vector<EditSpa
     return incremental == fx.synthesizer->frames();
 }
 
+// A leg that jumps out and back in a single frame (docs/supports.md section 7, "A leg that
+// jumps for a frame"): reported, not yet a bar.
+void addJumps(FileFigures& figures, const kg::test::Positions& result,
+              const std::vector<std::pair<int, int>>& legs, const std::string& name,
+              const Edit& edit) {
+    const double threshold = std::max(5.0, 2.0 * figures.sourceJump);
+    const kg::test::LegJump jump = kg::test::largestLegJump(result, legs, threshold);
+    figures.jump = std::max(figures.jump, jump.degrees);
+    const bool jumpy = jump.degrees > threshold;
+    figures.jumpy += jumpy ? 1 : 0;
+    figures.jumps += jump.over;
+    if (jumpy && std::getenv("KG_JUMP_DIAGNOSE"))
+        std::printf("jump %s: %s %.1f degrees at frame %zu, the segment from node %d\n",
+                    name.c_str(), describe(edit).c_str(), jump.degrees, jump.frame, jump.proximal);
+}
+
 // One file's figures, as the test reports them.
 std::string report(const std::string& name, const FileFigures& figures) {
     std::ostringstream out;
@@ -331,7 +351,10 @@ std::string report(const std::string& name, const FileFigures& figures) {
         << "; a foot point faster than any in the source (" << figures.sourceFastest
         << " leg/s) in " << figures.faster << " edits; the root at most " << figures.sink
         << " leg below the capture's, 0.3 leg or more in " << figures.sunk
-        << " edits\n worst slide: " << figures.worstSlideAt
+        << " edits; a leg segment jumping out and back in one frame by at most " << figures.jump
+        << " degrees (source " << figures.sourceJump << "), by over 5 and twice the source's in "
+        << figures.jumpy << " edits (" << figures.jumps
+        << " frames of a segment)\n worst slide: " << figures.worstSlideAt
         << "\n worst floor: " << figures.worstFloorAt << "\n worst below: " << figures.worstBelowAt;
     return out.str();
 }
@@ -380,6 +403,8 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
         FileFigures figures;
         figures.sourceSkate = kg::test::skateRatio(source, feet, rules);
         figures.sourceFastest = kg::test::fastestFootPoint(source, feet, rules);
+        const auto legs = kg::test::legSegments(*resolved);
+        figures.sourceJump = kg::test::largestLegJump(source, legs).degrees;
         while (figures.edits < 250) {
             Score edited = fx.notation;
             const Edit edit = kg::test::randomEdit(edited, random);
@@ -398,6 +423,7 @@ TEST_CASE("random edits of gestures and supports keep the weight physical", "[sy
             const Clip clip = fx.synthesizer->clip();
             const auto result = kg::test::positions(clip);
             addPlausibility(figures, result, source, feet, edited, rules, name, edit);
+            addJumps(figures, result, legs, name, edit);
             const Score back = fx.notate(clip);
             const bool exact = notatesBack(fx, edited, back);
             figures.exact += exact ? 1 : 0;
@@ -686,6 +712,7 @@ namespace {
 struct FootAfterEdit {
     kg::test::Positions result, source;
     std::vector<int> foot;
+    std::vector<std::pair<int, int>> legs; // the legs' segments
     kg::test::WeightRules rules;
     Score edited, back;
     std::int64_t frameAt(std::int64_t tick) const { return firstFrameAt(tick, edited.settings); }
@@ -698,6 +725,7 @@ FootAfterEdit footAfter(const char* file, const std::function<Edit(const Score&)
     out.back = fx.notate(fx.synthesizer->clip());
     const Result<ResolvedMapping> resolved = resolveMapping(fx.mapping, fx.clip);
     out.foot = kg::test::footPoints(fx.clip, *resolved).points[static_cast<std::size_t>(side)];
+    out.legs = kg::test::legSegments(*resolved);
     out.rules = rulesOf(fx);
     out.result = kg::test::positions(fx.synthesizer->clip());
     out.source = kg::test::positions(fx.clip);
@@ -1157,4 +1185,23 @@ TEST_CASE("a shin lifted high keeps the unedited thigh in its sector where the f
         footAfterSetting("bandai2_walk_elderly_004_allpos.bvh", {Side::Left, BodyPart::LowerLeg},
                          5160, {Direction::Forward, Level::High});
     CHECK(readsAsOne(after.back, thigh, 5160, 5640, {Direction::Place, Level::Low}));
+}
+
+TEST_CASE("a leg solved to lift its foot for a frame turns back into its sector without a jump",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's left shin from beat 12.75 given left_forward/low: at frame 799 the foot
+    // dips into the contact band, the leg is solved to lift it, and the thigh the solve turned
+    // out of its sector was turned well inside it for that frame alone: the leg jumped out and
+    // back by 67 degrees. Turned only as far as its label needs, it moves as the capture does
+    // (under a degree out of line in any frame).
+    const ColumnKey shin{Side::Left, BodyPart::LowerLeg};
+    const FootAfterEdit after = footAfterSetting("pymo_av8walk_xyz_120fps.bvh", shin, 6120,
+                                                 {Direction::LeftForward, Level::Low});
+    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
+    INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
+    CHECK(jump.degrees < 5.0);
+    CHECK(kg::test::largestLegJump(after.source, after.legs).degrees < 1.0);
+    CHECK(readsAsOne(after.back, shin, 6120, 6360, {Direction::LeftForward, Level::Low}));
 }
