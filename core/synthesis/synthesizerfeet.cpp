@@ -15,6 +15,8 @@ namespace kg::core {
 namespace {
 
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+// How far a leg column must turn from the capture's direction to carry its foot away.
+constexpr double kCarryingDegrees = 2.0;
 
 // How many degrees `d` (performer frame, unit) can be raised toward the vertical, its azimuth
 // kept, staying in its level band `margin` short of the band's upper boundary (so that the
@@ -219,8 +221,15 @@ double Synthesizer::liftedToward(int side, std::int64_t frame, double band) cons
     std::int64_t since = 0;
     for (; since + 1 < frames && frame - since - 1 >= 0; ++since) {
         const std::int64_t g = frame - since - 1;
+        // Carried then too: a column turned from the capture's (a blend's first frames, still on
+        // the capture's direction, carry nothing; counted, they lifted the foot all the way in
+        // the first frame that did, the PyMO walk's left thigh at frame 530).
         const bool moved = std::ranges::any_of(m_columns, [&](const Column& c) {
-            return c.key.side == key && isLegGesture(c.key) && c.plan.wanted(g, c.source);
+            if (c.key.side != key || !isLegGesture(c.key))
+                return false;
+            const std::optional<glm::dvec3> w = c.plan.wanted(g, c.source);
+            return w && glm::dot(*w, c.source.performerDirection[static_cast<std::size_t>(g)]) <
+                            std::cos(kCarryingDegrees / kDegrees);
         });
         if (!moved || !contact[static_cast<std::size_t>(g)])
             break;

@@ -1205,3 +1205,26 @@ TEST_CASE("a leg solved to lift its foot for a frame turns back into its sector 
     CHECK(kg::test::largestLegJump(after.source, after.legs).degrees < 1.0);
     CHECK(readsAsOne(after.back, shin, 6120, 6360, {Direction::LeftForward, Level::Low}));
 }
+
+TEST_CASE("a foot the edited leg carries off the floor is lifted from the first frame it moves",
+          "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's left thigh symbol at beat 9.25 deleted: its gap holds place/low, and the
+    // blend into it starts at frame 526 while the capture's foot still rests on the floor. The
+    // lift that keeps a carried foot off the floor counted the blend's first frames, still on the
+    // capture's direction, as carrying it, and lifted the foot all the way at frame 530 alone
+    // (the thigh jumped 25 degrees out and back, and read left/low for a quarter beat). Now a
+    // quarter of the way there; what is left (8 degrees) is the lift ending a frame later, when
+    // the capture's foot leaves the floor (docs/supports.md, "A leg that jumps for a frame").
+    const ColumnKey thigh{Side::Left, BodyPart::Thigh};
+    const FootAfterEdit after = footAfterEditOf(
+        "pymo_av8walk_xyz_120fps.bvh", thigh, 4440,
+        [](const ColumnKey& key, const Symbol& s) -> Edit {
+            return DeleteEdit{key, s.id};
+        },
+        0);
+    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
+    INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
+    CHECK(jump.degrees < 10.0);
+}
