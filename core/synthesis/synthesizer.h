@@ -110,7 +110,7 @@ private:
     bool legsPlaced(std::int64_t frame) const;
     double carriedDistance(int side, std::int64_t frame, const glm::dvec3& shift) const;
     double skatingStep() const;
-    void waitOverLanding(int side, std::int64_t landing, double band, const glm::dvec3& pending);
+    bool waitOverLanding(int side, std::int64_t landing, double band, const glm::dvec3& pending);
     // The leg's hip and knee turned so that the ankle reaches `target`, the foot given `rotation`.
     void solveLeg(int side, const glm::dvec3& target, const glm::dquat& rotation);
     // The joints below the ankle turned `weight` of the way to their rotations at `poseFrame`

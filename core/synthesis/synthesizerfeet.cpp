@@ -109,10 +109,9 @@ void Synthesizer::keepAboveFloor(int side, std::int64_t frame, const Wanted& wan
     // comes straight down.
     if (m_weightPlan.landsNext(side, frame) &&
         frame + 1 < static_cast<std::int64_t>(m_in.source->frameCount) &&
-        carriedDistance(side, frame, carriedBy) > skatingStep()) {
-        waitOverLanding(side, frame + 1, band, pending);
+        carriedDistance(side, frame, carriedBy) > skatingStep() &&
+        waitOverLanding(side, frame + 1, band, pending))
         return;
-    }
     const double deficit = floorAt - lowest;
     if (deficit <= 0.0)
         return;
@@ -242,8 +241,9 @@ double Synthesizer::liftedToward(int side, std::int64_t frame, double band) cons
 
 // The leg solved for the foot as it will stand at `landing` (the capture's foot with the plan's
 // shift, or its plant), raised until its lowest point is at `band`; `pending` is the body's
-// shift this frame's pose does not have yet.
-void Synthesizer::waitOverLanding(int side, std::int64_t landing, double band,
+// shift this frame's pose does not have yet. False, and nothing solved, where the foot is over
+// its spot already.
+bool Synthesizer::waitOverLanding(int side, std::int64_t landing, double band,
                                   const glm::dvec3& pending) {
     const auto l = static_cast<std::size_t>(landing);
     const glm::dvec3& up = m_weight->room.up;
@@ -259,7 +259,14 @@ void Synthesizer::waitOverLanding(int side, std::int64_t landing, double band,
         ankle = plant.ankle;
         rotation = plant.rotation;
     }
+    // Already over the spot (within a frame's travel at the skating speed): it comes down from
+    // where it is; raised to the band for this frame alone, the leg jumped up and down again.
+    const glm::dvec3 away =
+        m_position[static_cast<std::size_t>(m_weight->sampled.leg(side).ankle)] - (ankle - pending);
+    if (glm::length(away - up * glm::dot(away, up)) <= skatingStep())
+        return false;
     solveLeg(side, ankle - pending + up * std::max(0.0, band - lowest), rotation);
+    return true;
 }
 
 // How far the foot is, horizontally, from where the source foot was at this frame as the

@@ -1228,3 +1228,19 @@ TEST_CASE("a foot the edited leg carries off the floor is lifted from the first 
     INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
     CHECK(jump.degrees < 10.0);
 }
+
+TEST_CASE("a foot over its landing spot comes down from where it is", "[synthesis][shared]") {
+    if (kg::test::sharedPath("bvh").empty())
+        return;
+    // The PyMO walk's right foot from beat 6.5, before its step at frame 420, given
+    // left_forward/low: the gesture takes the foot off the capture's path, but at frame 419 it
+    // is over its landing spot already (within a frame's travel at the skating speed). It was
+    // still raised to the top of the contact band for that frame alone, to come straight down
+    // (the leg jumped 13 degrees up and down again); it now lands from where it is.
+    const ColumnKey foot{Side::Right, BodyPart::Foot};
+    const FootAfterEdit after = footAfterSetting("pymo_av8walk_xyz_120fps.bvh", foot, 3120,
+                                                 {Direction::LeftForward, Level::Low});
+    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
+    INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
+    CHECK(jump.degrees < 5.0);
+}
