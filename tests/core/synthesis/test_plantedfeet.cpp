@@ -1187,6 +1187,17 @@ TEST_CASE("a shin lifted high keeps the unedited thigh in its sector where the f
     CHECK(readsAsOne(after.back, thigh, 5160, 5640, {Direction::Place, Level::Low}));
 }
 
+namespace {
+
+// The largest jump of a leg out and back in one frame after the edit (degrees), its frame told.
+double legJumpOf(const FootAfterEdit& after) {
+    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
+    UNSCOPED_INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
+    return jump.degrees;
+}
+
+} // namespace
+
 TEST_CASE("a leg solved to lift its foot for a frame turns back into its sector without a jump",
           "[synthesis][shared]") {
     if (kg::test::sharedPath("bvh").empty())
@@ -1199,9 +1210,7 @@ TEST_CASE("a leg solved to lift its foot for a frame turns back into its sector 
     const ColumnKey shin{Side::Left, BodyPart::LowerLeg};
     const FootAfterEdit after = footAfterSetting("pymo_av8walk_xyz_120fps.bvh", shin, 6120,
                                                  {Direction::LeftForward, Level::Low});
-    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
-    INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
-    CHECK(jump.degrees < 5.0);
+    CHECK(legJumpOf(after) < 5.0);
     CHECK(kg::test::largestLegJump(after.source, after.legs).degrees < 1.0);
     CHECK(readsAsOne(after.back, shin, 6120, 6360, {Direction::LeftForward, Level::Low}));
 }
@@ -1224,9 +1233,7 @@ TEST_CASE("a foot the edited leg carries off the floor is lifted from the first 
             return DeleteEdit{key, s.id};
         },
         0);
-    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
-    INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
-    CHECK(jump.degrees < 10.0);
+    CHECK(legJumpOf(after) < 10.0);
 }
 
 TEST_CASE("a foot over its landing spot comes down from where it is", "[synthesis][shared]") {
@@ -1240,7 +1247,5 @@ TEST_CASE("a foot over its landing spot comes down from where it is", "[synthesi
     const ColumnKey foot{Side::Right, BodyPart::Foot};
     const FootAfterEdit after = footAfterSetting("pymo_av8walk_xyz_120fps.bvh", foot, 3120,
                                                  {Direction::LeftForward, Level::Low});
-    const kg::test::LegJump jump = kg::test::largestLegJump(after.result, after.legs);
-    INFO("the largest jump: " << jump.degrees << " degrees at frame " << jump.frame);
-    CHECK(jump.degrees < 5.0);
+    CHECK(legJumpOf(after) < 5.0);
 }
