@@ -171,7 +171,8 @@ inline LegJump largestLegJump(const Positions& positions,
                               const std::vector<std::pair<int, int>>& segments,
                               double threshold = 1e300) {
     LegJump largest;
-    for (const auto& [from, to] : segments) {
+    for (const std::pair<int, int>& segment : segments) {
+        const int from = segment.first, to = segment.second; // (a lambda cannot capture a binding)
         auto direction = [&](std::size_t f) {
             const glm::dvec3 d = positions[f][static_cast<std::size_t>(to)] -
                                  positions[f][static_cast<std::size_t>(from)];
